@@ -1,0 +1,6 @@
+# Warnings for navbench's own targets (dependencies are included as SYSTEM headers).
+add_library(navbench_warnings INTERFACE)
+target_compile_options(navbench_warnings INTERFACE
+  -Wall -Wextra -Wpedantic -Wshadow -Wnon-virtual-dtor -Woverloaded-virtual
+  -Wcast-align -Wnull-dereference -Wdouble-promotion -Wimplicit-fallthrough
+  $<$<BOOL:${NAVBENCH_WERROR}>:-Werror>)

@@ -1,0 +1,92 @@
+#pragma once
+// A board's nominal description: what its datasheets and the seed's published calibration
+// say. This is all an estimator knows about the hardware; the true, realised errors stay
+// in the sensor model and the answer key. Vectors are in board-axis order (x, y, z).
+#include <filesystem>
+#include <string>
+
+#include "common/frames.h"
+
+namespace navbench {
+
+struct AdcDatasheet {
+  int bits = 12;               // resolution (bit)
+  double full_scale_V = 2.5;   // input range 0..full_scale (V)
+  template <class V> void visit(V& v) {
+    v("bits", bits, "ADC resolution (bit)", 8, 24);
+    v("full_scale_V", full_scale_V, "ADC input range 0..full_scale (V)", 0.1, 10.0);
+  }
+  double volts_per_count() const { return full_scale_V / static_cast<double>(1 << bits); }
+  int max_code() const { return (1 << bits) - 1; }
+};
+
+// AD22103 ratiometric temperature sensor (BOARD.md sec 2, eq 4.1-4.3).
+struct TemperatureSensorDatasheet {
+  double supply_V = 2.597;          // Vs at the sensor (V), Table 4.1
+  double ground_offset_V = 0.613;   // ADC reads Vout + this (V), Table 4.1
+  double offset_V = 0.25;           // Vout at 0 degC for Vs = 3.3 V (V), eq 4.1
+  double slope_V_per_degC = 0.028;  // for Vs = 3.3 V (V/degC), eq 4.1
+  double reference_supply_V = 3.3;  // supply the two values above refer to (V)
+  template <class V> void visit(V& v) {
+    v("supply_V", supply_V, "sensor supply Vs (V)", 0.0, 10.0);
+    v("ground_offset_V", ground_offset_V, "ADC reading of the sensor ground (V)", -5.0, 5.0);
+    v("offset_V", offset_V, "output at 0 degC for the reference supply (V)", -5.0, 5.0);
+    v("slope_V_per_degC", slope_V_per_degC, "output slope for the reference supply (V/degC)", 0.0, 1.0);
+    v("reference_supply_V", reference_supply_V, "supply the offset and slope refer to (V)", 0.1, 10.0);
+  }
+};
+
+// An analog inertial or magnetic triad read through the ADC.
+// counts = zero_counts + axis_sign * sensitivity * value, then the seed's temperature model.
+struct TriadDatasheet {
+  Vec3 zero_counts = Vec3::Constant(2048);  // output at zero input (counts)
+  double counts_per_unit = 1.0;             // nominal sensitivity (counts per unit, see sensor)
+  Vec3 axis_sign = Vec3::Ones();            // +1/-1: wiring polarity of each axis
+  double temp_coeff_per_count = 0.0;        // seed eq 4.7: a_corr = (1 + c (T - T_cal)) a (1/count)
+  double temp_cal_counts = 0.0;             // T_cal of eq 4.7, raw temperature counts
+  double range = 1e9;                       // measurement range +- (unit of the sensor)
+  template <class V> void visit(V& v) {
+    v("zero_counts", zero_counts, "output at zero input, x y z (counts)");
+    v("counts_per_unit", counts_per_unit, "nominal sensitivity (counts per g, deg/s or uT)", 1e-9, 1e9);
+    v("axis_sign", axis_sign, "wiring polarity of each axis (+1 or -1)");
+    v("temp_coeff_per_count", temp_coeff_per_count, "seed eq 4.7 temperature coefficient (1/count)");
+    v("temp_cal_counts", temp_cal_counts, "seed eq 4.7 calibration temperature (counts)");
+    v("range", range, "measurement range +- (g, deg/s or uT)", 0.0, 1e9);
+  }
+};
+
+struct BoardDatasheet {
+  std::string name;
+  double sample_rate_hz = 74.4;  // nominal sample rate (Hz)
+  AdcDatasheet adc;
+  TemperatureSensorDatasheet temperature;
+  TriadDatasheet accel;  // counts_per_unit in counts per standard g (9.80665 m/s^2)
+  TriadDatasheet gyro;   // counts_per_unit in counts per deg/s
+  TriadDatasheet mag;    // counts_per_unit in counts per uT
+  template <class V> void visit(V& v) {
+    v("sample_rate_hz", sample_rate_hz, "nominal sample rate (Hz)", 0.1, 1e5);
+    v("adc", adc, "analog-to-digital converter");
+    v("temperature", temperature, "temperature sensor (AD22103 model)");
+    v("accel", accel, "accelerometer triad; sensitivity in counts per g");
+    v("gyro", gyro, "rate gyro triad; sensitivity in counts per deg/s");
+    v("mag", mag, "magnetometer triad; sensitivity in counts per uT");
+  }
+
+  // AD22103 (eq 4.1, 4.3): temperature counts <-> degC.
+  double temperature_counts_to_degC(double counts) const;
+  double degC_to_temperature_counts(double degC) const;
+  // Accelerometer sensitivity in counts per m/s^2.
+  double accel_counts_per_mps2() const;
+  // Gyro sensitivity in counts per rad/s.
+  double gyro_counts_per_rads() const;
+};
+
+constexpr double kStandardGravity_mps2 = 9.80665;
+
+// Reads the `datasheet` section of a board preset file (sensormodel/boards/NAME.yaml).
+BoardDatasheet load_board_datasheet(const std::filesystem::path& preset_file);
+// By preset name, from the shipped presets.
+BoardDatasheet load_board_datasheet_by_name(const std::string& name);
+std::filesystem::path board_preset_path(const std::string& name);
+
+}  // namespace navbench

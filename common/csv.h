@@ -1,0 +1,29 @@
+#pragma once
+// Numeric CSV tables with a header row naming each column and its unit ("p_e_m").
+// Lines starting with '#' are comments. Errors name the file, line and column.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+namespace navbench {
+
+struct CsvTable {
+  std::string file;
+  std::vector<std::string> header;
+  std::vector<std::vector<double>> rows;
+  std::vector<long> row_lines;  // 1-based file line of each row, for error messages
+
+  // Index of a column; throws InputError naming the file and the missing column.
+  int column(const std::string& name) const;
+  bool has_column(const std::string& name) const;
+};
+
+CsvTable read_csv(const std::filesystem::path& path);
+
+// Shortest text that reads back to the same double ("%.17g" trimmed), so files round-trip.
+std::string csv_number(double value);
+
+// Joins already formatted cells with commas and ends the line with '\n'.
+std::string csv_line(const std::vector<std::string>& cells);
+
+}  // namespace navbench

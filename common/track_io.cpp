@@ -1,0 +1,114 @@
+#include "common/track_io.h"
+
+#include <charconv>
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+#include "common/atomic_file.h"
+#include "common/csv.h"
+#include "common/error.h"
+
+namespace navbench {
+namespace {
+
+bool has_attitude(const Track& track) {
+  for (const auto& s : track.samples)
+    if (!s.q_nb) return false;
+  return !track.samples.empty();
+}
+
+void check_sample(const std::string& file, long line, const TrackSample& s, const Track& track) {
+  if (!s.p_n.allFinite()) throw InputError(file, line, "position", "not finite");
+  if (!track.samples.empty() && s.t_ns <= track.samples.back().t_ns)
+    throw InputError(file, line, "t", "time does not increase");
+}
+
+Track read_track_csv(const std::filesystem::path& path) {
+  const CsvTable table = read_csv(path);
+  const int t = table.column("t_s"), e = table.column("p_e_m"), n = table.column("p_n_m"),
+            u = table.column("p_u_m");
+  const bool quat = table.has_column("qw");
+  Track track;
+  for (std::size_t r = 0; r < table.rows.size(); ++r) {
+    const auto& row = table.rows[r];
+    auto at = [&](int c) { return row[static_cast<std::size_t>(c)]; };
+    TrackSample s;
+    s.t_ns = from_seconds(at(t));
+    s.p_n = {at(e), at(n), at(u)};
+    if (quat)
+      s.q_nb = Quat(at(table.column("qw")), at(table.column("qx")), at(table.column("qy")),
+                    at(table.column("qz"))).normalized();
+    check_sample(table.file, table.row_lines[r], s, track);
+    track.samples.push_back(s);
+  }
+  return track;
+}
+
+Track read_track_tum(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  const std::string file = path.string();
+  if (!in) throw InputError(file, 0, "", "cannot open track");
+  static const char* kFields[8] = {"t", "x", "y", "z", "qx", "qy", "qz", "qw"};
+  Track track;
+  std::string line;
+  long line_no = 0;
+  while (std::getline(in, line)) {
+    ++line_no;
+    if (!line.empty() && line.back() == '\r') line.pop_back();
+    if (line.empty() || line.front() == '#') continue;
+    std::istringstream fields(line);
+    double v[8];
+    for (int i = 0; i < 8; ++i) {
+      std::string word;
+      if (!(fields >> word)) throw InputError(file, line_no, kFields[i], "value missing (TUM needs 8)");
+      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v[i]);
+      if (ec != std::errc() || end != word.data() + word.size())
+        throw InputError(file, line_no, kFields[i], fmt::format("'{}' is not a number", word));
+    }
+    TrackSample s;
+    s.t_ns = from_seconds(v[0]);
+    s.p_n = {v[1], v[2], v[3]};
+    s.q_nb = Quat(v[7], v[4], v[5], v[6]).normalized();
+    check_sample(file, line_no, s, track);
+    track.samples.push_back(s);
+  }
+  if (track.samples.empty()) throw InputError(file, 0, "", "no poses in track");
+  return track;
+}
+
+}  // namespace
+
+void write_track_csv(const std::filesystem::path& path, const Track& track) {
+  const bool quat = has_attitude(track);
+  std::string text = quat ? csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m", "qw", "qx", "qy", "qz"})
+                          : csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m"});
+  for (const auto& s : track.samples) {
+    std::vector<std::string> cells = {csv_number(to_seconds(s.t_ns)), csv_number(s.p_n.x()),
+                                      csv_number(s.p_n.y()), csv_number(s.p_n.z())};
+    if (quat)
+      for (double c : {s.q_nb->w(), s.q_nb->x(), s.q_nb->y(), s.q_nb->z()}) cells.push_back(csv_number(c));
+    text += csv_line(cells);
+  }
+  write_file_atomic(path, text);
+}
+
+void write_track_tum(const std::filesystem::path& path, const Track& track) {
+  // TUM requires an orientation; tracks without one are written with the identity.
+  std::string text = "# t x y z qx qy qz qw (ENU)\n";
+  for (const auto& s : track.samples) {
+    const Quat q = s.q_nb.value_or(Quat::Identity());
+    text += fmt::format("{} {} {} {} {} {} {} {}\n", csv_number(to_seconds(s.t_ns)),
+                        csv_number(s.p_n.x()), csv_number(s.p_n.y()), csv_number(s.p_n.z()),
+                        csv_number(q.x()), csv_number(q.y()), csv_number(q.z()), csv_number(q.w()));
+  }
+  write_file_atomic(path, text);
+}
+
+Track read_track(const std::filesystem::path& path) {
+  Track track = path.extension() == ".csv" ? read_track_csv(path) : read_track_tum(path);
+  if (track.samples.empty()) throw InputError(path.string(), 0, "", "no poses in track");
+  return track;
+}
+
+}  // namespace navbench

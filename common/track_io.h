@@ -1,0 +1,17 @@
+#pragma once
+// Estimated tracks: estimate.csv (t_s, p_e_m, p_n_m, p_u_m [, qw, qx, qy, qz]) and TUM
+// ("t x y z qx qy qz qw"). Both are read back for scoring, also from external programs.
+#include <filesystem>
+
+#include "common/track.h"
+
+namespace navbench {
+
+void write_track_csv(const std::filesystem::path& path, const Track& track);
+void write_track_tum(const std::filesystem::path& path, const Track& track);
+
+// Reads a track from .csv (header as written above) or from .tum (any other extension).
+// Malformed content throws InputError naming the file, line and field.
+Track read_track(const std::filesystem::path& path);
+
+}  // namespace navbench

@@ -1,0 +1,31 @@
+#pragma once
+// Ground truth: what really happened to the board. Produced by sim/, consumed by
+// sensormodel/ (to make measurements) and bench/ (to score). Never seen by an estimator.
+#include <vector>
+
+#include "common/frames.h"
+#include "common/time.h"
+
+namespace navbench {
+
+struct TruthSample {
+  TimeNs t_ns = 0;
+  Vec3 p_n = Vec3::Zero();        // board position in ENU (m)
+  Vec3 v_n = Vec3::Zero();        // board velocity in ENU (m/s)
+  Quat q_nb = Quat::Identity();   // board-to-ENU rotation
+  Vec3 f_b = Vec3::Zero();        // specific force in the board frame (m/s^2)
+  Vec3 omega_b = Vec3::Zero();    // angular rate of the board w.r.t. ENU, board frame (rad/s)
+  double temperature_degC = 0.0;  // board temperature (degC)
+  bool stationary = false;        // the platform stands still (reference speed zero)
+};
+
+struct Truth {
+  std::vector<TruthSample> samples;  // strictly increasing t_ns
+  double gravity_mps2 = 9.80665;     // local gravity magnitude used by the physics (m/s^2)
+};
+
+// Truth at time t by interpolation between the neighbouring samples: cubic Hermite for
+// position (using velocity), linear for the rest, slerp for attitude. t is clamped.
+TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns);
+
+}  // namespace navbench

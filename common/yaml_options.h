@@ -1,0 +1,142 @@
+#pragma once
+// Options structs loaded from YAML with every key declared once.
+//
+// An options struct lists its fields in one `visit` function:
+//   template <class V> void visit(V& v) {
+//     v("speed_mps", speed_mps, "walking speed (m/s)", 0.0, 10.0);
+//     v("hold", hold, "how the board is held: flat");
+//   }
+// load_options() fills it from a YAML mapping, rejects unknown keys and out-of-range or
+// mistyped values with "file:line: key 'a.b': reason", and leaves absent keys at their
+// defaults. The same visit function prints documentation (describe_options).
+#include <concepts>
+#include <filesystem>
+#include <limits>
+#include <set>
+#include <string>
+#include <vector>
+
+#include <yaml-cpp/yaml.h>
+
+#include "common/error.h"
+#include "common/frames.h"
+
+namespace navbench {
+
+[[noreturn]] void throw_yaml_error(const std::string& file, const YAML::Node& node, const std::string& key,
+                                   const std::string& what);
+
+// Loads and parses a YAML file; syntax errors name the file and line.
+YAML::Node load_yaml_file(const std::filesystem::path& path);
+
+class YamlLoader {
+ public:
+  YamlLoader(const YAML::Node& node, std::string file, std::string prefix)
+      : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
+    if (node_ && !node_.IsMap()) throw_yaml_error(file_, node_, prefix_, "expected a mapping of keys");
+  }
+
+  template <class T>
+  void operator()(const char* key, T& value, const char* /*doc*/,
+                  double min = -std::numeric_limits<double>::infinity(),
+                  double max = std::numeric_limits<double>::infinity()) {
+    seen_.insert(key);
+    if (!node_) return;
+    const YAML::Node child = node_[key];
+    if (!child) return;
+    read(child, full(key), value, min, max);
+  }
+
+  // Rejects every key that no field declared.
+  void finish() const {
+    if (!node_) return;
+    for (const auto& entry : node_) {
+      const std::string key = entry.first.as<std::string>();
+      if (!seen_.count(key)) {
+        std::string known;
+        for (const auto& k : seen_) known += (known.empty() ? "" : ", ") + k;
+        throw_yaml_error(file_, entry.first, full(key.c_str()), "unknown key (known: " + known + ")");
+      }
+    }
+  }
+
+ private:
+  std::string full(const char* key) const { return prefix_.empty() ? key : prefix_ + "." + key; }
+
+  template <class T>
+  void read(const YAML::Node& node, const std::string& key, T& value, double min, double max) const {
+    try {
+      if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+        value = node.as<T>();
+      } else if constexpr (std::is_arithmetic_v<T>) {
+        value = node.as<T>();
+        if (static_cast<double>(value) < min || static_cast<double>(value) > max)
+          throw_yaml_error(file_, node, key,
+                           fmt::format("value {} outside [{}, {}]", static_cast<double>(value), min, max));
+      } else if constexpr (std::is_same_v<T, Vec3>) {
+        if (!node.IsSequence() || node.size() != 3) throw_yaml_error(file_, node, key, "expected [x, y, z]");
+        for (int i = 0; i < 3; ++i) value[i] = node[static_cast<std::size_t>(i)].as<double>();
+      } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
+        if (!node.IsSequence()) throw_yaml_error(file_, node, key, "expected a list");
+        value = node.as<T>();
+      } else if constexpr (requires { typename T::value_type; value.push_back(typename T::value_type{}); }) {
+        if (!node.IsSequence()) throw_yaml_error(file_, node, key, "expected a list");
+        value.clear();
+        for (std::size_t i = 0; i < node.size(); ++i) {
+          typename T::value_type item{};
+          read(node[i], fmt::format("{}[{}]", key, i), item, min, max);
+          value.push_back(std::move(item));
+        }
+      } else {
+        YamlLoader nested(node, file_, key);
+        value.visit(nested);
+        nested.finish();
+      }
+    } catch (const YAML::BadConversion&) {
+      throw_yaml_error(file_, node, key, "value has the wrong type");
+    }
+  }
+
+  YAML::Node node_;
+  std::string file_;
+  std::string prefix_;
+  std::set<std::string> seen_;
+};
+
+template <class Options>
+void load_options(const YAML::Node& node, const std::string& file, const std::string& prefix, Options& options) {
+  YamlLoader loader(node, file, prefix);
+  options.visit(loader);
+  loader.finish();
+}
+
+// One "key: doc" line per field (nested structs indented), for docs and --help.
+class OptionDescriber {
+ public:
+  explicit OptionDescriber(std::string indent = "") : indent_(std::move(indent)) {}
+  template <class T>
+  void operator()(const char* key, T& value, const char* doc, double = 0, double = 0) {
+    if constexpr (requires { value.visit(*this); }) {
+      text_ += indent_ + key + ":  # " + doc + "\n";
+      OptionDescriber nested(indent_ + "  ");
+      value.visit(nested);
+      text_ += nested.text();
+    } else {
+      text_ += indent_ + key + ":  # " + doc + "\n";
+    }
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string indent_;
+  std::string text_;
+};
+
+template <class Options>
+std::string describe_options(Options options) {
+  OptionDescriber describer;
+  options.visit(describer);
+  return describer.text();
+}
+
+}  // namespace navbench

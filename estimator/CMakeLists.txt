@@ -1,0 +1,10 @@
+# navbench_estimator: reads recordings (never truth) and estimates tracks and calibration.
+add_library(navbench_estimator
+  block_average.cpp
+  parallel_double_solver.cpp
+  recording_driver.cpp
+  registry.cpp
+  thesis_parallel_double.cpp)
+target_link_libraries(navbench_estimator
+  PUBLIC navbench_common
+  PRIVATE navbench_warnings)

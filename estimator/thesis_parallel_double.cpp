@@ -1,0 +1,82 @@
+#include "estimator/thesis_parallel_double.h"
+
+#include <algorithm>
+
+#include "common/error.h"
+#include "estimator/temperature_correction.h"
+
+namespace navbench::estimator {
+namespace {
+
+constexpr int kAccel[3] = {static_cast<int>(LogColumn::kAccelX), static_cast<int>(LogColumn::kAccelY),
+                           static_cast<int>(LogColumn::kAccelZ)};
+constexpr int kTemperature = static_cast<int>(LogColumn::kTemperature);
+
+nlohmann::ordered_json calibration_json(const ParallelDoubleSolution& solution) {
+  nlohmann::ordered_json j;
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const auto& c = solution.axes[static_cast<std::size_t>(a)];
+    j["accel"][names[a]] = {{"scale_mps2_per_count", c.scale_mps2_per_count},
+                            {"offset_counts", c.offset_counts},
+                            {"scale_sigma_mps2_per_count", c.scale_sigma},
+                            {"offset_sigma_counts", c.offset_sigma_counts},
+                            {"condition", c.condition}};
+  }
+  return j;
+}
+
+}  // namespace
+
+void ThesisParallelDouble::start(const BoardDatasheet& sheet, const SessionInfo& session) {
+  sheet_ = sheet;
+  session_ = session;
+}
+
+void ThesisParallelDouble::feed_sample(const LogSlot& slot) {
+  // a damaged line keeps its time slot: hold the last good sample (or fill later)
+  if (slot.valid) {
+    for (int c = 0; c < kLogColumns; ++c) last_valid_[static_cast<std::size_t>(c)] = slot.sample.counts[static_cast<std::size_t>(c)];
+    if (!have_valid_)
+      for (auto& row : rows_) row = last_valid_;
+    have_valid_ = true;
+  }
+  rows_.push_back(last_valid_);
+}
+
+void ThesisParallelDouble::feed_reference(const ReferencePoint& point) { references_.push_back(point); }
+
+Estimate ThesisParallelDouble::finish() {
+  if (!have_valid_) throw SolveError("the board log holds no valid sample");
+  const std::vector<CountRow> rows = seed_block_average(rows_, options_.smooth);
+  ParallelDoubleProblem pb;
+  // the log has no timestamps: dt = duration / number of samples (Listing B.4)
+  pb.dt_s = session_.duration_s / static_cast<double>(rows_.size()) * options_.smooth;
+  pb.v0_n = session_.v0_n;
+  pb.nominal_offset_counts = sheet_.accel.zero_counts;
+  pb.nominal_scale_mps2_per_count = 1.0 / sheet_.accel_counts_per_mps2();
+  pb.counts.reserve(rows.size());
+  for (const auto& row : rows) {
+    Vec3 a;
+    for (int i = 0; i < 3; ++i) {
+      const double raw = row[static_cast<std::size_t>(kAccel[i])];
+      a[i] = options_.temperature_correction ? temperature_corrected(raw, row[kTemperature], sheet_.accel) : raw;
+    }
+    pb.counts.push_back(a);
+  }
+  auto by_time = references_;
+  std::sort(by_time.begin(), by_time.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
+  if (by_time.empty() || by_time.front().t_ns != 0)
+    throw SolveError("thesis-parallel-double needs the start position: a reference point at t = 0");
+  pb.start_n = by_time.front().p_n;
+  pb.fixes.assign(by_time.begin() + 1, by_time.end());
+
+  const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
+  Estimate estimate;
+  for (std::size_t k = 0; k < solution.path_n.size(); ++k)
+    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), solution.path_n[k], std::nullopt});
+  estimate.calibration = calibration_json(solution);
+  return estimate;
+}
+
+}  // namespace navbench::estimator

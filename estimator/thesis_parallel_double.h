@@ -1,0 +1,41 @@
+#pragma once
+// Estimator "thesis-parallel-double": the seed's method for a board that keeps its
+// orientation (eq 2.23), with its temperature correction (eq 4.12) and optional smoothing
+// (Listing B.1). The board frame is taken as the navigation frame, as the seed did.
+#include "estimator/block_average.h"
+#include "estimator/estimator.h"
+#include "estimator/parallel_double_solver.h"
+
+namespace navbench::estimator {
+
+struct ThesisParallelDoubleOptions {
+  ParallelDoubleOptions solver;
+  bool temperature_correction = true;  // apply eq 4.12 before solving
+  int smooth = 1;                      // the seed's smooth size (samples); 1 = none
+  template <class V> void visit(V& v) {
+    v("solver", solver, "least-squares solver");
+    v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
+    v("smooth", smooth, "the seed's smooth size, Listing B.1 (samples)", 1, 100000);
+  }
+};
+
+class ThesisParallelDouble final : public Estimator {
+ public:
+  explicit ThesisParallelDouble(ThesisParallelDoubleOptions options = {}) : options_(options) {}
+  void start(const BoardDatasheet& sheet, const SessionInfo& session) override;
+  void feed_sample(const LogSlot& slot) override;
+  void feed_reference(const ReferencePoint& point) override;
+  Estimate finish() override;
+
+ private:
+  ThesisParallelDoubleOptions options_;
+  BoardDatasheet sheet_;
+  SessionInfo session_;
+  std::vector<CountRow> rows_;
+  std::vector<ReferencePoint> references_;
+  CountRow last_valid_{};
+  bool have_valid_ = false;
+  long damaged_before_first_valid_ = 0;
+};
+
+}  // namespace navbench::estimator

@@ -1,0 +1,8 @@
+# navbench_sensormodel: Truth -> board log in ADC counts, reference points, answer key.
+add_library(navbench_sensormodel
+  board_model.cpp
+  board_preset.cpp
+  triad.cpp)
+target_link_libraries(navbench_sensormodel
+  PUBLIC navbench_common navbench_sim
+  PRIVATE navbench_warnings)

@@ -1,0 +1,141 @@
+#include "sensormodel/board_model.h"
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <numbers>
+
+#include "common/atomic_file.h"
+#include "common/board_log.h"
+#include "common/recording_io.h"
+#include "sensormodel/earth_field.h"
+
+namespace navbench::sensormodel {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / std::numbers::pi;
+
+// Noise streams, one per source, seeded from the run's seed and the name.
+struct Streams {
+  explicit Streams(std::uint64_t seed)
+      : accel_turn_on(seed, "accel.turn_on_bias"), accel_scale(seed, "accel.scale_error"),
+        accel_noise(seed, "accel.white_noise"), gyro_turn_on(seed, "gyro.turn_on_bias"),
+        gyro_scale(seed, "gyro.scale_error"), gyro_noise(seed, "gyro.white_noise"),
+        mag_turn_on(seed, "mag.turn_on_bias"), mag_scale(seed, "mag.scale_error"),
+        mag_noise(seed, "mag.white_noise"), temperature_noise(seed, "temperature.white_noise"),
+        gas_noise(seed, "gas.white_noise"), reference_points(seed, "reference_points") {}
+  RandomStream accel_turn_on, accel_scale, accel_noise;
+  RandomStream gyro_turn_on, gyro_scale, gyro_noise;
+  RandomStream mag_turn_on, mag_scale, mag_noise;
+  RandomStream temperature_noise, gas_noise, reference_points;
+};
+
+std::uint16_t quantise(double counts, int max_code) {
+  const double rounded = std::nearbyint(counts);
+  return static_cast<std::uint16_t>(std::clamp(rounded, 0.0, static_cast<double>(max_code)));
+}
+
+class BoardSampler {
+ public:
+  BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams)
+      : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
+        accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale),
+        gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale),
+        mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale),
+        field_n_uT_(zurich_2026_field_n_uT()) {}
+
+  BoardSample at(TimeNs t_ns) {
+    const TruthSample s = interpolate_truth(truth_, t_ns);
+    const int max_code = sheet_.adc.max_code();
+    const double temperature_counts = sheet_.degC_to_temperature_counts(s.temperature_degC);
+    const Vec3 accel = accel_.counts(s.f_b / kStandardGravity_mps2, temperature_counts, streams_.accel_noise);
+    const Vec3 gyro = gyro_.counts(s.omega_b * kRadToDeg, temperature_counts, streams_.gyro_noise);
+    const Vec3 mag = mag_.counts(s.q_nb.conjugate() * field_n_uT_, temperature_counts, streams_.mag_noise);
+    BoardSample out;
+    out[LogColumn::kTemperature] =
+        quantise(temperature_counts + errors_.temperature.noise_sigma_counts * streams_.temperature_noise.normal(), max_code);
+    out[LogColumn::kAccelX] = quantise(accel.x(), max_code);
+    out[LogColumn::kAccelY] = quantise(accel.y(), max_code);
+    out[LogColumn::kAccelZ] = quantise(accel.z(), max_code);
+    out[LogColumn::kGyroX] = quantise(gyro.x(), max_code);
+    out[LogColumn::kGyroY] = quantise(gyro.y(), max_code);
+    out[LogColumn::kGyroZ] = quantise(gyro.z(), max_code);
+    out[LogColumn::kMagX] = quantise(mag.x(), max_code);
+    out[LogColumn::kMagY] = quantise(mag.y(), max_code);
+    out[LogColumn::kMagZ] = quantise(mag.z(), max_code);
+    for (int i = 0; i < 2; ++i)
+      out.counts[static_cast<int>(LogColumn::kGas1) + i] = quantise(
+          errors_.gas.mean_counts[static_cast<std::size_t>(i)] + errors_.gas.noise_sigma_counts * streams_.gas_noise.normal(),
+          max_code);
+    return out;
+  }
+
+  AnswerKey key() const {
+    AnswerKey k;
+    k.accel = accel_.truth();
+    k.gyro = gyro_.truth();
+    k.mag = mag_.truth();
+    k.earth_field_n_uT = field_n_uT_;
+    k.gravity_mps2 = truth_.gravity_mps2;
+    k.temperature_counts = sheet_.degC_to_temperature_counts(truth_.samples.front().temperature_degC);
+    return k;
+  }
+
+ private:
+  const BoardDatasheet& sheet_;
+  const BoardErrors& errors_;
+  const Truth& truth_;
+  Streams& streams_;
+  Triad accel_, gyro_, mag_;
+  Vec3 field_n_uT_;
+};
+
+std::vector<ReferencePoint> reference_points(const sim::ScenarioSpec& scenario, const Truth& truth, RandomStream& rng) {
+  std::vector<ReferencePoint> points;
+  for (const auto& spec : scenario.reference_points) {
+    ReferencePoint p;
+    p.t_ns = from_seconds(spec.t_s);
+    p.sigma_m = spec.sigma_m;
+    p.p_n = interpolate_truth(truth, p.t_ns).p_n;
+    for (int i = 0; i < 3; ++i) p.p_n[i] += spec.sigma_m * rng.normal();
+    points.push_back(p);
+  }
+  return points;
+}
+
+}  // namespace
+
+SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
+                       std::uint64_t seed) {
+  Streams streams(seed);
+  BoardSampler sampler(preset, truth, streams);
+  SensorRecording out;
+  const double rate_hz = preset.datasheet.sample_rate_hz;
+  const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));
+  auto sample_time = [&](long k) { return from_seconds((static_cast<double>(k) + 0.5) / rate_hz); };
+  // the recorder's cut first line: the end of the line before the first complete one
+  const std::string before = format_board_line(sampler.at(sample_time(-1)));
+  out.head_fragment = before.substr(before.size() / 2);
+  out.samples.reserve(static_cast<std::size_t>(count));
+  for (long k = 0; k < count; ++k) out.samples.push_back(sampler.at(sample_time(k)));
+  const std::string after = format_board_line(sampler.at(sample_time(count)));
+  out.tail_fragment = after.substr(0, after.size() / 3);
+  out.reference_points = reference_points(scenario, truth, streams.reference_points);
+  out.session = {preset.name, scenario.duration_s, scenario.v0_mps};
+  out.key = sampler.key();
+  out.key.sample_rate_hz = rate_hz;
+  return out;
+}
+
+void write_recording(const std::string& dir, const SensorRecording& recording) {
+  const std::filesystem::path root(dir);
+  std::string log = recording.head_fragment;
+  log.reserve(recording.samples.size() * 48);
+  for (const auto& s : recording.samples) log += format_board_line(s);
+  log += recording.tail_fragment;
+  write_file_atomic(root / "board.log", log);
+  write_reference_points(root / "reference_points.csv", recording.reference_points);
+  write_session_info(root / "recording.json", recording.session);
+}
+
+}  // namespace navbench::sensormodel

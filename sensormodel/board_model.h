@@ -1,0 +1,38 @@
+#pragma once
+// Truth -> what the board and its user record: the board log in ADC codes, reference
+// points, session facts, and the answer key (the realised true errors, for scoring only).
+#include <string>
+#include <vector>
+
+#include "common/recording.h"
+#include "common/truth.h"
+#include "sensormodel/board_preset.h"
+#include "sensormodel/triad.h"
+#include "sim/scenario.h"
+
+namespace navbench::sensormodel {
+
+struct AnswerKey {
+  TriadTruth accel, gyro, mag;
+  double sample_rate_hz = 0.0;         // true sample rate (Hz)
+  double gravity_mps2 = 0.0;           // local gravity used by the physics (m/s^2)
+  Vec3 earth_field_n_uT = Vec3::Zero();  // undisturbed field, ENU (uT)
+  double temperature_counts = 0.0;     // noise-free temperature reading at the start (counts)
+};
+
+struct SensorRecording {
+  std::vector<BoardSample> samples;  // complete lines, sample k at (k + 0.5) / rate
+  std::string head_fragment;         // the cut first line the recorder leaves
+  std::string tail_fragment;         // the cut last line
+  std::vector<ReferencePoint> reference_points;
+  SessionInfo session;
+  AnswerKey key;
+};
+
+SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
+                       std::uint64_t seed);
+
+// Writes board.log, reference_points.csv and recording.json into `dir`.
+void write_recording(const std::string& dir, const SensorRecording& recording);
+
+}  // namespace navbench::sensormodel

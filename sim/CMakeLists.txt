@@ -1,0 +1,12 @@
+# navbench_sim: scenarios and MuJoCo-driven platforms -> Truth.
+add_library(navbench_sim
+  gait.cpp
+  mujoco_model.cpp
+  path.cpp
+  scenario.cpp
+  simulate.cpp
+  walker.cpp
+  wander.cpp)
+target_link_libraries(navbench_sim
+  PUBLIC navbench_common mujoco::mujoco
+  PRIVATE PkgConfig::GeographicLib navbench_warnings)

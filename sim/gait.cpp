@@ -1,0 +1,47 @@
+#include "sim/gait.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+namespace navbench::sim {
+namespace {
+
+constexpr double kTwoPi = 2.0 * std::numbers::pi;
+constexpr double kReferenceSpeed_mps = 1.3;  // speed the amplitudes refer to
+
+double walking_cadence_hz(double speed_mps, double leg_length_m) {
+  if (speed_mps <= 0.05) return 1.8;
+  const double step_length_m = 0.666 * std::sqrt(leg_length_m * speed_mps);
+  return std::clamp(speed_mps / step_length_m, 1.2, 2.4);
+}
+
+}  // namespace
+
+Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng) : spec_(spec) {
+  double phase = rng.uniform(0.0, kTwoPi);
+  for (int leg = 0; leg < path.leg_count(); ++leg) {
+    const double f = walking_cadence_hz(path.cruise_speed(leg), spec.leg_length_m) *
+                     (1.0 + spec.cadence_jitter * rng.normal());
+    cadence_hz_.push_back(f);
+    leg_phase_.push_back(phase);
+    leg_start_s_.push_back(path.interval_start(leg));
+    if (leg + 1 < path.leg_count()) phase += kTwoPi * f * (path.interval_start(leg + 1) - path.interval_start(leg));
+  }
+}
+
+GaitOffset Gait::at(double t, const PathState& state) const {
+  if (state.leg < 0 || state.stationary) return {};
+  const auto leg = static_cast<std::size_t>(state.leg);
+  const double omega = kTwoPi * cadence_hz_[leg];
+  const double phase = leg_phase_[leg] + omega * (t - leg_start_s_[leg]);
+  const double scale = std::min(state.cruise_speed_mps / kReferenceSpeed_mps, 1.5);
+  const Kin& g = state.intensity;
+  GaitOffset out;
+  out.up = g * cos_kin(phase, omega) * (-spec_.bob_m * scale);
+  out.forward = g * sin_kin(phase, omega) * (spec_.surge_m * scale);
+  out.lateral = g * sin_kin(0.5 * phase, 0.5 * omega) * spec_.sway_m;
+  return out;
+}
+
+}  // namespace navbench::sim

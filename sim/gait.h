@@ -1,0 +1,33 @@
+#pragma once
+// Gait of a walking person: vertical bob and forward surge once per step, lateral sway once
+// per stride, scaled by the walking intensity (speed / cruise speed) so they fade in and out
+// with the speed ramps. Cadence follows speed (step length ~ sqrt(leg length * speed)) with a
+// per-run jitter, so a step-length model has something to learn.
+#include <vector>
+
+#include "common/frames.h"
+#include "common/random_stream.h"
+#include "sim/kinematics.h"
+#include "sim/path.h"
+#include "sim/scenario.h"
+
+namespace navbench::sim {
+
+struct GaitOffset {
+  Kin forward, lateral, up;  // offsets in the walking frame (m)
+};
+
+class Gait {
+ public:
+  Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng);
+  GaitOffset at(double t_s, const PathState& state) const;
+  double cadence_hz(int leg) const { return cadence_hz_[static_cast<std::size_t>(leg)]; }
+
+ private:
+  WalkerSpec spec_;
+  std::vector<double> cadence_hz_;   // step frequency per leg (Hz)
+  std::vector<double> leg_phase_;    // step phase at the start of each leg's interval (rad)
+  std::vector<double> leg_start_s_;
+};
+
+}  // namespace navbench::sim

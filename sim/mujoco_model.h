@@ -1,0 +1,28 @@
+#pragma once
+// Owning handles for MuJoCo's model and data, and loading MJCF from a string through
+// MuJoCo's virtual file system (2.2.2 has no load-from-string call).
+#include <memory>
+#include <string>
+
+#include <mujoco/mujoco.h>
+
+namespace navbench::sim {
+
+struct ModelDeleter {
+  void operator()(mjModel* m) const { mj_deleteModel(m); }
+};
+struct DataDeleter {
+  void operator()(mjData* d) const { mj_deleteData(d); }
+};
+using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
+using DataPtr = std::unique_ptr<mjData, DataDeleter>;
+
+// Compiles an MJCF document; throws std::runtime_error with MuJoCo's message on failure.
+ModelPtr load_mjcf_string(const std::string& xml, const std::string& virtual_name);
+
+// Address of a named sensor's first value in mjData::sensordata; throws if missing.
+int sensor_address(const mjModel* m, const char* name);
+// Degree-of-freedom address of a named joint; throws if missing.
+int joint_dof(const mjModel* m, const char* name);
+
+}  // namespace navbench::sim

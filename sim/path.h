@@ -1,0 +1,41 @@
+#pragma once
+// The board's nominal path: legs between rest points, each with smooth speed ramps
+// (quintic smoothstep in speed, so acceleration is continuous and jerk finite).
+#include <vector>
+
+#include "common/frames.h"
+#include "sim/kinematics.h"
+#include "sim/scenario.h"
+
+namespace navbench::sim {
+
+struct PathState {
+  Vec3 p_n = Vec3::Zero();     // ENU (m)
+  Vec3 v_n = Vec3::Zero();     // (m/s)
+  Vec3 a_n = Vec3::Zero();     // (m/s^2)
+  Kin intensity;               // speed / cruise speed of the current leg, in [0, 1]
+  Vec3 forward_n = Vec3::UnitX();  // horizontal direction of travel of the current leg
+  double cruise_speed_mps = 0.0;   // cruise speed of the current leg (m/s)
+  int leg = -1;                // index of the leg whose interval holds t (-1: before any)
+  bool stationary = true;      // at rest
+};
+
+class LegPath {
+ public:
+  explicit LegPath(const PathSpec& spec);
+  PathState at(double t_s) const;
+  int leg_count() const { return static_cast<int>(legs_.size()); }
+  double cruise_speed(int leg) const { return legs_[static_cast<std::size_t>(leg)].cruise_mps; }
+  // Start of the interval that belongs to the leg (the previous arrival, or 0).
+  double interval_start(int leg) const { return legs_[static_cast<std::size_t>(leg)].interval_start_s; }
+
+ private:
+  struct Segment {
+    Vec3 from, dir_n, forward_n;
+    double length_m, t0, t1, ramp_s, cruise_mps, interval_start_s;
+  };
+  std::vector<Segment> legs_;
+  Vec3 start_;
+};
+
+}  // namespace navbench::sim

@@ -1,0 +1,87 @@
+#include "sim/scenario.h"
+
+#include <algorithm>
+
+#include "common/data_paths.h"
+#include "common/yaml_options.h"
+
+namespace navbench::sim {
+namespace {
+
+std::filesystem::path resolve(const std::string& name_or_file, const std::filesystem::path& dir) {
+  const std::filesystem::path as_path(name_or_file);
+  if (as_path.has_extension() || name_or_file.find('/') != std::string::npos) return as_path;
+  return dir / (name_or_file + ".yaml");
+}
+
+struct SuiteSpec {
+  std::string description;
+  std::vector<std::string> scenarios;
+  template <class V> void visit(V& v) {
+    v("description", description, "what the suite is for");
+    v("scenarios", scenarios, "scenario names");
+  }
+};
+
+void validate(const ScenarioSpec& s, const YAML::Node& root) {
+  auto fail = [&](const char* key, const YAML::Node& node, const std::string& what) {
+    throw_yaml_error(s.file, node ? node : root, key, what);
+  };
+  if (s.platform != "walker") fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker)");
+  double previous = 0.0;
+  for (std::size_t i = 0; i < s.path.legs.size(); ++i) {
+    const Leg& leg = s.path.legs[i];
+    const YAML::Node node = root["path"]["legs"][i];
+    if (leg.depart_s < previous) fail("path.legs", node, "leg departs before the previous one arrives");
+    if (leg.arrive_s <= leg.depart_s) fail("path.legs", node, "arrive_s must be after depart_s");
+    if (leg.arrive_s - leg.depart_s < 2.0 * s.path.ramp_s)
+      fail("path.legs", node, "leg shorter than two speed ramps (path.ramp_s)");
+    if (leg.arrive_s > s.duration_s) fail("path.legs", node, "leg arrives after the end of the recording");
+    previous = leg.arrive_s;
+  }
+  for (std::size_t i = 0; i < s.reference_points.size(); ++i)
+    if (s.reference_points[i].t_s > s.duration_s)
+      fail("reference_points", root["reference_points"][i], "time after the end of the recording");
+}
+
+}  // namespace
+
+ScenarioSpec load_scenario_file(const std::filesystem::path& path) {
+  const YAML::Node root = load_yaml_file(path);
+  ScenarioSpec spec;
+  spec.name = path.stem().string();
+  load_options(root, path.string(), "", spec);
+  spec.file = path.string();
+  validate(spec, root);
+  return spec;
+}
+
+ScenarioSpec load_scenario(const std::string& name_or_file) {
+  const auto path = resolve(name_or_file, scenarios_dir());
+  if (!std::filesystem::exists(path)) {
+    std::string known;
+    for (const auto& n : list_scenarios()) known += (known.empty() ? "" : ", ") + n;
+    throw InputError(fmt::format("unknown scenario '{}' (no {}; known: {})", name_or_file, path.string(), known));
+  }
+  return load_scenario_file(path);
+}
+
+std::vector<std::string> list_scenarios() {
+  std::vector<std::string> names;
+  for (const auto& entry : std::filesystem::directory_iterator(scenarios_dir()))
+    if (entry.is_regular_file() && entry.path().extension() == ".yaml") names.push_back(entry.path().stem().string());
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::vector<std::string> load_suite(const std::string& name_or_file) {
+  const auto path = resolve(name_or_file, scenarios_dir() / "suites");
+  if (!std::filesystem::exists(path)) throw InputError(fmt::format("unknown suite '{}' (no {})", name_or_file, path.string()));
+  const YAML::Node root = load_yaml_file(path);
+  SuiteSpec suite;
+  load_options(root, path.string(), "", suite);
+  if (suite.scenarios.empty()) throw InputError(path.string(), 0, "scenarios", "suite lists no scenarios");
+  return suite.scenarios;
+}
+
+}  // namespace navbench::sim

@@ -1,0 +1,130 @@
+#pragma once
+// A scenario file (scenarios/NAME.yaml): where, how long, which platform moves along which
+// path, which board records it, and what the user knows (reference points). Every key is
+// declared once in a visit() with its unit; unknown keys are rejected with file and line.
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/frames.h"
+
+namespace navbench::sim {
+
+struct GeodeticOrigin {
+  double lat_deg = 47.3769;  // latitude of the ENU origin (deg), default Zurich
+  double lon_deg = 8.5417;   // longitude (deg)
+  double height_m = 408.0;   // ellipsoidal height (m)
+  template <class V> void visit(V& v) {
+    v("lat_deg", lat_deg, "latitude of the ENU origin (deg)", -90.0, 90.0);
+    v("lon_deg", lon_deg, "longitude of the ENU origin (deg)", -180.0, 180.0);
+    v("height_m", height_m, "ellipsoidal height of the origin (m)", -1000.0, 10000.0);
+  }
+};
+
+// One leg of a path: stand until depart_s, then move along a straight line to `to`,
+// arriving (at rest) at arrive_s, with smooth speed ramps (continuous acceleration).
+struct Leg {
+  Vec3 to = Vec3::Zero();  // end point of the leg, ENU (m)
+  double depart_s = 0.0;   // start of motion (s)
+  double arrive_s = 0.0;   // end of motion (s)
+  template <class V> void visit(V& v) {
+    v("to", to, "end point of the leg, ENU (m)");
+    v("depart_s", depart_s, "time the leg starts moving (s)", 0.0, 1e7);
+    v("arrive_s", arrive_s, "time the leg arrives at rest (s)", 0.0, 1e7);
+  }
+};
+
+struct PathSpec {
+  Vec3 start = Vec3::Zero();  // board position at t = 0, ENU (m)
+  double yaw_deg = 0.0;       // board heading, ENU yaw from east, counter-clockwise (deg)
+  double ramp_s = 1.5;        // duration of each speed ramp (s)
+  std::vector<Leg> legs;      // in time order
+  template <class V> void visit(V& v) {
+    v("start", start, "board position at t = 0, ENU (m)");
+    v("yaw_deg", yaw_deg, "board heading: yaw from east, counter-clockwise (deg); kept on every leg", -360.0, 360.0);
+    v("ramp_s", ramp_s, "duration of each speed ramp (s)", 0.05, 60.0);
+    v("legs", legs, "legs in time order");
+  }
+};
+
+// The walker: a torso tracking the path with gait oscillations, the board in the hand on a
+// compliant wrist (torso accelerations tilt it; a hand holds it level on average).
+struct WalkerSpec {
+  double leg_length_m = 0.9;          // sets the step length: L = 0.666 sqrt(leg_length * v) (m)
+  double cadence_jitter = 0.03;       // per-run relative spread of the cadence (1 sigma)
+  double bob_m = 0.025;               // vertical bob amplitude at 1.3 m/s, once per step (m)
+  double sway_m = 0.02;               // lateral sway amplitude, once per stride (m)
+  double surge_m = 0.015;             // forward surge amplitude, once per step (m)
+  double tilt_wander_deg = 1.0;       // slow roll/pitch wander of the hand, RMS per axis (deg)
+  double yaw_wander_deg = 0.5;        // slow yaw wander of the hand, RMS (deg)
+  double wrist_natural_hz = 6.0;      // natural frequency of the compliant wrist (Hz)
+  double wrist_damping_ratio = 0.7;   // damping ratio of the wrist (1)
+  double board_mass_kg = 0.15;        // board mass (kg)
+  double board_lever_m = 0.04;        // wrist-to-board-centre distance (m)
+  template <class V> void visit(V& v) {
+    v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
+    v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
+    v("bob_m", bob_m, "vertical bob amplitude at 1.3 m/s, once per step (m)", 0.0, 0.2);
+    v("sway_m", sway_m, "lateral sway amplitude, once per stride (m)", 0.0, 0.2);
+    v("surge_m", surge_m, "forward surge amplitude, once per step (m)", 0.0, 0.2);
+    v("tilt_wander_deg", tilt_wander_deg, "slow roll/pitch wander of the hand, RMS per axis (deg)", 0.0, 45.0);
+    v("yaw_wander_deg", yaw_wander_deg, "slow yaw wander of the hand, RMS (deg)", 0.0, 45.0);
+    v("wrist_natural_hz", wrist_natural_hz, "natural frequency of the compliant wrist (Hz)", 0.5, 50.0);
+    v("wrist_damping_ratio", wrist_damping_ratio, "damping ratio of the wrist (1)", 0.05, 5.0);
+    v("board_mass_kg", board_mass_kg, "board mass (kg)", 0.01, 5.0);
+    v("board_lever_m", board_lever_m, "wrist-to-board-centre distance (m)", 0.0, 0.3);
+  }
+};
+
+struct ReferencePointSpec {
+  double t_s = 0.0;       // time the board is at a known point (s)
+  double sigma_m = 0.02;  // how well the user knows the point, per coordinate (m)
+  template <class V> void visit(V& v) {
+    v("t_s", t_s, "time of the reference point (s)", 0.0, 1e7);
+    v("sigma_m", sigma_m, "position uncertainty per coordinate, 1 sigma (m)", 0.0, 100.0);
+  }
+};
+
+struct ScenarioSpec {
+  std::string name;
+  std::string description;
+  std::string file;               // where it was loaded from (for messages)
+  std::uint64_t seed = 1;         // default seed (--seed overrides)
+  double duration_s = 60.0;       // length of the recording (s)
+  double physics_dt_s = 0.001;    // physics step (s)
+  double truth_rate_hz = 100.0;   // rate of truth.csv (s^-1)
+  std::string platform = "walker";
+  std::string board = "thesis2006";
+  double temperature_degC = 25.88;  // board temperature (degC)
+  GeodeticOrigin origin;
+  PathSpec path;
+  WalkerSpec walker;
+  std::vector<ReferencePointSpec> reference_points;
+  Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
+
+  template <class V> void visit(V& v) {
+    v("name", name, "scenario name");
+    v("description", description, "what the scenario models");
+    v("seed", seed, "default seed of every random stream");
+    v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
+    v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
+    v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
+    v("platform", platform, "what carries the board: walker");
+    v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
+    v("temperature_degC", temperature_degC, "board temperature (degC)", -40.0, 85.0);
+    v("origin", origin, "geodetic origin of the ENU frame");
+    v("path", path, "where the board goes");
+    v("walker", walker, "walker platform parameters");
+    v("reference_points", reference_points, "times at which the user knows the board position");
+    v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
+  }
+};
+
+// Loads a scenario by name (scenarios/NAME.yaml) or from a file path; validates it.
+ScenarioSpec load_scenario(const std::string& name_or_file);
+ScenarioSpec load_scenario_file(const std::filesystem::path& path);
+std::vector<std::string> list_scenarios();
+// A suite: scenarios/suites/NAME.yaml (`scenarios: [a, b]`) or a file.
+std::vector<std::string> load_suite(const std::string& name_or_file);
+
+}  // namespace navbench::sim

@@ -1,0 +1,33 @@
+#include "sim/simulate.h"
+
+#include <cmath>
+
+#include <GeographicLib/NormalGravity.hpp>
+
+#include "common/error.h"
+#include "sim/walker.h"
+
+namespace navbench::sim {
+
+double local_gravity_mps2(const GeodeticOrigin& origin) {
+  double gamma_y = 0, gamma_z = 0;
+  GeographicLib::NormalGravity::WGS84().Gravity(origin.lat_deg, origin.height_m, gamma_y, gamma_z);
+  return std::hypot(gamma_y, gamma_z);
+}
+
+Truth simulate(const ScenarioSpec& spec, std::uint64_t seed) {
+  const double g = local_gravity_mps2(spec.origin);
+  if (spec.platform == "walker") return simulate_walker(spec, seed, g);
+  throw InputError(spec.file, 0, "platform", "unknown platform '" + spec.platform + "'");
+}
+
+Truth decimate(const Truth& truth, double rate_hz) {
+  Truth out;
+  out.gravity_mps2 = truth.gravity_mps2;
+  const TimeNs period_ns = from_seconds(1.0 / rate_hz);
+  const TimeNs end_ns = truth.samples.back().t_ns;
+  for (TimeNs t = 0; t <= end_ns; t += period_ns) out.samples.push_back(interpolate_truth(truth, t));
+  return out;
+}
+
+}  // namespace navbench::sim

@@ -1,0 +1,19 @@
+#pragma once
+// Truth for a scenario: picks the platform, the local gravity, and runs the physics.
+#include <cstdint>
+
+#include "common/truth.h"
+#include "sim/scenario.h"
+
+namespace navbench::sim {
+
+// Normal gravity (GeographicLib, WGS84) at the scenario's origin (m/s^2).
+double local_gravity_mps2(const GeodeticOrigin& origin);
+
+// Truth at every physics step over [0, duration].
+Truth simulate(const ScenarioSpec& spec, std::uint64_t seed);
+
+// Every `1 / rate_hz` seconds from 0 to the end (for truth.csv).
+Truth decimate(const Truth& truth, double rate_hz);
+
+}  // namespace navbench::sim

@@ -1,0 +1,232 @@
+#include "sim/walker.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "common/random_stream.h"
+#include "sim/gait.h"
+#include "sim/mujoco_model.h"
+#include "sim/path.h"
+#include "sim/wander.h"
+
+namespace navbench::sim {
+namespace {
+
+constexpr double kDegToRad = std::numbers::pi / 180.0;
+constexpr int kTorsoDofs = 4;  // slide x, y, z, hinge yaw
+constexpr int kWristDofs = 3;  // hinge yaw, pitch, roll
+constexpr double kTorsoTrackingHz = 4.0;  // bandwidth of the torso's tracking loop (Hz)
+const Vec3 kHandOffset_m(0.35, -0.15, -0.25);  // hand relative to the torso centre (m)
+
+using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+
+// Reference for every joint: position, velocity, acceleration.
+struct JointReference {
+  Kin torso[kTorsoDofs];
+  Kin wrist[kWristDofs];
+  bool stationary = true;
+};
+
+class WalkerReference {
+ public:
+  WalkerReference(const ScenarioSpec& spec, std::uint64_t seed)
+      : path_(spec.path),
+        gait_rng_(seed, "walker.gait"),
+        wander_rng_(seed, "walker.hand_wander"),
+        gait_(spec.walker, path_, gait_rng_),
+        roll_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
+        pitch_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
+        yaw_(spec.walker.yaw_wander_deg * kDegToRad, 0.02, 0.2, wander_rng_),
+        yaw0_(spec.path.yaw_deg * kDegToRad) {
+    const Vec3 lever(spec.walker.board_lever_m, 0, 0);
+    board_offset_n_ = Eigen::AngleAxisd(yaw0_, Vec3::UnitZ()) * (kHandOffset_m + lever);
+  }
+
+  JointReference at(double t) const {
+    const PathState s = path_.at(t);
+    const GaitOffset g = gait_.at(t, s);
+    const Vec3 forward = s.forward_n, lateral = Vec3::UnitZ().cross(forward), up = Vec3::UnitZ();
+    JointReference r;
+    for (int i = 0; i < 3; ++i) {
+      const Kin along{s.p_n[i] - board_offset_n_[i], s.v_n[i], s.a_n[i]};
+      r.torso[i] = along + g.forward * forward[i] + g.lateral * lateral[i] + g.up * up[i];
+    }
+    r.torso[3] = {yaw0_, 0.0, 0.0};
+    r.wrist[0] = yaw_.at(t);
+    r.wrist[1] = pitch_.at(t);
+    r.wrist[2] = roll_.at(t);
+    r.stationary = s.stationary;
+    return r;
+  }
+
+ private:
+  LegPath path_;
+  RandomStream gait_rng_, wander_rng_;
+  Gait gait_;
+  Wander roll_, pitch_, yaw_;
+  double yaw0_;
+  Vec3 board_offset_n_;
+};
+
+// Computed torque for the torso (exact tracking of its reference) and a spring-damper with
+// gravity and feed-forward compensation for the wrist. The torso torque accounts for the
+// wrist's reaction through the full mass matrix, so the torso follows its reference exactly
+// while the board responds to the torso's accelerations.
+class WalkerController {
+ public:
+  WalkerController(const mjModel* m, const WalkerSpec& spec, const mjData* d) : nv_(m->nv) {
+    for (int i = 0; i < kTorsoDofs; ++i) torso_dof_[i] = joint_dof(m, kTorsoJoints[i]);
+    for (int i = 0; i < kWristDofs; ++i) wrist_dof_[i] = joint_dof(m, kWristJoints[i]);
+    MatX mass(nv_, nv_);
+    mj_fullM(m, mass.data(), d->qM);
+    const double omega = 2.0 * std::numbers::pi * spec.wrist_natural_hz;
+    for (int i = 0; i < kWristDofs; ++i) {
+      const double inertia = mass(wrist_dof_[i], wrist_dof_[i]);
+      stiffness_[i] = inertia * omega * omega;
+      damping_[i] = 2.0 * spec.wrist_damping_ratio * inertia * omega;
+    }
+  }
+
+  // Writes qfrc_applied; call after mj_step1 (mass matrix and bias forces are current).
+  void apply(const mjModel* m, mjData* d, const JointReference& r) const {
+    MatX mass(nv_, nv_);
+    mj_fullM(m, mass.data(), d->qM);
+    const double w = 2.0 * std::numbers::pi * kTorsoTrackingHz;
+    Eigen::Vector4d qacc_t;
+    for (int i = 0; i < kTorsoDofs; ++i) {
+      const int k = torso_dof_[i];
+      qacc_t[i] = r.torso[i].a + w * w * (r.torso[i].p - d->qpos[k]) + 2.0 * w * (r.torso[i].v - d->qvel[k]);
+    }
+    Eigen::Matrix3d m_ww;
+    Eigen::Matrix<double, 3, 4> m_wt;
+    Eigen::Vector3d spring, qacc_ref_w;
+    for (int i = 0; i < kWristDofs; ++i) {
+      const int k = wrist_dof_[i];
+      for (int j = 0; j < kWristDofs; ++j) m_ww(i, j) = mass(k, wrist_dof_[j]);
+      for (int j = 0; j < kTorsoDofs; ++j) m_wt(i, j) = mass(k, torso_dof_[j]);
+      spring[i] = stiffness_[i] * (r.wrist[i].p - d->qpos[m->jnt_qposadr[m->dof_jntid[k]]]) +
+                  damping_[i] * (r.wrist[i].v - d->qvel[k]);
+      qacc_ref_w[i] = r.wrist[i].a;
+    }
+    const Eigen::Vector3d tau_w_net = spring + m_ww * qacc_ref_w;  // torque beyond bias forces
+    const Eigen::Vector3d qacc_w = m_ww.ldlt().solve(tau_w_net - m_wt * qacc_t);
+    for (int i = 0; i < kWristDofs; ++i) d->qfrc_applied[wrist_dof_[i]] = d->qfrc_bias[wrist_dof_[i]] + tau_w_net[i];
+    for (int i = 0; i < kTorsoDofs; ++i) {
+      const int k = torso_dof_[i];
+      double tau = d->qfrc_bias[k];
+      for (int j = 0; j < kTorsoDofs; ++j) tau += mass(k, torso_dof_[j]) * qacc_t[j];
+      for (int j = 0; j < kWristDofs; ++j) tau += mass(k, wrist_dof_[j]) * qacc_w[j];
+      d->qfrc_applied[k] = tau;
+    }
+  }
+
+  static constexpr const char* kTorsoJoints[kTorsoDofs] = {"torso_x", "torso_y", "torso_z", "torso_yaw"};
+  static constexpr const char* kWristJoints[kWristDofs] = {"wrist_yaw", "wrist_pitch", "wrist_roll"};
+
+ private:
+  int nv_;
+  int torso_dof_[kTorsoDofs]{};
+  int wrist_dof_[kWristDofs]{};
+  double stiffness_[kWristDofs]{};
+  double damping_[kWristDofs]{};
+};
+
+void set_initial_state(const mjModel* m, mjData* d, const JointReference& r) {
+  for (int i = 0; i < kTorsoDofs; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, WalkerController::kTorsoJoints[i]);
+    d->qpos[m->jnt_qposadr[j]] = r.torso[i].p;
+    d->qvel[m->jnt_dofadr[j]] = r.torso[i].v;
+  }
+  for (int i = 0; i < kWristDofs; ++i) {
+    const int j = mj_name2id(m, mjOBJ_JOINT, WalkerController::kWristJoints[i]);
+    d->qpos[m->jnt_qposadr[j]] = r.wrist[i].p;
+    d->qvel[m->jnt_dofadr[j]] = r.wrist[i].v;
+  }
+  mj_forward(m, d);
+}
+
+}  // namespace
+
+std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double gravity_mps2) {
+  const double lever = spec.board_lever_m;
+  return fmt::format(R"(<mujoco model="walker">
+  <compiler angle="radian" inertiafromgeom="true"/>
+  <option timestep="{dt}" integrator="Euler" gravity="0 0 {gz}">
+    <flag contact="disable"/>
+  </option>
+  <worldbody>
+    <body name="torso" pos="0 0 0">
+      <joint name="torso_x" type="slide" axis="1 0 0"/>
+      <joint name="torso_y" type="slide" axis="0 1 0"/>
+      <joint name="torso_z" type="slide" axis="0 0 1"/>
+      <joint name="torso_yaw" type="hinge" axis="0 0 1"/>
+      <geom type="box" size="0.15 0.2 0.3" mass="70"/>
+      <body name="hand" pos="{hx} {hy} {hz}">
+        <joint name="wrist_yaw" type="hinge" axis="0 0 1"/>
+        <joint name="wrist_pitch" type="hinge" axis="0 1 0"/>
+        <joint name="wrist_roll" type="hinge" axis="1 0 0"/>
+        <geom type="box" size="0.05 0.03 0.01" pos="{lever} 0 0" mass="{mass}"/>
+        <site name="imu" pos="{lever} 0 0"/>
+      </body>
+    </body>
+  </worldbody>
+  <sensor>
+    <accelerometer name="imu_acc" site="imu"/>
+    <gyro name="imu_gyro" site="imu"/>
+    <framepos name="imu_pos" objtype="site" objname="imu"/>
+    <framequat name="imu_quat" objtype="site" objname="imu"/>
+    <framelinvel name="imu_vel" objtype="site" objname="imu"/>
+  </sensor>
+</mujoco>
+)",
+                     fmt::arg("dt", physics_dt_s), fmt::arg("gz", -gravity_mps2), fmt::arg("hx", kHandOffset_m.x()),
+                     fmt::arg("hy", kHandOffset_m.y()), fmt::arg("hz", kHandOffset_m.z()), fmt::arg("lever", lever),
+                     fmt::arg("mass", spec.board_mass_kg));
+}
+
+Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravity_mps2) {
+  const TimeNs dt_ns = from_seconds(spec.physics_dt_s);
+  const ModelPtr model = load_mjcf_string(walker_mjcf(spec.walker, to_seconds(dt_ns), gravity_mps2), "walker.xml");
+  const DataPtr data(mj_makeData(model.get()));
+  mjModel* m = model.get();
+  mjData* d = data.get();
+
+  const WalkerReference reference(spec, seed);
+  set_initial_state(m, d, reference.at(0.0));
+  const WalkerController controller(m, spec.walker, d);
+  const int acc = sensor_address(m, "imu_acc"), gyro = sensor_address(m, "imu_gyro"),
+            pos = sensor_address(m, "imu_pos"), quat = sensor_address(m, "imu_quat"),
+            vel = sensor_address(m, "imu_vel");
+
+  Truth truth;
+  truth.gravity_mps2 = gravity_mps2;
+  const TimeNs end_ns = from_seconds(spec.duration_s);
+  const auto steps = static_cast<std::size_t>((end_ns + dt_ns - 1) / dt_ns);
+  truth.samples.reserve(steps + 1);
+  for (std::size_t n = 0; n <= steps; ++n) {
+    const TimeNs t_ns = static_cast<TimeNs>(n) * dt_ns;
+    d->time = to_seconds(t_ns);
+    mj_step1(m, d);
+    const JointReference r = reference.at(d->time);
+    controller.apply(m, d, r);
+    mj_step2(m, d);
+    // after mj_step2 every sensor describes the state at t_ns (before the integration)
+    const mjtNum* s = d->sensordata;
+    TruthSample out;
+    out.t_ns = t_ns;
+    out.p_n = {s[pos], s[pos + 1], s[pos + 2]};
+    out.v_n = {s[vel], s[vel + 1], s[vel + 2]};
+    out.q_nb = Quat(s[quat], s[quat + 1], s[quat + 2], s[quat + 3]).normalized();
+    out.f_b = {s[acc], s[acc + 1], s[acc + 2]};
+    out.omega_b = {s[gyro], s[gyro + 1], s[gyro + 2]};
+    out.temperature_degC = spec.temperature_degC;
+    out.stationary = r.stationary;
+    truth.samples.push_back(out);
+  }
+  return truth;
+}
+
+}  // namespace navbench::sim

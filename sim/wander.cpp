@@ -1,0 +1,24 @@
+#include "sim/wander.h"
+
+#include <cmath>
+#include <numbers>
+
+namespace navbench::sim {
+
+Wander::Wander(double rms, double f_min_hz, double f_max_hz, RandomStream& rng) {
+  // three equal sinusoids of amplitude a have RMS a * sqrt(3/2)
+  const double amplitude = rms / std::sqrt(1.5);
+  for (auto& term : terms_) {
+    term.amplitude = amplitude;
+    term.omega = 2.0 * std::numbers::pi * rng.uniform(f_min_hz, f_max_hz);
+    term.phase = rng.uniform(0.0, 2.0 * std::numbers::pi);
+  }
+}
+
+Kin Wander::at(double t) const {
+  Kin sum;
+  for (const auto& term : terms_) sum = sum + sin_kin(term.omega * t + term.phase, term.omega) * term.amplitude;
+  return sum;
+}
+
+}  // namespace navbench::sim
