@@ -1,1 +1,24 @@
+# navbench_bench: metrics, pipeline and suite runner; the navbench command; benchmarks.
+add_library(navbench_bench
+  metrics.cpp
+  pipeline.cpp
+  scoreboard.cpp
+  suite_runner.cpp)
+target_link_libraries(navbench_bench
+  PUBLIC navbench_common navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
+  PRIVATE navbench_warnings)
 
+add_executable(navbench
+  cli/main.cpp
+  cli/parse.cpp
+  cli/cmd_simulate.cpp
+  cli/cmd_estimate.cpp
+  cli/cmd_score.cpp
+  cli/cmd_run.cpp
+  cli/cmd_list.cpp
+  cli/cmd_interpolate.cpp)
+target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
+
+if(NAVBENCH_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()

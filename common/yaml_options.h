@@ -33,7 +33,8 @@ class YamlLoader {
  public:
   YamlLoader(const YAML::Node& node, std::string file, std::string prefix)
       : node_(node), file_(std::move(file)), prefix_(std::move(prefix)) {
-    if (node_ && !node_.IsMap()) throw_yaml_error(file_, node_, prefix_, "expected a mapping of keys");
+    present_ = node_ && !node_.IsNull();
+    if (present_ && !node_.IsMap()) throw_yaml_error(file_, node_, prefix_, "expected a mapping of keys");
   }
 
   template <class T>
@@ -41,7 +42,7 @@ class YamlLoader {
                   double min = -std::numeric_limits<double>::infinity(),
                   double max = std::numeric_limits<double>::infinity()) {
     seen_.insert(key);
-    if (!node_) return;
+    if (!present_) return;
     const YAML::Node child = node_[key];
     if (!child) return;
     read(child, full(key), value, min, max);
@@ -49,7 +50,7 @@ class YamlLoader {
 
   // Rejects every key that no field declared.
   void finish() const {
-    if (!node_) return;
+    if (!present_) return;
     for (const auto& entry : node_) {
       const std::string key = entry.first.as<std::string>();
       if (!seen_.count(key)) {
@@ -98,6 +99,7 @@ class YamlLoader {
   }
 
   YAML::Node node_;
+  bool present_ = false;  // a mapping was given (absent or null: every default applies)
   std::string file_;
   std::string prefix_;
   std::set<std::string> seen_;
@@ -116,7 +118,7 @@ class OptionDescriber {
   explicit OptionDescriber(std::string indent = "") : indent_(std::move(indent)) {}
   template <class T>
   void operator()(const char* key, T& value, const char* doc, double = 0, double = 0) {
-    if constexpr (requires { value.visit(*this); }) {
+    if constexpr (!std::is_same_v<T, Vec3> && requires { value.visit(*this); }) {
       text_ += indent_ + key + ":  # " + doc + "\n";
       OptionDescriber nested(indent_ + "  ");
       value.visit(nested);

@@ -1,6 +1,7 @@
 #include "sim/mujoco_model.h"
 
 #include <cstring>
+#include <mutex>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -16,6 +17,9 @@ ModelPtr load_mjcf_string(const std::string& xml, const std::string& virtual_nam
   const int index = mj_findFileVFS(vfs.get(), virtual_name.c_str());
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
   char error[1024] = "";
+  // the MJCF parser keeps global state (the "last XML" model): one load at a time
+  static std::mutex parser_mutex;
+  const std::lock_guard<std::mutex> lock(parser_mutex);
   mjModel* model = mj_loadXML(virtual_name.c_str(), vfs.get(), error, sizeof error);
   mj_deleteVFS(vfs.get());
   if (!model) throw std::runtime_error(fmt::format("MuJoCo could not compile {}: {}", virtual_name, error));

@@ -1,1 +1,30 @@
+# googletest suites, mirroring the source folders.
+include(GoogleTest)
+function(navbench_test name)
+  add_executable(${name} ${ARGN})
+  target_link_libraries(${name} PRIVATE navbench_bench GTest::gtest_main navbench_warnings)
+  target_compile_definitions(${name} PRIVATE
+    NAVBENCH_CLI="$<TARGET_FILE:navbench>"
+    NAVBENCH_SOURCE_DIR="${NAVBENCH_SOURCE_DIR}")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
+endfunction()
 
+navbench_test(test_common
+  common/board_log_test.cpp
+  common/board_datasheet_test.cpp
+  common/csv_track_test.cpp
+  common/random_stream_test.cpp
+  common/yaml_options_test.cpp)
+navbench_test(test_sim
+  sim/path_test.cpp
+  sim/walker_test.cpp)
+navbench_test(test_sensormodel
+  sensormodel/board_model_test.cpp)
+navbench_test(test_estimator
+  estimator/block_average_test.cpp
+  estimator/parallel_double_test.cpp)
+navbench_test(test_bench
+  bench/cli_test.cpp
+  bench/metrics_test.cpp
+  bench/pipeline_test.cpp)
+add_dependencies(test_bench navbench)

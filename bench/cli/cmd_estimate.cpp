@@ -1,0 +1,33 @@
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "bench/cli/commands.h"
+#include "bench/pipeline.h"
+
+namespace navbench::cli {
+
+void add_estimate(CLI::App& app, Action& action) {
+  struct Options {
+    std::string in, estimator, out, options;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum, calibration.json");
+  sub->add_option("--in", opt->in, "recording directory (board.log, recording.json, reference_points.csv)")->required();
+  sub->add_option("--estimator", opt->estimator, "estimator name (navbench list estimators)")->required();
+  sub->add_option("--out", opt->out, "output directory")->required();
+  sub->add_option("--options", opt->options, "YAML file with the estimator's options");
+  sub->callback([opt, &action] {
+    action = [opt] {
+      const auto r = bench::estimate_dir(opt->estimator, opt->in, opt->out, opt->options);
+      if (r.log_report.damaged > 0)
+        std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", opt->in, r.log_report.damaged,
+                                 describe_damage(opt->in + "/board.log", r.log_report));
+      std::cout << fmt::format("{}: {} samples -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples, opt->out, r.wall_s);
+      return 0;
+    };
+  });
+}
+
+}  // namespace navbench::cli

@@ -1,0 +1,37 @@
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+
+#include "bench/cli/commands.h"
+#include "estimator/registry.h"
+#include "sensormodel/board_preset.h"
+#include "sim/scenario.h"
+
+namespace navbench::cli {
+
+void add_list(CLI::App& app, Action& action) {
+  auto what = std::make_shared<std::string>();
+  CLI::App* sub = app.add_subcommand("list", "List scenarios, estimators or board presets");
+  sub->add_option("what", *what, "scenarios | estimators | boards")->required()->check(CLI::IsMember({"scenarios", "estimators", "boards"}));
+  sub->callback([what, &action] {
+    action = [what] {
+      if (*what == "scenarios") {
+        for (const auto& name : sim::list_scenarios()) {
+          const auto s = sim::load_scenario(name);
+          std::cout << fmt::format("{:<24} {}\n", name, s.description);
+        }
+      } else if (*what == "estimators") {
+        for (const auto& e : estimator::list_estimators()) std::cout << fmt::format("{:<24} {}\n", e.name, e.description);
+      } else {
+        for (const auto& name : sensormodel::list_board_presets()) {
+          const auto p = sensormodel::load_board_preset_by_name(name);
+          std::cout << fmt::format("{:<24} {}\n", name, p.description);
+        }
+      }
+      return 0;
+    };
+  });
+}
+
+}  // namespace navbench::cli

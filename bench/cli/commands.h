@@ -1,0 +1,25 @@
+#pragma once
+// The navbench subcommands. Each add_* registers one subcommand; when it is the one given,
+// its callback stores the work to do in `action` (run after parsing succeeded).
+#include <functional>
+
+#include <CLI/CLI.hpp>
+
+#include "common/frames.h"
+
+namespace navbench::cli {
+
+using Action = std::function<int()>;
+
+void add_simulate(CLI::App& app, Action& action);
+void add_estimate(CLI::App& app, Action& action);
+void add_score(CLI::App& app, Action& action);
+void add_run(CLI::App& app, Action& action);
+void add_list(CLI::App& app, Action& action);
+void add_interpolate(CLI::App& app, Action& action);
+
+// "X,Y,Z" -> vector; throws CLI::ValidationError naming the option.
+Vec3 parse_vec3(const std::string& text, const std::string& option);
+std::vector<std::string> split_list(const std::string& text);
+
+}  // namespace navbench::cli

@@ -1,0 +1,33 @@
+#include <charconv>
+
+#include "bench/cli/commands.h"
+
+namespace navbench::cli {
+
+std::vector<std::string> split_list(const std::string& text) {
+  std::vector<std::string> out;
+  std::size_t start = 0;
+  while (start <= text.size()) {
+    const std::size_t comma = text.find(',', start);
+    const std::string item = text.substr(start, comma == std::string::npos ? std::string::npos : comma - start);
+    if (!item.empty()) out.push_back(item);
+    if (comma == std::string::npos) break;
+    start = comma + 1;
+  }
+  return out;
+}
+
+Vec3 parse_vec3(const std::string& text, const std::string& option) {
+  const auto parts = split_list(text);
+  if (parts.size() != 3) throw CLI::ValidationError(option, "expected X,Y,Z (three numbers), got '" + text + "'");
+  Vec3 v;
+  for (int i = 0; i < 3; ++i) {
+    const std::string& p = parts[static_cast<std::size_t>(i)];
+    const auto [end, ec] = std::from_chars(p.data(), p.data() + p.size(), v[i]);
+    if (ec != std::errc() || end != p.data() + p.size())
+      throw CLI::ValidationError(option, "'" + p + "' is not a number");
+  }
+  return v;
+}
+
+}  // namespace navbench::cli

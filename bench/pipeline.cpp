@@ -1,0 +1,103 @@
+#include "bench/pipeline.h"
+
+#include <chrono>
+#include <mutex>
+
+#include "common/atomic_file.h"
+#include "common/error.h"
+#include "common/track_io.h"
+#include "common/truth_io.h"
+#include "estimator/recording_driver.h"
+#include "estimator/registry.h"
+#include "common/yaml_options.h"
+#include "sensormodel/board_model.h"
+#include "sensormodel/board_preset.h"
+#include "sim/simulate.h"
+
+namespace navbench::bench {
+namespace {
+
+double seconds_since(std::chrono::steady_clock::time_point start) {
+  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+}
+
+nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
+  return {{"zero_counts", {t.zero_counts.x(), t.zero_counts.y(), t.zero_counts.z()}},
+          {"counts_per_unit", {t.counts_per_unit.x(), t.counts_per_unit.y(), t.counts_per_unit.z()}},
+          {"noise_sigma_counts", t.noise_sigma_counts}};
+}
+
+nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_t seed,
+                                 const sensormodel::SensorRecording& rec) {
+  const auto& k = rec.key;
+  return {{"scenario", scenario.name},
+          {"seed", seed},
+          {"board", rec.session.board},
+          {"duration_s", scenario.duration_s},
+          {"sample_rate_hz", k.sample_rate_hz},
+          {"samples", rec.samples.size()},
+          {"answer_key",
+           {{"accel", triad_json(k.accel)},
+            {"gyro", triad_json(k.gyro)},
+            {"mag", triad_json(k.mag)},
+            {"accel_scale_mps2_per_count",
+             {kStandardGravity_mps2 / k.accel.counts_per_unit.x(), kStandardGravity_mps2 / k.accel.counts_per_unit.y(),
+              kStandardGravity_mps2 / k.accel.counts_per_unit.z()}},
+            {"gravity_mps2", k.gravity_mps2},
+            {"earth_field_n_uT", {k.earth_field_n_uT.x(), k.earth_field_n_uT.y(), k.earth_field_n_uT.z()}},
+            {"temperature_counts", k.temperature_counts}}}};
+}
+
+}  // namespace
+
+SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir) {
+  SimulateResult result;
+  auto start = std::chrono::steady_clock::now();
+  const Truth truth = sim::simulate(scenario, seed);
+  result.physics_s = seconds_since(start);
+
+  start = std::chrono::steady_clock::now();
+  const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
+  const auto recording = sensormodel::record(scenario, truth, preset, seed);
+  result.sensors_s = seconds_since(start);
+  result.samples = static_cast<long>(recording.samples.size());
+
+  start = std::chrono::steady_clock::now();
+  std::filesystem::create_directories(dir);
+  sensormodel::write_recording(dir.string(), recording);
+  const Truth truth_out = sim::decimate(truth, scenario.truth_rate_hz);
+  write_truth_csv(dir / "truth.csv", truth_out);
+  write_truth_tum(dir / "truth.tum", truth_out);
+  write_file_atomic(dir / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
+  result.write_s = seconds_since(start);
+  return result;
+}
+
+EstimateResult estimate_dir(const std::string& name, const std::filesystem::path& recording_dir,
+                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file) {
+  const auto start = std::chrono::steady_clock::now();
+  YAML::Node options;
+  if (!options_file.empty()) options = load_yaml_file(options_file);
+  const auto estimator = estimator::make_estimator(name, options, options_file.string());
+  auto result = estimator::run_on_recording(*estimator, recording_dir);
+  std::filesystem::create_directories(out_dir);
+  write_track_csv(out_dir / "estimate.csv", result.estimate.track);
+  write_track_tum(out_dir / "estimate.tum", result.estimate.track);
+  write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
+  return {seconds_since(start), result.log_report};
+}
+
+Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
+  const Truth truth = read_truth_csv(recording_dir / "truth.csv");
+  const auto csv = estimate_dir / "estimate.csv";
+  const Track track = read_track(std::filesystem::exists(csv) ? csv : estimate_dir / "estimate.tum");
+  return position_metrics(track, truth);
+}
+
+nlohmann::ordered_json metrics_json(const Metrics& metrics) {
+  nlohmann::ordered_json j = nlohmann::ordered_json::object();
+  for (const auto& [name, value] : metrics) j[name] = value;
+  return j;
+}
+
+}  // namespace navbench::bench

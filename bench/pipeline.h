@@ -1,0 +1,39 @@
+#pragma once
+// The three steps the command line and the suite runner share: simulate a scenario into a
+// recording directory, run an estimator on a recording, score an estimate against truth.
+#include <cstdint>
+#include <filesystem>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "bench/metrics.h"
+#include "common/board_log.h"
+#include "sim/scenario.h"
+
+namespace navbench::bench {
+
+struct SimulateResult {
+  double physics_s = 0.0, sensors_s = 0.0, write_s = 0.0;  // wall time per stage (s)
+  long samples = 0;
+};
+
+// Writes board.log, recording.json, reference_points.csv (what the user has) and
+// truth.csv, truth.tum, meta.json (scenario, seed, board, answer key) into `dir`.
+SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir);
+
+struct EstimateResult {
+  double wall_s = 0.0;
+  BoardLogReport log_report;
+};
+
+// Runs a built-in estimator on a recording; writes estimate.csv, estimate.tum, calibration.json.
+EstimateResult estimate_dir(const std::string& estimator, const std::filesystem::path& recording_dir,
+                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {});
+
+// Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against truth.csv.
+Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir);
+
+nlohmann::ordered_json metrics_json(const Metrics& metrics);
+
+}  // namespace navbench::bench

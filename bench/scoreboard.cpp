@@ -1,0 +1,67 @@
+#include "bench/scoreboard.h"
+
+#include <algorithm>
+#include <cmath>
+#include <map>
+
+#include <fmt/format.h>
+
+namespace navbench::bench {
+
+double percentile(std::vector<double> values, double pct) {
+  std::sort(values.begin(), values.end());
+  if (pct == 50.0 && values.size() % 2 == 0) {
+    const std::size_t h = values.size() / 2;
+    return 0.5 * (values[h - 1] + values[h]);
+  }
+  const auto rank = static_cast<std::size_t>(std::ceil(pct / 100.0 * static_cast<double>(values.size())));
+  return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
+}
+
+std::string scoreboard_markdown(const SuiteResult& result) {
+  // group by (scenario, estimator) in first-appearance order
+  std::vector<std::pair<std::string, std::string>> keys;
+  std::map<std::pair<std::string, std::string>, std::vector<const RunResult*>> groups;
+  std::vector<std::string> metric_names;
+  for (const auto& r : result.runs) {
+    const auto key = std::make_pair(r.scenario, r.estimator);
+    if (!groups.count(key)) keys.push_back(key);
+    groups[key].push_back(&r);
+    if (metric_names.empty())
+      for (const auto& m : r.metrics) metric_names.push_back(m.first);
+  }
+  std::string md = "| scenario | estimator | seeds | failed |";
+  std::string rule = "|---|---|---:|---:|";
+  for (const auto& m : metric_names) {
+    md += " " + m + " |";
+    rule += "---:|";
+  }
+  md += "\n" + rule + "\n";
+  for (const auto& key : keys) {
+    const auto& runs = groups[key];
+    std::size_t failed = 0;
+    std::vector<std::vector<double>> values(metric_names.size());
+    for (const RunResult* r : runs) {
+      if (!r->error.empty()) {
+        ++failed;
+        continue;
+      }
+      for (std::size_t i = 0; i < metric_names.size() && i < r->metrics.size(); ++i) values[i].push_back(r->metrics[i].second);
+    }
+    md += fmt::format("| {} | {} | {} | {} |", key.first, key.second, runs.size(), failed);
+    for (const auto& v : values) {
+      if (v.empty())
+        md += " - |";
+      else if (v.size() == 1)
+        md += fmt::format(" {:.3f} |", v[0]);
+      else
+        md += fmt::format(" {:.3f} (p90 {:.3f}) |", percentile(v, 50), percentile(v, 90));
+    }
+    md += "\n";
+  }
+  for (const auto& r : result.runs)
+    if (!r.error.empty()) md += fmt::format("\n- {} / {} / seed {}: {}", r.scenario, r.estimator, r.seed, r.error);
+  return md;
+}
+
+}  // namespace navbench::bench

@@ -1,0 +1,50 @@
+#include <gtest/gtest.h>
+
+#include "tests/bench/test_util.h"
+
+namespace navbench {
+namespace {
+
+using testing::run_navbench;
+
+TEST(Cli, UnknownOptionIsAUsageErrorWithExitCode2) {
+  const auto r = run_navbench("simulate --scenario thesis_out_and_back --out /tmp/x --frobnicate");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("frobnicate"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("Usage:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, MissingValueIsAUsageError) {
+  const auto r = run_navbench("run --seeds");
+  EXPECT_EQ(r.exit_code, 2) << r.output;
+  EXPECT_NE(r.output.find("Usage:"), std::string::npos) << r.output;
+}
+
+TEST(Cli, EverySubcommandHasHelp) {
+  for (const char* sub : {"simulate", "estimate", "score", "run", "list", "interpolate"}) {
+    const auto r = run_navbench(std::string(sub) + " --help");
+    EXPECT_EQ(r.exit_code, 0) << sub << r.output;
+    EXPECT_NE(r.output.find("Usage:"), std::string::npos) << sub;
+  }
+  EXPECT_EQ(run_navbench("").exit_code, 2);
+}
+
+TEST(Cli, ListsScenariosEstimatorsAndBoards) {
+  EXPECT_NE(run_navbench("list scenarios").output.find("thesis_out_and_back"), std::string::npos);
+  EXPECT_NE(run_navbench("list estimators").output.find("thesis-parallel-double"), std::string::npos);
+  EXPECT_NE(run_navbench("list boards").output.find("thesis2006"), std::string::npos);
+  EXPECT_EQ(run_navbench("list planets").exit_code, 2);
+}
+
+TEST(Cli, BadInputIsAClearErrorNotACrash) {
+  const auto r = run_navbench("simulate --scenario no_such_scenario --out /tmp/navbench_none");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("unknown scenario 'no_such_scenario'"), std::string::npos) << r.output;
+  const auto vec = run_navbench("interpolate --log /etc/hostname --duration 38 --v0 0,0 --start 0,0,0 --end 0,0,0 "
+                                "--ref 10,0,0 --ref-time 16 --smooth 1");
+  EXPECT_EQ(vec.exit_code, 2) << vec.output;
+  EXPECT_NE(vec.output.find("--v0"), std::string::npos) << vec.output;
+}
+
+}  // namespace
+}  // namespace navbench

@@ -1,0 +1,93 @@
+// End-to-end through the navbench command: simulate, estimate, score, run, interpolate.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/bench/test_util.h"
+
+namespace navbench {
+namespace {
+
+using testing::fresh_dir;
+using testing::read_file;
+using testing::run_navbench;
+
+TEST(Pipeline, SimulateIsByteIdenticalForTheSameSeed) {
+  const auto a = fresh_dir("sim_a"), b = fresh_dir("sim_b"), c = fresh_dir("sim_c");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + a.string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + b.string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 8 --out " + c.string()).exit_code, 0);
+  for (const char* file : {"board.log", "truth.csv", "truth.tum", "reference_points.csv", "meta.json", "recording.json"}) {
+    EXPECT_FALSE(read_file(a / file).empty()) << file;
+    EXPECT_EQ(read_file(a / file), read_file(b / file)) << file;
+  }
+  EXPECT_NE(read_file(a / "board.log"), read_file(c / "board.log"));
+  const auto meta = nlohmann::json::parse(read_file(a / "meta.json"));
+  EXPECT_EQ(meta["scenario"], "thesis_out_and_back");
+  EXPECT_EQ(meta["seed"], 7);
+  EXPECT_EQ(meta["board"], "thesis2006");
+  EXPECT_TRUE(meta["answer_key"].contains("accel"));
+}
+
+TEST(Pipeline, EstimateAndScoreTheSeedsWalk) {
+  const auto rec = fresh_dir("rec"), est = fresh_dir("est");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double --out " + est.string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const auto metrics = nlohmann::json::parse(read_file(est / "m.json"));
+  // the path passes through the seed's three points (2 cm fixes) ...
+  EXPECT_LT(metrics["final_error_m"].get<double>(), 0.1);
+  // ... and the truth walk reaches 10 m
+  EXPECT_NEAR(metrics["truth_max_excursion_x_m"].get<double>(), 10.0, 0.1);
+  EXPECT_GT(metrics["ate_rmse_m"].get<double>(), 0.0);
+}
+
+TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
+  const auto rec = fresh_dir("damaged"), est = fresh_dir("damaged_est");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  std::string log = read_file(rec / "board.log");
+  // damage line 100: drop its last value
+  std::size_t pos = 0;
+  for (int line = 1; line < 100; ++line) pos = log.find('\n', pos) + 1;
+  const std::size_t end = log.find('\r', pos);
+  log.erase(log.rfind(',', end), end - log.rfind(',', end));
+  std::ofstream(rec / "board.log", std::ios::binary) << log;
+  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double --out " + est.string());
+  EXPECT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("board.log:100:"), std::string::npos) << e.output;
+  EXPECT_NE(e.output.find("1 damaged"), std::string::npos) << e.output;
+}
+
+TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
+  const auto one = fresh_dir("run1"), two = fresh_dir("run2");
+  const std::string common = "run --scenarios thesis_out_and_back --seeds 3 --quiet --out ";
+  const auto r1 = run_navbench(common + one.string() + " --threads 1");
+  ASSERT_EQ(r1.exit_code, 0) << r1.output;
+  ASSERT_EQ(run_navbench(common + two.string() + " --threads 2").exit_code, 0);
+  EXPECT_EQ(read_file(one / "results.json"), read_file(two / "results.json"));
+  EXPECT_NE(r1.output.find("| thesis_out_and_back | thesis-parallel-double | 3 |"), std::string::npos) << r1.output;
+  const auto results = nlohmann::json::parse(read_file(one / "results.json"));
+  ASSERT_EQ(results["runs"].size(), 3u);
+  EXPECT_EQ(results["runs"][0]["track"], "offline");
+  EXPECT_TRUE(results["runs"][2]["metrics"].contains("ate_rmse_m"));
+  EXPECT_TRUE(std::filesystem::exists(one / "scoreboard.md"));
+  EXPECT_TRUE(std::filesystem::exists(one / "timing.json"));
+}
+
+TEST(Pipeline, InterpolateIsTheSeedsCall) {
+  const auto rec = fresh_dir("interp");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  const auto r = run_navbench("interpolate --log " + (rec / "board.log").string() +
+                              " --duration 38 --v0 0,0,0 --start 0,0,0 --end 0,0,0 --ref 10,0,0 --ref-time 16 --smooth 10"
+                              " --out " + (rec / "path.csv").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("smooth size 10"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("offset (counts)"), std::string::npos) << r.output;
+  EXPECT_TRUE(std::filesystem::exists(rec / "path.csv"));
+}
+
+}  // namespace
+}  // namespace navbench

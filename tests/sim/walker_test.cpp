@@ -1,0 +1,99 @@
+#include "sim/walker.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "sim/simulate.h"
+
+namespace navbench::sim {
+namespace {
+
+constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
+
+const ScenarioSpec& thesis() {
+  static const ScenarioSpec spec = load_scenario("thesis_out_and_back");
+  return spec;
+}
+
+double tilt_deg(const Quat& q_nb) { return std::acos(std::clamp((q_nb * Vec3::UnitZ()).z(), -1.0, 1.0)) * kRadToDeg; }
+
+// Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
+// with gravity added back, integrated twice (trapezoid) reproduces the truth position.
+TEST(Walker, SpecificForceIntegratesToThePositionAt100Hz) {
+  const Truth dense = simulate(thesis(), 1);
+  const Truth truth = decimate(dense, 100.0);
+  Vec3 p = truth.samples.front().p_n, v = truth.samples.front().v_n;
+  const Vec3 g_n(0, 0, -truth.gravity_mps2);
+  auto accel_n = [&](const TruthSample& s) { return Vec3(s.q_nb * s.f_b + g_n); };
+  double worst = 0;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const auto& a = truth.samples[i - 1];
+    const auto& b = truth.samples[i];
+    const double dt = to_seconds(b.t_ns - a.t_ns);
+    const Vec3 v_next = v + 0.5 * dt * (accel_n(a) + accel_n(b));
+    p += 0.5 * dt * (v + v_next);
+    v = v_next;
+    worst = std::max(worst, (p - b.p_n).norm());
+  }
+  EXPECT_LT(worst, 0.05);  // issue 2: within 5 cm over the 38 s
+  RecordProperty("max_position_error_m", std::to_string(worst));
+}
+
+// The truth's angular rate, integrated, reproduces the truth attitude.
+TEST(Walker, AngularRateIntegratesToTheAttitude) {
+  const Truth truth = simulate(thesis(), 1);
+  Quat q = truth.samples.front().q_nb;
+  double worst = 0;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const auto& a = truth.samples[i - 1];
+    const auto& b = truth.samples[i];
+    const double dt = to_seconds(b.t_ns - a.t_ns);
+    const Vec3 rot = 0.5 * dt * (a.omega_b + b.omega_b);
+    if (rot.norm() > 0) q = (q * Quat(Eigen::AngleAxisd(rot.norm(), rot.normalized()))).normalized();
+    worst = std::max(worst, q.angularDistance(b.q_nb));
+  }
+  EXPECT_LT(worst * kRadToDeg, 0.1);
+}
+
+TEST(Walker, FlatHoldTiltsByAFewDegrees) {
+  const Truth truth = simulate(thesis(), 1);
+  double sum_sq = 0, worst = 0;
+  for (const auto& s : truth.samples) {
+    const double tilt = tilt_deg(s.q_nb);
+    sum_sq += tilt * tilt;
+    worst = std::max(worst, tilt);
+  }
+  const double rms = std::sqrt(sum_sq / static_cast<double>(truth.samples.size()));
+  EXPECT_GT(rms, 0.3);   // a hand is not a fixture
+  EXPECT_LT(worst, 6.0);  // but it holds the board roughly level
+}
+
+TEST(Walker, PassesTheSeedsPointsAndStandsStillWhenFlaggedStationary) {
+  const Truth truth = simulate(thesis(), 1);
+  EXPECT_NEAR((interpolate_truth(truth, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).norm(), 0.0, 0.05);
+  EXPECT_NEAR(interpolate_truth(truth, from_seconds(38.0)).p_n.norm(), 0.0, 0.05);
+  int stationary = 0;
+  for (const auto& s : truth.samples)
+    if (s.stationary) {
+      ++stationary;
+      EXPECT_LT(s.v_n.norm(), 0.01) << to_seconds(s.t_ns);
+    }
+  EXPECT_GT(stationary, 3000);  // 1 s + 2 s + 1 s of standing at 1 kHz
+}
+
+TEST(Walker, SameSeedSameTruthOtherSeedOtherGaitSamePath) {
+  const Truth a = simulate(thesis(), 1), b = simulate(thesis(), 1), c = simulate(thesis(), 2);
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  double max_diff_ab = 0, max_diff_ac = 0;
+  for (std::size_t i = 0; i < a.samples.size(); ++i) {
+    max_diff_ab = std::max(max_diff_ab, (a.samples[i].f_b - b.samples[i].f_b).norm());
+    max_diff_ac = std::max(max_diff_ac, (a.samples[i].f_b - c.samples[i].f_b).norm());
+  }
+  EXPECT_EQ(max_diff_ab, 0.0);
+  EXPECT_GT(max_diff_ac, 0.1);  // gait phase and hand wander differ
+  EXPECT_NEAR((interpolate_truth(c, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).norm(), 0.0, 0.05);
+}
+
+}  // namespace
+}  // namespace navbench::sim
