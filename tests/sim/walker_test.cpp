@@ -65,6 +65,8 @@ TEST(Walker, FlatHoldTiltsByAFewDegrees) {
     worst = std::max(worst, tilt);
   }
   const double rms = std::sqrt(sum_sq / static_cast<double>(truth.samples.size()));
+  RecordProperty("tilt_rms_deg", std::to_string(rms));
+  RecordProperty("tilt_max_deg", std::to_string(worst));
   EXPECT_GT(rms, 0.3);   // a hand is not a fixture
   EXPECT_LT(worst, 6.0);  // but it holds the board roughly level
 }
