@@ -27,7 +27,8 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
   auto fail = [&](const char* key, const YAML::Node& node, const std::string& what) {
     throw_yaml_error(s.file, node ? node : root, key, what);
   };
-  if (s.platform != "walker") fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker)");
+  if (s.platform != "walker" && s.platform != "trolley")
+    fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker, trolley)");
   double previous = 0.0;
   for (std::size_t i = 0; i < s.path.legs.size(); ++i) {
     const Leg& leg = s.path.legs[i];

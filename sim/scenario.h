@@ -61,6 +61,7 @@ struct WalkerSpec {
   double wrist_damping_ratio = 0.7;   // damping ratio of the wrist (1)
   double board_mass_kg = 0.15;        // board mass (kg)
   double board_lever_m = 0.04;        // wrist-to-board-centre distance (m)
+  double vibration_rms_mps2 = 0.0;    // vertical vibration of the carrier while moving, 8-20 Hz (m/s^2 RMS)
   template <class V> void visit(V& v) {
     v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
     v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
@@ -73,6 +74,24 @@ struct WalkerSpec {
     v("wrist_damping_ratio", wrist_damping_ratio, "damping ratio of the wrist (1)", 0.05, 5.0);
     v("board_mass_kg", board_mass_kg, "board mass (kg)", 0.01, 5.0);
     v("board_lever_m", board_lever_m, "wrist-to-board-centre distance (m)", 0.0, 0.3);
+    v("vibration_rms_mps2", vibration_rms_mps2, "vertical vibration while moving, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
+  }
+};
+
+// The serving trolley: the board fixed flat on a cart pushed along the path. The floor tilts
+// the cart slowly (a smooth indoor floor: a few hundredths of a degree at low frequency) and
+// the wheels shake it while it rolls. Simulated with the walker's model: no gait, a stiff
+// mount instead of a wrist.
+struct TrolleySpec {
+  double floor_tilt_deg = 0.03;       // low-frequency roll/pitch of the cart from the floor, RMS per axis (deg)
+  double heading_wander_deg = 0.05;   // slow heading wander of the pushed cart, RMS (deg)
+  double vibration_rms_mps2 = 0.3;    // vertical wheel vibration while rolling, 8-20 Hz (m/s^2 RMS)
+  double mount_natural_hz = 25.0;     // natural frequency of the board's mount (Hz)
+  template <class V> void visit(V& v) {
+    v("floor_tilt_deg", floor_tilt_deg, "low-frequency roll/pitch from the floor, RMS per axis (deg)", 0.0, 10.0);
+    v("heading_wander_deg", heading_wander_deg, "slow heading wander, RMS (deg)", 0.0, 10.0);
+    v("vibration_rms_mps2", vibration_rms_mps2, "vertical wheel vibration while rolling, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
+    v("mount_natural_hz", mount_natural_hz, "natural frequency of the board mount (Hz)", 1.0, 50.0);
   }
 };
 
@@ -99,6 +118,7 @@ struct ScenarioSpec {
   GeodeticOrigin origin;
   PathSpec path;
   WalkerSpec walker;
+  TrolleySpec trolley;
   std::vector<ReferencePointSpec> reference_points;
   Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
 
@@ -109,12 +129,13 @@ struct ScenarioSpec {
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
-    v("platform", platform, "what carries the board: walker");
+    v("platform", platform, "what carries the board: walker | trolley");
     v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
     v("temperature_degC", temperature_degC, "board temperature (degC)", -40.0, 85.0);
     v("origin", origin, "geodetic origin of the ENU frame");
     v("path", path, "where the board goes");
     v("walker", walker, "walker platform parameters");
+    v("trolley", trolley, "trolley platform parameters");
     v("reference_points", reference_points, "times at which the user knows the board position");
     v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
   }

@@ -15,9 +15,26 @@ double local_gravity_mps2(const GeodeticOrigin& origin) {
   return std::hypot(gamma_y, gamma_z);
 }
 
+namespace {
+
+// The trolley is the walker's model without gait, on a stiff mount that follows the floor.
+ScenarioSpec as_walker(const ScenarioSpec& spec) {
+  ScenarioSpec out = spec;
+  WalkerSpec& w = out.walker;
+  w.bob_m = w.sway_m = w.surge_m = 0.0;
+  w.tilt_wander_deg = spec.trolley.floor_tilt_deg;
+  w.yaw_wander_deg = spec.trolley.heading_wander_deg;
+  w.wrist_natural_hz = spec.trolley.mount_natural_hz;
+  w.vibration_rms_mps2 = spec.trolley.vibration_rms_mps2;
+  return out;
+}
+
+}  // namespace
+
 Truth simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   const double g = local_gravity_mps2(spec.origin);
   if (spec.platform == "walker") return simulate_walker(spec, seed, g);
+  if (spec.platform == "trolley") return simulate_walker(as_walker(spec), seed, g);
   throw InputError(spec.file, 0, "platform", "unknown platform '" + spec.platform + "'");
 }
 

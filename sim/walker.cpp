@@ -40,6 +40,9 @@ class WalkerReference {
         roll_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
         pitch_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
         yaw_(spec.walker.yaw_wander_deg * kDegToRad, 0.02, 0.2, wander_rng_),
+        vibration_rng_(seed, "platform.vibration"),
+        // position RMS of a vibration whose acceleration RMS is given, at the band's centre
+        vibration_(spec.walker.vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
         yaw0_(spec.path.yaw_deg * kDegToRad) {
     const Vec3 lever(spec.walker.board_lever_m, 0, 0);
     board_offset_n_ = Eigen::AngleAxisd(yaw0_, Vec3::UnitZ()) * (kHandOffset_m + lever);
@@ -54,6 +57,7 @@ class WalkerReference {
       const Kin along{s.p_n[i] - board_offset_n_[i], s.v_n[i], s.a_n[i]};
       r.torso[i] = along + g.forward * forward[i] + g.lateral * lateral[i] + g.up * up[i];
     }
+    r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t);
     r.torso[3] = {yaw0_, 0.0, 0.0};
     r.wrist[0] = yaw_.at(t);
     r.wrist[1] = pitch_.at(t);
@@ -67,6 +71,8 @@ class WalkerReference {
   RandomStream gait_rng_, wander_rng_;
   Gait gait_;
   Wander roll_, pitch_, yaw_;
+  RandomStream vibration_rng_;
+  Wander vibration_;
   double yaw0_;
   Vec3 board_offset_n_;
 };

@@ -17,12 +17,14 @@ navbench_test(test_common
   common/yaml_options_test.cpp)
 navbench_test(test_sim
   sim/path_test.cpp
+  sim/scenario_test.cpp
   sim/walker_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp
-  estimator/parallel_double_test.cpp)
+  estimator/parallel_double_test.cpp
+  estimator/thesis_parallel_double_scenario_test.cpp)
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp

@@ -99,3 +99,26 @@ TEST(Walker, SameSeedSameTruthOtherSeedOtherGaitSamePath) {
 
 }  // namespace
 }  // namespace navbench::sim
+
+namespace navbench::sim {
+namespace {
+
+TEST(Trolley, BoardStaysParallelWithinTheFloorTilt) {
+  const ScenarioSpec spec = load_scenario("trolley_out_and_back");
+  const Truth truth = simulate(spec, 1);
+  double worst_tilt = 0, worst_yaw = 0;
+  for (const auto& s : truth.samples) {
+    worst_tilt = std::max(worst_tilt, tilt_deg(s.q_nb));
+    const Vec3 x_n = s.q_nb * Vec3::UnitX();
+    worst_yaw = std::max(worst_yaw, std::abs(std::atan2(x_n.y(), x_n.x())) * kRadToDeg);
+  }
+  RecordProperty("tilt_max_deg", std::to_string(worst_tilt));
+  // 0.03 deg RMS per axis of floor tilt: well under 0.2 deg; no gait, so no hand tilt
+  EXPECT_LT(worst_tilt, 0.2);
+  EXPECT_GT(worst_tilt, 0.005);
+  EXPECT_LT(worst_yaw, 0.3);
+  EXPECT_NEAR((interpolate_truth(truth, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).norm(), 0.0, 0.01);
+}
+
+}  // namespace
+}  // namespace navbench::sim

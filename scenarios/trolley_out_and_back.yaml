@@ -1,0 +1,28 @@
+# The seed's out-and-back on a serving trolley: the board fixed flat on the cart, truly
+# parallel (BOARD.md sec 8 names the trolley as the first experiment to do). Floor: a smooth
+# indoor floor that tilts the cart by 0.03 deg RMS at low frequency; the wheels shake it by
+# 0.3 m/s^2 RMS at 8-20 Hz while it rolls (averaged out by the integration).
+name: trolley_out_and_back
+description: The seed's 10 m out-and-back on a trolley (board fixed flat, smooth floor), 38 s.
+seed: 1
+duration_s: 38
+platform: trolley
+board: thesis2006
+temperature_degC: 25.88
+origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
+path:
+  start: [0, 0, 0]
+  yaw_deg: 0
+  ramp_s: 1.5
+  legs:
+    - {to: [10, 0, 0], depart_s: 1.0, arrive_s: 16.0}
+    - {to: [0, 0, 0], depart_s: 18.0, arrive_s: 37.0}   # pushed back without turning
+trolley:
+  floor_tilt_deg: 0.03
+  heading_wander_deg: 0.05
+  vibration_rms_mps2: 0.3
+reference_points:
+  - {t_s: 0, sigma_m: 0.02}
+  - {t_s: 16, sigma_m: 0.02}
+  - {t_s: 38, sigma_m: 0.02}
+v0_mps: [0, 0, 0]

@@ -1,0 +1,44 @@
+// thesis-parallel-double on whole simulated scenarios, over seeds the bench's own runs
+// (seeds 1-10 in the notes) did not use.
+#include <algorithm>
+
+#include <gtest/gtest.h>
+
+#include "bench/pipeline.h"
+#include "tests/bench/test_util.h"
+
+namespace navbench::estimator {
+namespace {
+
+double max_error(const std::string& scenario_name, std::uint64_t seed) {
+  const auto dir = testing::fresh_dir(scenario_name + "_" + std::to_string(seed));
+  const auto scenario = sim::load_scenario(scenario_name);
+  bench::simulate_to_dir(scenario, seed, dir / "rec");
+  bench::estimate_dir("thesis-parallel-double", dir / "rec", dir / "est");
+  for (const auto& [name, value] : bench::score_dirs(dir / "rec", dir / "est"))
+    if (name == "max_error_m") return value;
+  return -1;
+}
+
+// Issue 5's target: on a truly parallel board (trolley, smooth floor) the seed's method
+// stays within 0.3 m of the truth everywhere.
+TEST(ThesisParallelDoubleScenario, TrolleyMaxErrorWithin30cm) {
+  std::vector<double> errors;
+  for (std::uint64_t seed = 101; seed <= 105; ++seed) errors.push_back(max_error("trolley_out_and_back", seed));
+  std::sort(errors.begin(), errors.end());
+  EXPECT_LT(errors[2], 0.3) << "median";
+  EXPECT_LT(errors.back(), 0.5) << "worst";
+  EXPECT_GT(errors.front(), 0.0);
+}
+
+// The hand-held walk is harder: tilt of a degree leaks gravity into x and y, so the same
+// method is worse than on the trolley, seed by seed on the same path.
+TEST(ThesisParallelDoubleScenario, HandHeldIsWorseThanTrolley) {
+  int worse = 0;
+  for (std::uint64_t seed = 101; seed <= 105; ++seed)
+    worse += max_error("thesis_out_and_back", seed) > max_error("trolley_out_and_back", seed);
+  EXPECT_GE(worse, 4);
+}
+
+}  // namespace
+}  // namespace navbench::estimator

@@ -1,0 +1,43 @@
+#include "sim/scenario.h"
+
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+namespace navbench::sim {
+namespace {
+
+std::string load_error(const std::string& yaml) {
+  const auto path = std::filesystem::temp_directory_path() / "navbench_bad_scenario.yaml";
+  std::ofstream(path) << yaml;
+  try {
+    load_scenario_file(path);
+  } catch (const std::exception& e) {
+    return e.what();
+  }
+  return "";
+}
+
+TEST(Scenario, EveryShippedScenarioLoads) {
+  for (const auto& name : list_scenarios()) EXPECT_NO_THROW(load_scenario(name)) << name;
+  for (const auto& name : load_suite("standard")) EXPECT_NO_THROW(load_scenario(name)) << name;
+}
+
+TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
+  const std::string e = load_error("duration_s: 10\npath:\n  start: [0, 0, 0]\n  legz: []\n");
+  EXPECT_NE(e.find("navbench_bad_scenario.yaml:4: field 'path.legz': unknown key"), std::string::npos) << e;
+}
+
+TEST(Scenario, InconsistentLegsAreRejected) {
+  const std::string e = load_error(
+      "duration_s: 10\npath:\n  legs:\n    - {to: [1, 0, 0], depart_s: 5, arrive_s: 4}\n");
+  EXPECT_NE(e.find(":4: field 'path.legs': arrive_s must be after depart_s"), std::string::npos) << e;
+  const std::string late = load_error("duration_s: 10\npath:\n  legs:\n    - {to: [1, 0, 0], depart_s: 1, arrive_s: 20}\n");
+  EXPECT_NE(late.find("after the end of the recording"), std::string::npos) << late;
+  EXPECT_NE(load_error("platform: hovercraft\n").find("unknown platform 'hovercraft'"), std::string::npos);
+  EXPECT_NE(load_error("duration_s: [1\n").find("navbench_bad_scenario.yaml:"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace navbench::sim
