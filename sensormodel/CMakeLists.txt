@@ -2,7 +2,8 @@
 add_library(navbench_sensormodel
   board_model.cpp
   board_preset.cpp
-  triad.cpp)
+  triad.cpp
+  wmm.cpp)
 target_link_libraries(navbench_sensormodel
   PUBLIC navbench_common navbench_sim
-  PRIVATE navbench_warnings)
+  PRIVATE PkgConfig::GeographicLib navbench_warnings)

@@ -8,7 +8,7 @@
 #include "common/atomic_file.h"
 #include "common/board_log.h"
 #include "common/recording_io.h"
-#include "sensormodel/earth_field.h"
+#include "sensormodel/wmm.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -37,12 +37,12 @@ std::uint16_t quantise(double counts, int max_code) {
 
 class BoardSampler {
  public:
-  BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams)
+  BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT)
       : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
         accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale),
         gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale),
         mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale),
-        field_n_uT_(zurich_2026_field_n_uT()) {}
+        field_n_uT_(field_n_uT) {}
 
   BoardSample at(TimeNs t_ns) {
     const TruthSample s = interpolate_truth(truth_, t_ns);
@@ -108,7 +108,9 @@ std::vector<ReferencePoint> reference_points(const sim::ScenarioSpec& scenario, 
 SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
                        std::uint64_t seed) {
   Streams streams(seed);
-  BoardSampler sampler(preset, truth, streams);
+  const auto& o = scenario.origin;
+  const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, scenario.date_year);
+  BoardSampler sampler(preset, truth, streams, field_n_uT);
   SensorRecording out;
   const double rate_hz = preset.datasheet.sample_rate_hz;
   const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));

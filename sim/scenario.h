@@ -115,6 +115,7 @@ struct ScenarioSpec {
   std::string platform = "walker";
   std::string board = "thesis2006";
   double temperature_degC = 25.88;  // board temperature (degC)
+  double date_year = 2026.0;        // decimal year of the recording, for the magnetic model (yr)
   GeodeticOrigin origin;
   PathSpec path;
   WalkerSpec walker;
@@ -132,6 +133,7 @@ struct ScenarioSpec {
     v("platform", platform, "what carries the board: walker | trolley");
     v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
     v("temperature_degC", temperature_degC, "board temperature (degC)", -40.0, 85.0);
+    v("date_year", date_year, "decimal year of the recording, for WMM2025 (valid 2025-2030)", 2025.0, 2030.0);
     v("origin", origin, "geodetic origin of the ENU frame");
     v("path", path, "where the board goes");
     v("walker", walker, "walker platform parameters");

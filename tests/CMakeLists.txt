@@ -20,7 +20,8 @@ navbench_test(test_sim
   sim/scenario_test.cpp
   sim/walker_test.cpp)
 navbench_test(test_sensormodel
-  sensormodel/board_model_test.cpp)
+  sensormodel/board_model_test.cpp
+  sensormodel/wmm_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp
   estimator/parallel_double_test.cpp

@@ -48,6 +48,18 @@ TEST(BoardModel, SeedsTemperatureProcedureRecoversAT) {
   EXPECT_NEAR(aT, 1.60424176e-5, 0.05 * 1.60424176e-5);  // quantisation of 12-bit counts limits it
 }
 
+// Undisturbed, the magnetometer reads WMM's total field at the place, within quantisation.
+TEST(BoardModel, MagnetometerReadsTheWmmFieldMagnitude) {
+  const auto rec = flat_at(25.88);
+  const auto& key = rec.key;
+  const BoardSample& s = rec.samples[20];
+  const Vec3 counts(s[LogColumn::kMagX], s[LogColumn::kMagY], s[LogColumn::kMagZ]);
+  const Vec3 b_uT = (counts - key.mag.zero_counts).cwiseQuotient(key.mag.counts_per_unit);
+  EXPECT_NEAR(b_uT.norm(), key.earth_field_n_uT.norm(), 0.5 * std::sqrt(3.0) / 13.0);
+  EXPECT_NEAR(key.earth_field_n_uT.norm(), 48.359, 0.002);  // WMM2025, Zurich, 2026.0
+  EXPECT_LT(b_uT.z(), 0.0);  // the field points down into a flat board
+}
+
 TEST(BoardModel, SampleCountAndFragments) {
   const auto rec = flat_at(25.88);
   EXPECT_EQ(rec.samples.size(), static_cast<std::size_t>(std::llround(2.0 * 74.447)));
