@@ -38,35 +38,44 @@ bool CsvTable::has_column(const std::string& name) const {
   return std::find(header.begin(), header.end(), name) != header.end();
 }
 
-CsvTable read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
-  CsvTable table;
-  table.file = path.string();
-  if (!in) throw InputError(table.file, 0, "", "cannot open");
+void for_each_data_line(std::istream& in, const std::function<void(long, const std::string&)>& fn) {
   std::string line;
   long line_no = 0;
   while (std::getline(in, line)) {
     ++line_no;
     if (!line.empty() && line.back() == '\r') line.pop_back();
     if (line.empty() || line.front() == '#') continue;
+    fn(line_no, line);
+  }
+}
+
+double parse_number(const std::string& text, const std::string& file, long line, const std::string& field) {
+  double value = 0.0;
+  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+  if (ec != std::errc() || end != text.data() + text.size())
+    throw InputError(file, line, field, fmt::format("'{}' is not a number", text));
+  return value;
+}
+
+CsvTable read_csv(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  CsvTable table;
+  table.file = path.string();
+  if (!in) throw InputError(table.file, 0, "", "cannot open");
+  for_each_data_line(in, [&](long line_no, const std::string& line) {
     auto cells = split(line);
     if (table.header.empty()) {
       table.header = std::move(cells);
-      continue;
+      return;
     }
     if (cells.size() != table.header.size())
       throw InputError(table.file, line_no, "",
                        fmt::format("expected {} values, found {}", table.header.size(), cells.size()));
     std::vector<double> row(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) {
-      const std::string& cell = cells[c];
-      const auto [end, ec] = std::from_chars(cell.data(), cell.data() + cell.size(), row[c]);
-      if (ec != std::errc() || end != cell.data() + cell.size())
-        throw InputError(table.file, line_no, table.header[c], fmt::format("'{}' is not a number", cell));
-    }
+    for (std::size_t c = 0; c < cells.size(); ++c) row[c] = parse_number(cells[c], table.file, line_no, table.header[c]);
     table.rows.push_back(std::move(row));
     table.row_lines.push_back(line_no);
-  }
+  });
   if (table.header.empty()) throw InputError(table.file, 0, "", "empty file (no header)");
   return table;
 }

@@ -2,6 +2,8 @@
 // Numeric CSV tables with a header row naming each column and its unit ("p_e_m").
 // Lines starting with '#' are comments. Errors name the file, line and column.
 #include <filesystem>
+#include <functional>
+#include <istream>
 #include <string>
 #include <vector>
 
@@ -19,6 +21,13 @@ struct CsvTable {
 };
 
 CsvTable read_csv(const std::filesystem::path& path);
+
+// Calls fn(line_number, line) for every line that is neither empty nor a '#' comment, with a
+// trailing CR removed (CR LF and LF files read alike). Shared by the text readers.
+void for_each_data_line(std::istream& in, const std::function<void(long, const std::string&)>& fn);
+
+// The whole of `text` as a double; otherwise InputError naming file, line and field.
+double parse_number(const std::string& text, const std::string& file, long line, const std::string& field);
 
 // Shortest text that reads back to the same double ("%.17g" trimmed), so files round-trip.
 std::string csv_number(double value);

@@ -51,20 +51,13 @@ Track read_track_tum(const std::filesystem::path& path) {
   if (!in) throw InputError(file, 0, "", "cannot open track");
   static const char* kFields[8] = {"t", "x", "y", "z", "qx", "qy", "qz", "qw"};
   Track track;
-  std::string line;
-  long line_no = 0;
-  while (std::getline(in, line)) {
-    ++line_no;
-    if (!line.empty() && line.back() == '\r') line.pop_back();
-    if (line.empty() || line.front() == '#') continue;
+  for_each_data_line(in, [&](long line_no, const std::string& line) {
     std::istringstream fields(line);
     double v[8];
     for (int i = 0; i < 8; ++i) {
       std::string word;
       if (!(fields >> word)) throw InputError(file, line_no, kFields[i], "value missing (TUM needs 8)");
-      const auto [end, ec] = std::from_chars(word.data(), word.data() + word.size(), v[i]);
-      if (ec != std::errc() || end != word.data() + word.size())
-        throw InputError(file, line_no, kFields[i], fmt::format("'{}' is not a number", word));
+      v[i] = parse_number(word, file, line_no, kFields[i]);
     }
     TrackSample s;
     s.t_ns = from_seconds(v[0]);
@@ -72,7 +65,7 @@ Track read_track_tum(const std::filesystem::path& path) {
     s.q_nb = Quat(v[7], v[4], v[5], v[6]).normalized();
     check_sample(file, line_no, s, track);
     track.samples.push_back(s);
-  }
+  });
   if (track.samples.empty()) throw InputError(file, 0, "", "no poses in track");
   return track;
 }
