@@ -3,7 +3,12 @@ add_library(navbench_bench
   metrics.cpp
   pipeline.cpp
   scoreboard.cpp
-  suite_runner.cpp)
+  suite_runner.cpp
+  external_estimator.cpp
+  gate.cpp
+  outputs.cpp
+  report.cpp
+  svg_plot.cpp)
 target_link_libraries(navbench_bench
   PUBLIC navbench_common navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
   PRIVATE navbench_warnings)

@@ -2,6 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
+
+#include <Eigen/Geometry>
 
 #include "common/error.h"
 
@@ -14,6 +17,36 @@ PositionErrors position_errors(const Track& track, const Truth& truth) {
     out.error_m.push_back((s.p_n - interpolate_truth(truth, s.t_ns).p_n).norm());
   }
   return out;
+}
+
+RigidAlignment umeyama_alignment(const std::vector<Vec3>& est, const std::vector<Vec3>& truth) {
+  RigidAlignment out;
+  if (est.size() < 3) return out;
+  Eigen::Matrix3Xd src(3, static_cast<Eigen::Index>(est.size())), dst(3, static_cast<Eigen::Index>(truth.size()));
+  for (std::size_t i = 0; i < est.size(); ++i) {
+    src.col(static_cast<Eigen::Index>(i)) = est[i];
+    dst.col(static_cast<Eigen::Index>(i)) = truth[i];
+  }
+  const Eigen::Matrix4d T = Eigen::umeyama(src, dst, false);
+  out.R = T.topLeftCorner<3, 3>();
+  out.t = T.topRightCorner<3, 1>();
+  return out;
+}
+
+double rpe_rmse_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth, double delta_m) {
+  std::vector<double> travelled(truth.size(), 0.0);
+  for (std::size_t i = 1; i < truth.size(); ++i) travelled[i] = travelled[i - 1] + (truth[i] - truth[i - 1]).norm();
+  double sum_sq = 0.0;
+  std::size_t pairs = 0, j = 0;
+  for (std::size_t i = 0; i < truth.size(); ++i) {
+    j = std::max(j, i + 1);
+    while (j < truth.size() && travelled[j] - travelled[i] < delta_m) ++j;
+    if (j >= truth.size()) break;
+    const double e = ((est[j] - est[i]) - (truth[j] - truth[i])).norm();
+    sum_sq += e * e;
+    ++pairs;
+  }
+  return pairs ? std::sqrt(sum_sq / static_cast<double>(pairs)) : std::numeric_limits<double>::quiet_NaN();
 }
 
 Metrics position_metrics(const Track& track, const Truth& truth) {
@@ -29,11 +62,21 @@ Metrics position_metrics(const Track& track, const Truth& truth) {
   double truth_excursion = 0.0;
   for (const auto& s : truth.samples)
     truth_excursion = std::max(truth_excursion, std::abs(s.p_n.x() - truth.samples.front().p_n.x()));
+  std::vector<Vec3> est_p, true_p;
+  for (const auto& s : track.samples) {
+    est_p.push_back(s.p_n);
+    true_p.push_back(interpolate_truth(truth, s.t_ns).p_n);
+  }
+  const RigidAlignment align = umeyama_alignment(est_p, true_p);
+  double aligned_sq = 0.0;
+  for (std::size_t i = 0; i < est_p.size(); ++i) aligned_sq += (align.R * est_p[i] + align.t - true_p[i]).squaredNorm();
   return {{"ate_rmse_m", std::sqrt(sum_sq / static_cast<double>(e.error_m.size()))},
           {"max_error_m", max_error},
           {"final_error_m", e.error_m.back()},
           {"max_excursion_x_m", excursion},
-          {"truth_max_excursion_x_m", truth_excursion}};
+          {"truth_max_excursion_x_m", truth_excursion},
+          {"ape_aligned_rmse_m", std::sqrt(aligned_sq / static_cast<double>(est_p.size()))},
+          {"rpe_5m_rmse_m", rpe_rmse_m(est_p, true_p, 5.0)}};
 }
 
 }  // namespace navbench::bench

@@ -21,8 +21,22 @@ struct PositionErrors {
 
 PositionErrors position_errors(const Track& track, const Truth& truth);
 
-// ate_rmse_m, max_error_m, final_error_m, max_excursion_x_m (largest |x - x_start| of the
-// estimate: the seed reports about 30 m for its 10 m walk), truth_max_excursion_x_m.
+// ate_rmse_m, max_error_m, final_error_m (unaligned); max_excursion_x_m (largest
+// |x - x_start| of the estimate: the seed reports about 30 m for its 10 m walk),
+// truth_max_excursion_x_m; ape_aligned_rmse_m (evo's APE after an SE(3) Umeyama alignment of
+// the estimate onto the truth, no scale); rpe_5m_rmse_m (RMSE of the displacement error over
+// segments of 5 m travelled, evo's RPE with --delta 5 --delta_unit m on positions; NaN when
+// the truth travels less than 5 m).
 Metrics position_metrics(const Track& track, const Truth& truth);
+
+// Rigid transform (R, t) minimising sum |R est_i + t - true_i|^2 (Umeyama, no scale).
+struct RigidAlignment {
+  Mat3 R = Mat3::Identity();
+  Vec3 t = Vec3::Zero();
+};
+RigidAlignment umeyama_alignment(const std::vector<Vec3>& est, const std::vector<Vec3>& truth);
+
+// RMSE of |(est_j - est_i) - (true_j - true_i)| over pairs whose truth travels delta_m.
+double rpe_rmse_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth, double delta_m);
 
 }  // namespace navbench::bench

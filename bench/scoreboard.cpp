@@ -18,7 +18,7 @@ double percentile(std::vector<double> values, double pct) {
   return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
 }
 
-std::string scoreboard_markdown(const SuiteResult& result) {
+ScoreTable score_table(const SuiteResult& result) {
   // group by (scenario, estimator) in first-appearance order
   std::vector<std::pair<std::string, std::string>> keys;
   std::map<std::pair<std::string, std::string>, std::vector<const RunResult*>> groups;
@@ -30,13 +30,9 @@ std::string scoreboard_markdown(const SuiteResult& result) {
     if (metric_names.empty())
       for (const auto& m : r.metrics) metric_names.push_back(m.first);
   }
-  std::string md = "| scenario | estimator | seeds | failed |";
-  std::string rule = "|---|---|---:|---:|";
-  for (const auto& m : metric_names) {
-    md += " " + m + " |";
-    rule += "---:|";
-  }
-  md += "\n" + rule + "\n";
+  ScoreTable table;
+  table.header = {"scenario", "estimator", "seeds", "failed"};
+  table.header.insert(table.header.end(), metric_names.begin(), metric_names.end());
   for (const auto& key : keys) {
     const auto& runs = groups[key];
     std::size_t failed = 0;
@@ -46,21 +42,39 @@ std::string scoreboard_markdown(const SuiteResult& result) {
         ++failed;
         continue;
       }
-      for (std::size_t i = 0; i < metric_names.size() && i < r->metrics.size(); ++i) values[i].push_back(r->metrics[i].second);
+      for (std::size_t i = 0; i < metric_names.size() && i < r->metrics.size(); ++i)
+        if (!std::isnan(r->metrics[i].second)) values[i].push_back(r->metrics[i].second);  // undefined: left out
     }
-    md += fmt::format("| {} | {} | {} | {} |", key.first, key.second, runs.size(), failed);
+    std::vector<std::string> row = {key.first, key.second, std::to_string(runs.size()), std::to_string(failed)};
     for (const auto& v : values) {
       if (v.empty())
-        md += " - |";
+        row.push_back("-");
       else if (v.size() == 1)
-        md += fmt::format(" {:.3f} |", v[0]);
+        row.push_back(fmt::format("{:.3f}", v[0]));
       else
-        md += fmt::format(" {:.3f} (p90 {:.3f}) |", percentile(v, 50), percentile(v, 90));
+        row.push_back(fmt::format("{:.3f} (p90 {:.3f})", percentile(v, 50), percentile(v, 90)));
     }
-    md += "\n";
+    table.rows.push_back(std::move(row));
   }
   for (const auto& r : result.runs)
-    if (!r.error.empty()) md += fmt::format("\n- {} / {} / seed {}: {}", r.scenario, r.estimator, r.seed, r.error);
+    if (!r.error.empty()) table.failures.push_back(fmt::format("{} / {} / seed {}: {}", r.scenario, r.estimator, r.seed, r.error));
+  return table;
+}
+
+std::string scoreboard_markdown(const SuiteResult& result) {
+  const ScoreTable table = score_table(result);
+  std::string md = "|", rule = "|";
+  for (std::size_t i = 0; i < table.header.size(); ++i) {
+    md += " " + table.header[i] + " |";
+    rule += i < 2 ? "---|" : "---:|";
+  }
+  md += "\n" + rule + "\n";
+  for (const auto& row : table.rows) {
+    md += "|";
+    for (const auto& cell : row) md += " " + cell + " |";
+    md += "\n";
+  }
+  for (const auto& f : table.failures) md += "\n- " + f;
   return md;
 }
 

@@ -1,13 +1,20 @@
 #include "bench/suite_runner.h"
 
+#include <algorithm>
 #include <atomic>
 #include <chrono>
+#include <cmath>
 #include <cstdio>
+#include <fstream>
+#include <limits>
+#include <map>
 #include <mutex>
 #include <thread>
+#include <tuple>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "bench/pipeline.h"
@@ -26,18 +33,21 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+// A progress bar on a terminal (stderr); nothing when quiet or redirected.
 class Progress {
  public:
   Progress(std::size_t total, bool quiet) : total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO)) {}
   void done(const Job& job) {
     const std::lock_guard<std::mutex> lock(mutex_);
     ++done_;
-    if (enabled_) {
-      std::fprintf(stderr, "\r[%zu/%zu] %s seed %llu          ", done_, total_, job.scenario.name.c_str(),
-                   static_cast<unsigned long long>(job.seed));
-      if (done_ == total_) std::fprintf(stderr, "\n");
-      std::fflush(stderr);
-    }
+    if (!enabled_) return;
+    constexpr std::size_t kWidth = 30;
+    const std::size_t filled = total_ ? kWidth * done_ / total_ : kWidth;
+    std::fprintf(stderr, "\r[%s%s] %zu/%zu %s seed %llu   ", std::string(filled, '#').c_str(),
+                 std::string(kWidth - filled, '.').c_str(), done_, total_, job.scenario.name.c_str(),
+                 static_cast<unsigned long long>(job.seed));
+    if (done_ == total_) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
   }
 
  private:
@@ -50,15 +60,18 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
   const auto dir = options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
   const auto recording = dir / "recording";
   const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, recording);
-  timing = {job.scenario.name, job.seed, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
-  for (const auto& name : options.estimators) {
-    RunResult run{job.scenario.name, name, job.seed, {}, {}, 0.0};
+  timing = {job.scenario.name, job.seed, job.scenario.duration_s, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
+  for (const auto& name : options.plan.estimators) {
+    RunResult run{job.scenario.name, name, job.seed, {}, {}};
     try {
       const auto out = dir / name;
-      const EstimateResult est = estimate_dir(name, recording, out);
-      run.estimate_s = est.wall_s;
-      timing.estimate_s += est.wall_s;
-      const auto start = std::chrono::steady_clock::now();
+      auto start = std::chrono::steady_clock::now();
+      if (options.external && name == options.external->name)
+        run_external_estimator(*options.external, recording, out);
+      else
+        estimate_dir(name, recording, out);
+      timing.estimate_s += seconds_since(start);
+      start = std::chrono::steady_clock::now();
       run.metrics = score_dirs(recording, out);
       timing.score_s += seconds_since(start);
     } catch (const std::exception& e) {
@@ -68,15 +81,36 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
   }
 }
 
+std::vector<Job> plan_jobs(const RunPlan& plan) {
+  std::vector<Job> jobs;
+  for (const auto& name : plan.scenarios) {
+    const sim::ScenarioSpec scenario = sim::load_scenario(name);
+    for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});
+  }
+  return jobs;
+}
+
+long peak_memory_kb() {
+  rusage usage{};
+  ::getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss;
+}
+
+nlohmann::ordered_json plan_json(const RunPlan& plan) {
+  return {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
+}
+
 }  // namespace
 
 SuiteResult run_suite(const SuiteOptions& options) {
   const auto start = std::chrono::steady_clock::now();
+  if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
+    throw InputError(fmt::format("shard {}/{} does not exist", options.shard_index, options.shard_count));
   std::vector<Job> jobs;
-  for (const auto& name : options.scenarios) {
-    const sim::ScenarioSpec scenario = sim::load_scenario(name);
-    for (int i = 0; i < options.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});
-  }
+  const std::vector<Job> all = plan_jobs(options.plan);
+  for (std::size_t j = 0; j < all.size(); ++j)
+    if (static_cast<int>(j % static_cast<std::size_t>(options.shard_count)) == options.shard_index - 1) jobs.push_back(all[j]);
+
   std::vector<std::vector<RunResult>> runs(jobs.size());
   std::vector<JobTiming> timings(jobs.size());
   std::vector<std::string> failures(jobs.size());
@@ -101,11 +135,13 @@ SuiteResult run_suite(const SuiteOptions& options) {
     if (!f.empty()) throw std::runtime_error(f);  // a scenario that cannot be simulated is a bench error
 
   SuiteResult result;
+  result.plan = options.plan;
   for (std::size_t j = 0; j < jobs.size(); ++j) {
     for (auto& r : runs[j]) result.runs.push_back(std::move(r));
     result.timings.push_back(timings[j]);
   }
   result.wall_s = seconds_since(start);
+  result.peak_memory_kb = peak_memory_kb();
   return result;
 }
 
@@ -114,20 +150,94 @@ std::string results_json(const SuiteResult& result) {
   for (const auto& r : result.runs) {
     nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", "offline"}};
     if (r.error.empty())
-      j["metrics"] = metrics_json(r.metrics);
+      j["metrics"] = metrics_json(r.metrics);  // NaN (undefined metric) is written as null
     else
       j["error"] = r.error;
     runs.push_back(std::move(j));
   }
-  return nlohmann::ordered_json{{"runs", runs}}.dump(2) + "\n";
+  return nlohmann::ordered_json{{"plan", plan_json(result.plan)}, {"runs", runs}}.dump(2) + "\n";
+}
+
+SuiteResult read_results_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), 0, "", "cannot open");
+  SuiteResult result;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    const auto& plan = j.at("plan");
+    result.plan = {plan.at("scenarios").get<std::vector<std::string>>(), plan.at("estimators").get<std::vector<std::string>>(),
+                   plan.at("seeds").get<int>()};
+    for (const auto& r : j.at("runs")) {
+      RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
+                    r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string())};
+      if (r.contains("metrics"))
+        for (const auto& [name, value] : r.at("metrics").items())
+          run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
+      result.runs.push_back(std::move(run));
+    }
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), 0, "", std::string("not a navbench results file: ") + e.what());
+  }
+  return result;
+}
+
+SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
+  if (shards.empty()) throw InputError("merge: no results to merge");
+  const RunPlan& plan = shards.front().plan;
+  auto same_plan = [&](const RunPlan& p) {
+    return p.scenarios == plan.scenarios && p.estimators == plan.estimators && p.seeds == plan.seeds;
+  };
+  std::map<std::tuple<std::size_t, std::uint64_t, std::size_t>, RunResult> ordered;
+  auto index_of = [](const std::vector<std::string>& list, const std::string& name) {
+    return static_cast<std::size_t>(std::find(list.begin(), list.end(), name) - list.begin());
+  };
+  for (const auto& shard : shards) {
+    if (!same_plan(shard.plan)) throw InputError("merge: the results come from different plans (scenarios, estimators, seeds)");
+    for (const auto& r : shard.runs) {
+      const auto key = std::make_tuple(index_of(plan.scenarios, r.scenario), r.seed, index_of(plan.estimators, r.estimator));
+      if (!ordered.emplace(key, r).second)
+        throw InputError(fmt::format("merge: {} / {} / seed {} appears in two shards", r.scenario, r.estimator, r.seed));
+    }
+  }
+  SuiteResult merged;
+  merged.plan = plan;
+  for (auto& [key, run] : ordered) merged.runs.push_back(run);
+  return merged;
 }
 
 std::string timing_json(const SuiteResult& result, int threads) {
   nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
   for (const auto& t : result.timings)
-    jobs.push_back({{"scenario", t.scenario}, {"seed", t.seed}, {"samples", t.samples}, {"physics_s", t.physics_s},
-                    {"sensors_s", t.sensors_s}, {"write_s", t.write_s}, {"estimate_s", t.estimate_s}, {"score_s", t.score_s}});
-  return nlohmann::ordered_json{{"wall_s", result.wall_s}, {"threads", threads}, {"jobs", jobs}}.dump(2) + "\n";
+    jobs.push_back({{"scenario", t.scenario}, {"seed", t.seed}, {"samples", t.samples}, {"simulated_s", t.duration_s},
+                    {"physics_s", t.physics_s}, {"sensors_s", t.sensors_s}, {"write_s", t.write_s},
+                    {"estimate_s", t.estimate_s}, {"score_s", t.score_s}});
+  return nlohmann::ordered_json{{"wall_s", result.wall_s}, {"threads", threads}, {"peak_memory_kb", result.peak_memory_kb},
+                                {"jobs", jobs}}
+             .dump(2) + "\n";
+}
+
+std::string timing_table(const SuiteResult& result) {
+  JobTiming total;
+  for (const auto& t : result.timings) {
+    total.duration_s += t.duration_s;
+    total.physics_s += t.physics_s;
+    total.sensors_s += t.sensors_s;
+    total.write_s += t.write_s;
+    total.estimate_s += t.estimate_s;
+    total.score_s += t.score_s;
+    total.samples += t.samples;
+  }
+  const double busy = total.physics_s + total.sensors_s + total.write_s + total.estimate_s + total.score_s;
+  auto row = [&](const char* stage, double s) {
+    return fmt::format("| {} | {:.3f} | {:.1f} % |\n", stage, s, busy > 0 ? 100.0 * s / busy : 0.0);
+  };
+  std::string t = "| stage | thread time (s) | share |\n|---|---:|---:|\n";
+  t += row("physics (MuJoCo)", total.physics_s) + row("sensor model", total.sensors_s) + row("writing files", total.write_s) +
+       row("estimators", total.estimate_s) + row("scoring", total.score_s);
+  t += fmt::format("\n{} jobs, {:.0f} s simulated, {} board samples; wall {:.2f} s ({:.0f} x real time), peak memory {:.1f} MB\n",
+                   result.timings.size(), total.duration_s, total.samples, result.wall_s,
+                   result.wall_s > 0 ? total.duration_s / result.wall_s : 0.0, static_cast<double>(result.peak_memory_kb) / 1024.0);
+  return t;
 }
 
 }  // namespace navbench::bench

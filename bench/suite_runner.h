@@ -1,23 +1,33 @@
 #pragma once
-// Runs scenarios x seeds x estimators: each (scenario, seed) is simulated once and every
+// Runs scenarios x seeds x estimators: each (scenario, seed) job is simulated once and every
 // estimator runs on that recording. Jobs run in parallel; results are collected by job
-// index, so the files are identical whatever the thread count.
+// index, so the files are identical whatever the thread count. --shard K/N keeps the jobs
+// whose index is K-1 modulo N; merging the shards' results gives the unsharded file.
 #include <cstdint>
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench/external_estimator.h"
 #include "bench/metrics.h"
 
 namespace navbench::bench {
 
-struct SuiteOptions {
+// What a run covers; stored in results.json so shards can be merged and checked.
+struct RunPlan {
   std::vector<std::string> scenarios;
-  std::vector<std::string> estimators;
-  int seeds = 1;                 // seeds per scenario: scenario seed, seed + 1, ...
+  std::vector<std::string> estimators;  // built-in names and the external estimator's name
+  int seeds = 1;                        // seeds per scenario: scenario seed, seed + 1, ...
+};
+
+struct SuiteOptions {
+  RunPlan plan;
+  std::optional<ExternalEstimator> external;  // scored under its name, like a built-in one
+  int shard_index = 1, shard_count = 1;       // this is shard K of N (1-based)
   std::filesystem::path out = "results";
-  int threads = 0;               // 0: all cores
-  bool quiet = false;            // no progress line
+  int threads = 0;    // 0: all cores
+  bool quiet = false;  // no progress bar
 };
 
 struct RunResult {
@@ -25,26 +35,36 @@ struct RunResult {
   std::uint64_t seed = 0;
   Metrics metrics;
   std::string error;  // set when the estimator failed; metrics then empty
-  double estimate_s = 0.0;
 };
 
 struct JobTiming {
   std::string scenario;
   std::uint64_t seed = 0;
+  double duration_s = 0;  // simulated time (s)
   double physics_s = 0, sensors_s = 0, write_s = 0, estimate_s = 0, score_s = 0;
   long samples = 0;
 };
 
 struct SuiteResult {
-  std::vector<RunResult> runs;      // scenario-major, then seed, then estimator
+  RunPlan plan;
+  std::vector<RunResult> runs;  // scenario-major, then seed, then estimator (plan order)
   std::vector<JobTiming> timings;
   double wall_s = 0.0;
+  long peak_memory_kb = 0;
 };
 
 SuiteResult run_suite(const SuiteOptions& options);
 
-// results.json: runs with metrics, nothing that varies between identical runs.
+// results.json: the plan and the runs with their metrics; nothing that varies between
+// identical runs (wall times go to timing.json).
 std::string results_json(const SuiteResult& result);
+SuiteResult read_results_json(const std::filesystem::path& path);
+
+// Joins shard results (same plan) into the order an unsharded run gives.
+SuiteResult merge_results(const std::vector<SuiteResult>& shards);
+
 std::string timing_json(const SuiteResult& result, int threads);
+// Where the time went, for --timing.
+std::string timing_table(const SuiteResult& result);
 
 }  // namespace navbench::bench

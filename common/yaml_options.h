@@ -12,6 +12,7 @@
 #include <concepts>
 #include <filesystem>
 #include <limits>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -80,6 +81,16 @@ class YamlLoader {
       } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
         if (!node.IsSequence()) throw_yaml_error(file_, node, key, "expected a list");
         value = node.as<T>();
+      } else if constexpr (requires { typename T::mapped_type; value.emplace(std::string(), typename T::mapped_type{}); }) {
+        // a mapping with free keys (e.g. estimator name -> limits)
+        if (!node.IsMap()) throw_yaml_error(file_, node, key, "expected a mapping");
+        value.clear();
+        for (const auto& entry : node) {
+          const std::string name = entry.first.as<std::string>();
+          typename T::mapped_type item{};
+          read(entry.second, key + "." + name, item, min, max);
+          value.emplace(name, std::move(item));
+        }
       } else if constexpr (requires { typename T::value_type; value.push_back(typename T::value_type{}); }) {
         if (!node.IsSequence()) throw_yaml_error(file_, node, key, "expected a list");
         value.clear();

@@ -3,6 +3,7 @@
 // path, which board records it, and what the user knows (reference points). Every key is
 // declared once in a visit() with its unit; unknown keys are rejected with file and line.
 #include <filesystem>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -122,6 +123,8 @@ struct ScenarioSpec {
   TrolleySpec trolley;
   std::vector<ReferencePointSpec> reference_points;
   Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
+  // CI gate: estimator -> metric -> largest accepted median over seeds (unit of the metric)
+  std::map<std::string, std::map<std::string, double>> expect;
 
   template <class V> void visit(V& v) {
     v("name", name, "scenario name");
@@ -140,6 +143,7 @@ struct ScenarioSpec {
     v("trolley", trolley, "trolley platform parameters");
     v("reference_points", reference_points, "times at which the user knows the board position");
     v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
+    v("expect", expect, "CI gate: estimator -> metric -> largest accepted median over seeds", 0.0, 1e9);
   }
 };
 

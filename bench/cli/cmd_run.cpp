@@ -4,48 +4,100 @@
 #include <fmt/format.h>
 
 #include "bench/cli/commands.h"
-#include "bench/scoreboard.h"
+#include "bench/outputs.h"
 #include "bench/suite_runner.h"
-#include "common/atomic_file.h"
 #include "estimator/registry.h"
 #include "sim/scenario.h"
 
 namespace navbench::cli {
+namespace {
+
+std::pair<int, int> parse_shard(const std::string& text) {
+  const auto slash = text.find('/');
+  try {
+    if (slash != std::string::npos) {
+      const int k = std::stoi(text.substr(0, slash)), n = std::stoi(text.substr(slash + 1));
+      if (n >= 1 && k >= 1 && k <= n) return {k, n};
+    }
+  } catch (const std::exception&) {
+  }
+  throw CLI::ValidationError("--shard", "expected K/N with 1 <= K <= N, got '" + text + "'");
+}
+
+}  // namespace
 
 void add_run(CLI::App& app, Action& action) {
   struct Options {
-    std::string suite, scenarios, estimators, out = "results";
+    std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
-    bool quiet = false;
+    double estimator_timeout_s = 300;
+    bool quiet = false, check = false, update_baseline = false, timing = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("run", "Simulate, estimate and score scenarios x estimators x seeds; write results.json, scoreboard.md");
-  auto* suite = sub->add_option("--suite", opt->suite, "suite name (scenarios/suites/NAME.yaml) or file");
+  CLI::App* sub = app.add_subcommand("run", "Simulate, estimate and score scenarios x seeds x estimators; write results.json, "
+                                            "scoreboard.md, timing.json, report.html");
+  auto* suite = sub->add_option("--suite", opt->suite, "suite name (scenarios/suites/NAME.yaml) or file (default: standard)");
   sub->add_option("--scenarios", opt->scenarios, "comma-separated scenario names (instead of --suite)")->excludes(suite);
-  sub->add_option("--estimators", opt->estimators, "comma-separated estimator names (default: the default estimators)");
+  sub->add_option("--estimators", opt->estimators, "comma-separated built-in estimators (default: the default estimators)");
+  sub->add_option("--estimator-cmd", opt->estimator_cmd, "also score an external program: 'PROGRAM {in} {out}'");
+  sub->add_option("--estimator-name", opt->estimator_name, "scoreboard name of the external program");
+  sub->add_option("--estimator-timeout", opt->estimator_timeout_s, "time limit of the external program per run (s)")
+      ->check(CLI::PositiveNumber);
   sub->add_option("--seeds", opt->seeds, "seeds per scenario")->check(CLI::Range(1, 100000));
   sub->add_option("--threads", opt->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  sub->add_option("--shard", opt->shard, "run only shard K of N (K/N), for job arrays; join with navbench merge");
   sub->add_option("--out", opt->out, "output directory");
-  sub->add_flag("--quiet", opt->quiet, "no progress line");
+  sub->add_flag("--check", opt->check, "gate: exit 1 when a metric regresses against expect: limits or the baseline");
+  sub->add_flag("--update-baseline", opt->update_baseline, "rewrite the baseline from this run");
+  sub->add_option("--baseline", opt->baseline, "baseline file (default: bench/baseline.json)");
+  sub->add_flag("--timing", opt->timing, "print where the time went");
+  sub->add_flag("--quiet", opt->quiet, "no progress bar");
   sub->callback([opt, &action] {
-    action = [opt] {
+    const auto [shard_k, shard_n] = opt->shard.empty() ? std::pair{1, 1} : parse_shard(opt->shard);
+    action = [opt, shard_k = shard_k, shard_n = shard_n] {
       bench::SuiteOptions so;
-      so.scenarios = !opt->scenarios.empty() ? split_list(opt->scenarios) : sim::load_suite(opt->suite.empty() ? "standard" : opt->suite);
-      so.estimators = !opt->estimators.empty() ? split_list(opt->estimators) : estimator::default_estimators();
-      for (const auto& e : so.estimators) estimator::make_estimator(e);  // unknown names fail before any work
-      so.seeds = opt->seeds;
+      so.plan.scenarios =
+          !opt->scenarios.empty() ? split_list(opt->scenarios) : sim::load_suite(opt->suite.empty() ? "standard" : opt->suite);
+      const bool builtin_default = opt->estimators.empty() && opt->estimator_cmd.empty();
+      so.plan.estimators = builtin_default ? estimator::default_estimators() : split_list(opt->estimators);
+      for (const auto& e : so.plan.estimators) estimator::make_estimator(e);  // unknown names fail before any work
+      if (!opt->estimator_cmd.empty()) {
+        so.external = bench::ExternalEstimator{opt->estimator_name, opt->estimator_cmd, opt->estimator_timeout_s};
+        so.plan.estimators.push_back(opt->estimator_name);
+      }
+      for (const auto& s : so.plan.scenarios) sim::load_scenario(s);  // bad scenario files fail before any work
+      so.plan.seeds = opt->seeds;
       so.out = opt->out;
       so.threads = opt->threads;
       so.quiet = opt->quiet;
+      so.shard_index = shard_k;
+      so.shard_count = shard_n;
       const auto result = bench::run_suite(so);
-      const std::string board = bench::scoreboard_markdown(result);
-      write_file_atomic(so.out / "results.json", bench::results_json(result));
-      write_file_atomic(so.out / "scoreboard.md", "# navbench scoreboard\n\n" + board + "\n");
-      write_file_atomic(so.out / "timing.json", bench::timing_json(result, so.threads));
-      std::cout << board << "\n"
-                << fmt::format("\n{} runs in {:.2f} s; results: {}/results.json, scoreboard: {}/scoreboard.md\n",
-                               result.runs.size(), result.wall_s, so.out.string(), so.out.string());
-      return 0;
+      return bench::write_outputs(result, {so.out, opt->check, opt->update_baseline, opt->baseline, opt->timing, so.threads, true});
+    };
+  });
+}
+
+void add_merge(CLI::App& app, Action& action) {
+  struct Options {
+    std::vector<std::string> inputs;
+    std::string out, baseline;
+    bool check = false;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("merge", "Join the results.json of shards (--shard K/N) into one, as an unsharded run writes it");
+  sub->add_option("inputs", opt->inputs, "shard output directories or results.json files")->required()->check(CLI::ExistingPath);
+  sub->add_option("--out", opt->out, "output directory")->required();
+  sub->add_flag("--check", opt->check, "gate the merged results (exit 1 on regressions)");
+  sub->add_option("--baseline", opt->baseline, "baseline file (default: bench/baseline.json)");
+  sub->callback([opt, &action] {
+    action = [opt] {
+      std::vector<bench::SuiteResult> shards;
+      for (const auto& input : opt->inputs) {
+        const std::filesystem::path p(input);
+        shards.push_back(bench::read_results_json(std::filesystem::is_directory(p) ? p / "results.json" : p));
+      }
+      return bench::write_outputs(bench::merge_results(shards), {opt->out, opt->check, false, opt->baseline, false, 0, false});
     };
   });
 }

@@ -15,6 +15,7 @@ void add_simulate(CLI::App& app, Action& action);
 void add_estimate(CLI::App& app, Action& action);
 void add_score(CLI::App& app, Action& action);
 void add_run(CLI::App& app, Action& action);
+void add_merge(CLI::App& app, Action& action);
 void add_list(CLI::App& app, Action& action);
 void add_interpolate(CLI::App& app, Action& action);
 void add_convert_wmm(CLI::App& app, Action& action);

@@ -26,6 +26,7 @@ int main(int argc, char** argv) {
   navbench::cli::add_estimate(app, action);
   navbench::cli::add_score(app, action);
   navbench::cli::add_run(app, action);
+  navbench::cli::add_merge(app, action);
   navbench::cli::add_list(app, action);
   navbench::cli::add_interpolate(app, action);
   navbench::cli::add_convert_wmm(app, action);

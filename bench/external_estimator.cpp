@@ -1,0 +1,104 @@
+#include "bench/external_estimator.h"
+
+#include <chrono>
+#include <csignal>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+#include <thread>
+
+#include <fcntl.h>
+#include <fmt/format.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "common/error.h"
+#include "common/track_io.h"
+
+namespace navbench::bench {
+namespace {
+
+std::string shell_quote(const std::string& text) {
+  std::string out = "'";
+  for (char c : text) out += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return out + "'";
+}
+
+std::string substitute(std::string command, const std::string& key, const std::string& value) {
+  for (std::size_t pos; (pos = command.find(key)) != std::string::npos;) command.replace(pos, key.size(), shell_quote(value));
+  return command;
+}
+
+std::string tail_of(const std::filesystem::path& file, std::size_t max_chars) {
+  std::ifstream in(file);
+  std::stringstream ss;
+  ss << in.rdbuf();
+  std::string text = ss.str();
+  if (text.size() > max_chars) text = "..." + text.substr(text.size() - max_chars);
+  while (!text.empty() && (text.back() == '\n' || text.back() == '\r')) text.pop_back();
+  return text;
+}
+
+// Runs `sh -c command` in its own process group with output to `log`; returns the wait status
+// or throws on time-out (after killing the group).
+int run_with_timeout(const std::string& command, const std::filesystem::path& log, double timeout_s) {
+  const pid_t pid = ::fork();
+  if (pid < 0) throw std::runtime_error("cannot fork");
+  if (pid == 0) {
+    ::setpgid(0, 0);
+    const int fd = ::open(log.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
+    const int null_in = ::open("/dev/null", O_RDONLY);
+    if (fd >= 0) {
+      ::dup2(fd, STDOUT_FILENO);
+      ::dup2(fd, STDERR_FILENO);
+    }
+    if (null_in >= 0) ::dup2(null_in, STDIN_FILENO);
+    ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
+    ::_exit(127);
+  }
+  ::setpgid(pid, pid);
+  const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(timeout_s);
+  int status = 0;
+  while (true) {
+    const pid_t done = ::waitpid(pid, &status, WNOHANG);
+    if (done == pid) return status;
+    if (std::chrono::steady_clock::now() > deadline) {
+      ::kill(-pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      throw std::runtime_error(fmt::format("timed out after {} s (killed)", timeout_s));
+    }
+    std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  }
+}
+
+}  // namespace
+
+void run_external_estimator(const ExternalEstimator& estimator, const std::filesystem::path& recording_dir,
+                            const std::filesystem::path& out_dir) {
+  std::filesystem::create_directories(out_dir);
+  for (const char* stale : {"estimate.csv", "estimate.tum"}) std::filesystem::remove(out_dir / stale);
+  const std::string command =
+      substitute(substitute(estimator.command, "{in}", recording_dir.string()), "{out}", out_dir.string());
+  const auto log = out_dir / "stderr.log";
+  const std::string prefix = fmt::format("external estimator '{}'", estimator.name);
+  int status = 0;
+  try {
+    status = run_with_timeout(command, log, estimator.timeout_s);
+  } catch (const std::runtime_error& e) {
+    throw std::runtime_error(fmt::format("{} {}; output: {}", prefix, e.what(), tail_of(log, 400)));
+  }
+  if (WIFSIGNALED(status))
+    throw std::runtime_error(fmt::format("{} was killed by signal {}; output: {}", prefix, WTERMSIG(status), tail_of(log, 400)));
+  if (WEXITSTATUS(status) != 0)
+    throw std::runtime_error(fmt::format("{} exited with code {}; output: {}", prefix, WEXITSTATUS(status), tail_of(log, 400)));
+  const auto csv = out_dir / "estimate.csv", tum = out_dir / "estimate.tum";
+  if (!std::filesystem::exists(csv) && !std::filesystem::exists(tum))
+    throw std::runtime_error(fmt::format("{} wrote neither {} nor {}", prefix, csv.string(), tum.string()));
+  try {
+    read_track(std::filesystem::exists(csv) ? csv : tum);
+  } catch (const std::exception& e) {
+    throw std::runtime_error(fmt::format("{} wrote a malformed track: {}", prefix, e.what()));
+  }
+}
+
+}  // namespace navbench::bench

@@ -1,0 +1,22 @@
+#pragma once
+// Any program can be scored: it is run as `sh -c COMMAND` with {in} replaced by the
+// recording directory and {out} by the directory it must write estimate.csv or
+// estimate.tum into. It gets a time limit (its whole process group is killed when it runs
+// over), its stdout and stderr go to {out}/stderr.log, and a failure, a time-out or a
+// malformed track is reported as an error that names the cause.
+#include <filesystem>
+#include <string>
+
+namespace navbench::bench {
+
+struct ExternalEstimator {
+  std::string name = "external";  // name on the scoreboard
+  std::string command;            // e.g. "python3 my_estimator.py {in} {out}"
+  double timeout_s = 300.0;       // wall-time limit (s)
+};
+
+// Runs it; throws std::runtime_error with the reason when it fails or writes no valid track.
+void run_external_estimator(const ExternalEstimator& estimator, const std::filesystem::path& recording_dir,
+                            const std::filesystem::path& out_dir);
+
+}  // namespace navbench::bench

@@ -1,0 +1,109 @@
+#include "bench/gate.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench/scoreboard.h"
+#include "common/data_paths.h"
+#include "common/error.h"
+#include "sim/scenario.h"
+
+namespace navbench::bench {
+
+const std::vector<std::string>& gated_metrics() {
+  static const std::vector<std::string> names = {"ate_rmse_m", "max_error_m", "final_error_m", "ape_aligned_rmse_m",
+                                                 "rpe_5m_rmse_m"};
+  return names;
+}
+
+std::filesystem::path default_baseline_path() { return project_root() / "bench" / "baseline.json"; }
+
+std::map<std::string, std::map<std::string, double>> medians(const SuiteResult& result) {
+  std::map<std::string, std::map<std::string, std::vector<double>>> values;
+  for (const auto& r : result.runs)
+    for (const auto& [name, value] : r.metrics)
+      if (!std::isnan(value)) values[r.scenario + "/" + r.estimator][name].push_back(value);
+  std::map<std::string, std::map<std::string, double>> out;
+  for (const auto& [key, metrics] : values)
+    for (const auto& name : gated_metrics())
+      if (const auto it = metrics.find(name); it != metrics.end()) out[key][name] = percentile(it->second, 50);
+  return out;
+}
+
+Baseline read_baseline(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  if (!in) throw InputError(path.string(), 0, "", "cannot open baseline (create it with --update-baseline)");
+  Baseline b;
+  try {
+    const auto j = nlohmann::json::parse(in);
+    b.tolerance_rel = j.at("tolerance_rel").get<double>();
+    b.tolerance_abs_m = j.at("tolerance_abs_m").get<double>();
+    for (const auto& [key, metrics] : j.at("medians").items())
+      for (const auto& [name, value] : metrics.items()) b.medians[key][name] = value.get<double>();
+  } catch (const nlohmann::json::exception& e) {
+    throw InputError(path.string(), 0, "", std::string("not a navbench baseline: ") + e.what());
+  }
+  return b;
+}
+
+std::string baseline_json(const SuiteResult& result, const Baseline& tolerances) {
+  nlohmann::ordered_json m = nlohmann::ordered_json::object();
+  for (const auto& [key, metrics] : medians(result))
+    for (const auto& [name, value] : metrics) m[key][name] = value;
+  return nlohmann::ordered_json{{"tolerance_rel", tolerances.tolerance_rel},
+                                {"tolerance_abs_m", tolerances.tolerance_abs_m},
+                                {"seeds", result.plan.seeds},
+                                {"medians", m}}
+             .dump(2) + "\n";
+}
+
+std::vector<Regression> find_regressions(const SuiteResult& result, const Baseline* baseline) {
+  std::vector<Regression> out;
+  const auto now = medians(result);
+  // failures of estimators that have a baseline or an expectation
+  for (const auto& r : result.runs)
+    if (!r.error.empty()) out.push_back({r.scenario, r.estimator, "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
+  for (const auto& scenario_name : result.plan.scenarios) {
+    const auto scenario = sim::load_scenario(scenario_name);
+    for (const auto& estimator : result.plan.estimators) {
+      const std::string key = scenario_name + "/" + estimator;
+      const auto found = now.find(key);
+      if (found == now.end()) continue;
+      const auto& current = found->second;
+      if (const auto e = scenario.expect.find(estimator); e != scenario.expect.end())
+        for (const auto& [metric, limit] : e->second)
+          if (const auto it = current.find(metric); it != current.end() && it->second > limit)
+            out.push_back({scenario_name, estimator, metric, limit, it->second, limit, "expect"});
+      if (!baseline) continue;
+      const auto b = baseline->medians.find(key);
+      if (b == baseline->medians.end()) continue;
+      for (const auto& [metric, reference] : b->second) {
+        const auto it = current.find(metric);
+        if (it == current.end()) continue;
+        const double allowed = reference * (1.0 + baseline->tolerance_rel) + baseline->tolerance_abs_m;
+        if (it->second > allowed) out.push_back({scenario_name, estimator, metric, reference, it->second, allowed, "baseline"});
+      }
+    }
+  }
+  return out;
+}
+
+std::string describe_regressions(const std::vector<Regression>& regressions) {
+  if (regressions.empty()) return "check: no regressions\n";
+  std::string text = fmt::format("check: {} regression(s)\n| scenario | estimator | metric | reference | now | allowed | against |\n"
+                                 "|---|---|---|---:|---:|---:|---|\n",
+                                 regressions.size());
+  for (const auto& r : regressions) {
+    if (r.metric == "(failed)")
+      text += fmt::format("| {} | {} | failed | - | - | - | {} |\n", r.scenario, r.estimator, r.source);
+    else
+      text += fmt::format("| {} | {} | {} | {:.4f} | {:.4f} | {:.4f} | {} |\n", r.scenario, r.estimator, r.metric, r.reference,
+                          r.now, r.allowed, r.source);
+  }
+  return text;
+}
+
+}  // namespace navbench::bench

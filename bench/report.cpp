@@ -1,0 +1,178 @@
+#include "bench/report.h"
+
+#include <cmath>
+#include <fstream>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench/metrics.h"
+#include "bench/scoreboard.h"
+#include "bench/svg_plot.h"
+#include "common/board_datasheet.h"
+#include "common/recording_io.h"
+#include "common/track_io.h"
+#include "common/truth_io.h"
+#include "sim/scenario.h"
+
+namespace navbench::bench {
+namespace {
+
+constexpr const char* kStyle = R"(body{font-family:sans-serif;margin:24px;max-width:1400px;color:#222}
+table{border-collapse:collapse;margin:8px 0 16px}td,th{border:1px solid #ccc;padding:3px 8px;font-size:13px}
+th{background:#f4f4f4}td.n{text-align:right;font-variant-numeric:tabular-nums}.plots{display:flex;flex-wrap:wrap;gap:12px}
+.note{color:#666;font-size:13px})";
+
+constexpr const char* kSelfCheck = R"(<script>
+window.addEventListener('load', function () {
+  var plots = document.querySelectorAll('svg.plot'), ok = 0;
+  plots.forEach(function (svg) {
+    var series = svg.querySelectorAll('.series'), visible = 0;
+    series.forEach(function (e) { var b = e.getBBox(); if (b.width > 0 || b.height > 0) visible++; });
+    if (series.length > 0 && visible === series.length) ok++;
+  });
+  document.body.setAttribute('data-plots', plots.length);
+  document.body.setAttribute('data-plots-ok', ok);
+});
+</script>)";
+
+std::string escape(const std::string& text) {
+  std::string out;
+  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
+  return out;
+}
+
+std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
+  std::string t = "<table><tr>";
+  for (const auto& h : header) t += "<th>" + escape(h) + "</th>";
+  t += "</tr>\n";
+  for (const auto& row : rows) {
+    t += "<tr>";
+    for (std::size_t i = 0; i < row.size(); ++i) t += (i < 2 ? "<td>" : "<td class=\"n\">") + escape(row[i]) + "</td>";
+    t += "</tr>\n";
+  }
+  return t + "</table>\n";
+}
+
+nlohmann::json read_json(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+}
+
+// Estimated accelerometer calibration against the answer key. On a parallel board the
+// offset the seed's method finds includes the mean gravity projection, so the "true" offset
+// shown is zero + sensitivity * mean(f_b) / g0.
+std::string calibration_section(const std::vector<std::string>& estimators, const std::filesystem::path& dir, const Truth& truth) {
+  const auto meta = read_json(dir / "recording" / "meta.json");
+  if (!meta.is_object() || !meta.contains("answer_key")) return "";
+  Vec3 mean_f = Vec3::Zero();
+  for (const auto& s : truth.samples) mean_f += s.f_b;
+  mean_f /= static_cast<double>(truth.samples.size());
+  const auto& key = meta["answer_key"];
+  std::vector<std::vector<std::string>> rows;
+  const char* axes[3] = {"x", "y", "z"};
+  for (const auto& name : estimators) {
+    const auto cal = read_json(dir / name / "calibration.json");
+    if (!cal.is_object() || !cal.contains("accel")) continue;
+    for (int a = 0; a < 3; ++a) {
+      const auto& c = cal["accel"][axes[a]];
+      const double true_scale = key["accel_scale_mps2_per_count"][a].get<double>();
+      const double true_offset = key["accel"]["zero_counts"][a].get<double>() +
+                                 key["accel"]["counts_per_unit"][a].get<double>() * mean_f[a] / kStandardGravity_mps2;
+      rows.push_back({name, axes[a], fmt::format("{:.6f}", c["scale_mps2_per_count"].get<double>()), fmt::format("{:.6f}", true_scale),
+                      fmt::format("{:.2f}", c["offset_counts"].get<double>()), fmt::format("{:.2f}", true_offset)});
+    }
+  }
+  if (rows.empty()) return "";
+  return "<h3>Calibration against the answer key</h3>\n" +
+         html_table({"estimator", "accel axis", "scale (m/s^2/count)", "true scale", "offset (counts)", "true offset incl. mean gravity"}, rows);
+}
+
+std::string scenario_section(const RunPlan& plan, const std::string& scenario_name, const std::filesystem::path& out_dir) {
+  const auto scenario = sim::load_scenario(scenario_name);
+  const auto dir = out_dir / "runs" / scenario_name / fmt::format("seed{}", scenario.seed);
+  std::string html = fmt::format("<h2>{}</h2>\n<p class=\"note\">{} Seed {}.</p>\n", escape(scenario_name), escape(scenario.description),
+                                 scenario.seed);
+  if (!std::filesystem::exists(dir / "recording" / "truth.csv"))
+    return html + "<p class=\"note\">The run files of this scenario are not in this directory (merged from shards run elsewhere).</p>\n";
+  const Truth truth = read_truth_csv(dir / "recording" / "truth.csv");
+  Plot top{"Path from above", "east (m)", "north (m)", {}, {}, true};
+  Plot east{"East against time (the seed's x)", "time (s)", "east (m)", {}, {}, false};
+  Plot height{"Height", "time (s)", "up (m)", {}, {}, false};
+  Plot error{"Position error (no alignment)", "time (s)", "error (m)", {}, {}, false};
+  Series t_top{"truth", {}, {}, palette(0)}, t_up{"truth", {}, {}, palette(0)}, t_east{"truth", {}, {}, palette(0)};
+  for (const auto& s : truth.samples) {
+    t_east.x.push_back(to_seconds(s.t_ns));
+    t_east.y.push_back(s.p_n.x());
+    t_top.x.push_back(s.p_n.x());
+    t_top.y.push_back(s.p_n.y());
+    t_up.x.push_back(to_seconds(s.t_ns));
+    t_up.y.push_back(s.p_n.z());
+  }
+  top.series.push_back(t_top);
+  east.series.push_back(t_east);
+  height.series.push_back(t_up);
+  std::size_t colour = 1;
+  for (const auto& name : plan.estimators) {
+    const auto csv = dir / name / "estimate.csv", tum = dir / name / "estimate.tum";
+    if (!std::filesystem::exists(csv) && !std::filesystem::exists(tum)) continue;
+    Track track;
+    try {
+      track = read_track(std::filesystem::exists(csv) ? csv : tum);
+    } catch (const std::exception&) {
+      continue;  // a malformed external track is reported on the scoreboard
+    }
+    Series e_top{name, {}, {}, palette(colour), true}, e_up{name, {}, {}, palette(colour), true}, e_err{name, {}, {}, palette(colour)};
+    Series e_east{name, {}, {}, palette(colour), true};
+    const PositionErrors errors = position_errors(track, truth);
+    for (std::size_t i = 0; i < track.samples.size(); ++i) {
+      const auto& s = track.samples[i];
+      e_top.x.push_back(s.p_n.x());
+      e_top.y.push_back(s.p_n.y());
+      e_east.x.push_back(to_seconds(s.t_ns));
+      e_east.y.push_back(s.p_n.x());
+      e_up.x.push_back(to_seconds(s.t_ns));
+      e_up.y.push_back(s.p_n.z());
+      e_err.x.push_back(to_seconds(s.t_ns));
+      e_err.y.push_back(errors.error_m[i]);
+    }
+    top.series.push_back(e_top);
+    east.series.push_back(e_east);
+    height.series.push_back(e_up);
+    error.series.push_back(e_err);
+    ++colour;
+  }
+  if (std::filesystem::exists(dir / "recording" / "reference_points.csv")) {
+    Series refs{"reference points", {}, {}, "#ff7f0e", false, true};
+    for (const auto& p : read_reference_points(dir / "recording" / "reference_points.csv")) {
+      refs.x.push_back(p.p_n.x());
+      refs.y.push_back(p.p_n.y());
+    }
+    top.series.push_back(refs);
+  }
+  html += "<div class=\"plots\">\n" + svg_plot(top) + svg_plot(east) + svg_plot(height);
+  if (!error.series.empty()) html += svg_plot(error);
+  html += "</div>\n";
+  return html + calibration_section(plan.estimators, dir, truth);
+}
+
+}  // namespace
+
+std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir) {
+  const ScoreTable table = score_table(result);
+  std::string html = std::string("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>navbench report</title>\n<style>") +
+                     kStyle + "</style></head>\n<body>\n<h1>navbench report</h1>\n";
+  html += fmt::format("<p class=\"note\">{} scenarios, {} estimators, {} seed(s) each. Medians over seeds, 90th percentile in "
+                      "brackets; position errors in the ENU frame without alignment unless named aligned.</p>\n",
+                      result.plan.scenarios.size(), result.plan.estimators.size(), result.plan.seeds);
+  html += "<h2>Scoreboard</h2>\n" + html_table(table.header, table.rows);
+  if (!table.failures.empty()) {
+    html += "<h3>Failed runs</h3><ul>\n";
+    for (const auto& f : table.failures) html += "<li>" + escape(f) + "</li>\n";
+    html += "</ul>\n";
+  }
+  for (const auto& scenario : result.plan.scenarios) html += scenario_section(result.plan, scenario, out_dir);
+  return html + kSelfCheck + "\n</body></html>\n";
+}
+
+}  // namespace navbench::bench

@@ -1,0 +1,17 @@
+#pragma once
+// report.html: self-contained (inline SVG, CSS and a few lines of script; opens from disk
+// with no network). The scoreboard, and per scenario (its first seed): the paths from above,
+// height, error against time (GNSS outages shaded where the scenario has them), and the
+// calibration each estimator found against the answer key. A script checks on load that
+// every plot rendered with visible content and records it on <body> (data-plots,
+// data-plots-ok), which the report test reads through headless Chromium.
+#include <filesystem>
+#include <string>
+
+#include "bench/suite_runner.h"
+
+namespace navbench::bench {
+
+std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir);
+
+}  // namespace navbench::bench
