@@ -1,6 +1,8 @@
 #!/usr/bin/env bash
 # navbench.sh: one-step set-up, build and run on a fresh Debian machine.
 #   ./navbench.sh suite [navbench run options]   build (Release) and run the standard suite
+#                                                (10 seeds, gated on bench/baseline.json);
+#                                                options given replace those defaults
 #   ./navbench.sh test                           build (Release) and run the tests
 # Missing Debian packages (cmake/packages.txt) are installed with apt-get first.
 set -euo pipefail
@@ -36,7 +38,11 @@ case "$cmd" in
   suite)
     install_missing_packages
     configure_and_build
-    "$build/bench/navbench" run --suite standard --out "$here/results" "$@"
+    if (($#)); then
+      "$build/bench/navbench" run "$@"
+    else
+      "$build/bench/navbench" run --suite standard --seeds 10 --check --out "$here/results"
+    fi
     ;;
   test)
     install_missing_packages

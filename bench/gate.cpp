@@ -41,6 +41,7 @@ Baseline read_baseline(const std::filesystem::path& path) {
     const auto j = nlohmann::json::parse(in);
     b.tolerance_rel = j.at("tolerance_rel").get<double>();
     b.tolerance_abs_m = j.at("tolerance_abs_m").get<double>();
+    b.seeds = j.value("seeds", 0);
     for (const auto& [key, metrics] : j.at("medians").items())
       for (const auto& [name, value] : metrics.items()) b.medians[key][name] = value.get<double>();
   } catch (const nlohmann::json::exception& e) {
@@ -66,8 +67,9 @@ std::vector<Regression> find_regressions(const SuiteResult& result, const Baseli
   // failures of estimators that have a baseline or an expectation
   for (const auto& r : result.runs)
     if (!r.error.empty()) out.push_back({r.scenario, r.estimator, "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
-  for (const auto& scenario_name : result.plan.scenarios) {
-    const auto scenario = sim::load_scenario(scenario_name);
+  for (const auto& entry : result.plan.scenarios) {
+    const auto scenario = sim::load_scenario(entry);
+    const std::string& scenario_name = scenario.name;
     for (const auto& estimator : result.plan.estimators) {
       const std::string key = scenario_name + "/" + estimator;
       const auto found = now.find(key);

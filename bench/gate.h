@@ -17,6 +17,7 @@ namespace navbench::bench {
 struct Baseline {
   double tolerance_rel = 0.10;    // allowed relative growth (1)
   double tolerance_abs_m = 0.02;  // allowed absolute growth on top (m)
+  int seeds = 0;                  // seeds per scenario the medians were made with
   // "scenario/estimator" -> metric -> median over seeds
   std::map<std::string, std::map<std::string, double>> medians;
 };

@@ -29,6 +29,9 @@ int write_outputs(const SuiteResult& result, const OutputOptions& o) {
   }
   if (!o.check) return 0;
   const Baseline baseline = read_baseline(baseline_path);
+  if (baseline.seeds != result.plan.seeds)
+    std::cout << fmt::format("\nwarning: the baseline was made with {} seeds, this run has {}: medians may differ by chance\n",
+                             baseline.seeds, result.plan.seeds);
   const auto regressions = find_regressions(result, &baseline);
   std::cout << "\n" << describe_regressions(regressions);
   return regressions.empty() ? 0 : 1;

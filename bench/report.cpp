@@ -90,8 +90,8 @@ std::string calibration_section(const std::vector<std::string>& estimators, cons
 
 std::string scenario_section(const RunPlan& plan, const std::string& scenario_name, const std::filesystem::path& out_dir) {
   const auto scenario = sim::load_scenario(scenario_name);
-  const auto dir = out_dir / "runs" / scenario_name / fmt::format("seed{}", scenario.seed);
-  std::string html = fmt::format("<h2>{}</h2>\n<p class=\"note\">{} Seed {}.</p>\n", escape(scenario_name), escape(scenario.description),
+  const auto dir = out_dir / "runs" / scenario.name / fmt::format("seed{}", scenario.seed);
+  std::string html = fmt::format("<h2>{}</h2>\n<p class=\"note\">{} Seed {}.</p>\n", escape(scenario.name), escape(scenario.description),
                                  scenario.seed);
   if (!std::filesystem::exists(dir / "recording" / "truth.csv"))
     return html + "<p class=\"note\">The run files of this scenario are not in this directory (merged from shards run elsewhere).</p>\n";

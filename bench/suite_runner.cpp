@@ -102,6 +102,12 @@ nlohmann::ordered_json plan_json(const RunPlan& plan) {
 
 }  // namespace
 
+std::vector<std::string> scenario_names(const RunPlan& plan) {
+  std::vector<std::string> names;
+  for (const auto& entry : plan.scenarios) names.push_back(sim::load_scenario(entry).name);
+  return names;
+}
+
 SuiteResult run_suite(const SuiteOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
@@ -163,7 +169,7 @@ SuiteResult read_results_json(const std::filesystem::path& path) {
   if (!in) throw InputError(path.string(), 0, "", "cannot open");
   SuiteResult result;
   try {
-    const auto j = nlohmann::json::parse(in);
+    const auto j = nlohmann::ordered_json::parse(in);  // ordered: metrics keep their order
     const auto& plan = j.at("plan");
     result.plan = {plan.at("scenarios").get<std::vector<std::string>>(), plan.at("estimators").get<std::vector<std::string>>(),
                    plan.at("seeds").get<int>()};
@@ -175,7 +181,7 @@ SuiteResult read_results_json(const std::filesystem::path& path) {
           run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
       result.runs.push_back(std::move(run));
     }
-  } catch (const nlohmann::json::exception& e) {
+  } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(path.string(), 0, "", std::string("not a navbench results file: ") + e.what());
   }
   return result;
@@ -191,10 +197,11 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   auto index_of = [](const std::vector<std::string>& list, const std::string& name) {
     return static_cast<std::size_t>(std::find(list.begin(), list.end(), name) - list.begin());
   };
+  const std::vector<std::string> names = scenario_names(plan);
   for (const auto& shard : shards) {
     if (!same_plan(shard.plan)) throw InputError("merge: the results come from different plans (scenarios, estimators, seeds)");
     for (const auto& r : shard.runs) {
-      const auto key = std::make_tuple(index_of(plan.scenarios, r.scenario), r.seed, index_of(plan.estimators, r.estimator));
+      const auto key = std::make_tuple(index_of(names, r.scenario), r.seed, index_of(plan.estimators, r.estimator));
       if (!ordered.emplace(key, r).second)
         throw InputError(fmt::format("merge: {} / {} / seed {} appears in two shards", r.scenario, r.estimator, r.seed));
     }

@@ -55,6 +55,10 @@ struct SuiteResult {
 
 SuiteResult run_suite(const SuiteOptions& options);
 
+// The scenarios' names (as runs and directories carry them) for the plan's entries, which
+// may be names or files.
+std::vector<std::string> scenario_names(const RunPlan& plan);
+
 // results.json: the plan and the runs with their metrics; nothing that varies between
 // identical runs (wall times go to timing.json).
 std::string results_json(const SuiteResult& result);

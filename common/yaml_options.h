@@ -49,11 +49,13 @@ class YamlLoader {
     read(child, full(key), value, min, max);
   }
 
-  // Rejects every key that no field declared.
+  // Rejects every key that no field declared, and keys given twice (YAML would keep one).
   void finish() const {
     if (!present_) return;
+    std::set<std::string> given;
     for (const auto& entry : node_) {
       const std::string key = entry.first.as<std::string>();
+      if (!given.insert(key).second) throw_yaml_error(file_, entry.first, full(key.c_str()), "key given twice");
       if (!seen_.count(key)) {
         std::string known;
         for (const auto& k : seen_) known += (known.empty() ? "" : ", ") + k;

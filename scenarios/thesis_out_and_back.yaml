@@ -25,3 +25,8 @@ reference_points:
   - {t_s: 16, sigma_m: 0.02}
   - {t_s: 38, sigma_m: 0.02}
 v0_mps: [0, 0, 0]
+# CI gate (median over seeds). Measured over seeds 1-10: max_error_m 0.77 (p90 6.0),
+# final_error_m 0.04; the hand-held walk spreads widely between seeds (seed 3: 39.5 m, the
+# seed's "swings out to about 30 m"), so the median is gated, and tightly by the baseline.
+expect:
+  thesis-parallel-double: {max_error_m: 1.0, final_error_m: 0.1}

@@ -26,3 +26,7 @@ reference_points:
   - {t_s: 16, sigma_m: 0.02}
   - {t_s: 38, sigma_m: 0.02}
 v0_mps: [0, 0, 0]
+# CI gate (median over seeds): issue 5's target for a truly parallel board is 0.3 m.
+# Measured over seeds 1-10: max_error_m 0.15 (p90 0.21), final_error_m 0.04.
+expect:
+  thesis-parallel-double: {max_error_m: 0.3, final_error_m: 0.1}

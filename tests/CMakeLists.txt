@@ -29,5 +29,9 @@ navbench_test(test_estimator
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp
-  bench/pipeline_test.cpp)
+  bench/pipeline_test.cpp
+  bench/gate_test.cpp
+  bench/external_test.cpp
+  bench/shard_test.cpp
+  bench/report_test.cpp)
 add_dependencies(test_bench navbench)

@@ -46,6 +46,11 @@ TEST(YamlOptions, UnknownKeyNamesFileLineAndKey) {
   EXPECT_NE(e.find("opts.yaml:4: field 'inner.gian': unknown key"), std::string::npos) << e;
 }
 
+TEST(YamlOptions, DuplicateKeyIsRejected) {
+  EXPECT_NE(error_of("count: 1\nlabel: a\ncount: 2\n").find("opts.yaml:3: field 'count': key given twice"), std::string::npos)
+      << error_of("count: 1\nlabel: a\ncount: 2\n");
+}
+
 TEST(YamlOptions, OutOfRangeAndWrongTypeAreRejected) {
   EXPECT_NE(error_of("count: 700\n").find("opts.yaml:1: field 'count': value 700 outside"), std::string::npos);
   EXPECT_NE(error_of("count: seven\n").find("wrong type"), std::string::npos);

@@ -1,0 +1,59 @@
+// External estimators that crash, hang or write garbage are reported; the rest completes.
+#include <fstream>
+
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "tests/bench/test_util.h"
+
+namespace navbench {
+namespace {
+
+using testing::fresh_dir;
+using testing::read_file;
+using testing::run_navbench;
+
+nlohmann::json run_with(const std::string& name, const std::string& command, const std::string& extra = "") {
+  const auto dir = fresh_dir("external_" + name);
+  const auto r = run_navbench("run --scenarios trolley_out_and_back --quiet --out " + dir.string() +
+                              " --estimators thesis-parallel-double --estimator-name " + name + " --estimator-cmd '" + command +
+                              "' " + extra);
+  EXPECT_EQ(r.exit_code, 0) << r.output;  // a failing estimator is a result, not a bench failure
+  return nlohmann::json::parse(read_file(dir / "results.json"));
+}
+
+void expect_reported(const nlohmann::json& results, const std::string& needle) {
+  ASSERT_EQ(results["runs"].size(), 2u);
+  EXPECT_TRUE(results["runs"][0]["metrics"].contains("max_error_m"));  // the built-in still ran
+  ASSERT_TRUE(results["runs"][1].contains("error")) << results.dump(2);
+  EXPECT_NE(results["runs"][1]["error"].get<std::string>().find(needle), std::string::npos) << results["runs"][1]["error"];
+}
+
+TEST(ExternalEstimator, CrashIsReportedWithItsExitCodeAndOutput) {
+  expect_reported(run_with("crash", "echo segfault-ish >&2; exit 3"), "exited with code 3; output: segfault-ish");
+}
+
+TEST(ExternalEstimator, HangIsKilledAtTheTimeLimit) {
+  expect_reported(run_with("hang", "sleep 30", "--estimator-timeout 0.5"), "timed out after 0.5 s");
+}
+
+TEST(ExternalEstimator, GarbageTrackIsReportedWithFileAndLine) {
+  expect_reported(run_with("garbage", "echo \"1 2 three 4 0 0 0 1\" > {out}/estimate.tum"), "estimate.tum:1: field 'y'");
+}
+
+TEST(ExternalEstimator, NoTrackIsReported) {
+  expect_reported(run_with("silent", "true"), "wrote neither");
+}
+
+TEST(ExternalEstimator, ThePythonExampleIsScoredLikeABuiltIn) {
+  const auto example = std::filesystem::path(NAVBENCH_SOURCE_DIR) / "docs/examples/interpolate_references.py";
+  const auto results = run_with("ref-interp", "python3 " + example.string() + " {in} {out}");
+  ASSERT_EQ(results["runs"].size(), 2u);
+  ASSERT_TRUE(results["runs"][1].contains("metrics")) << results.dump(2);
+  // through the three points: small at the points, not zero in between
+  EXPECT_GT(results["runs"][1]["metrics"]["max_error_m"].get<double>(), 0.05);
+  EXPECT_LT(results["runs"][1]["metrics"]["final_error_m"].get<double>(), 0.1);
+}
+
+}  // namespace
+}  // namespace navbench

@@ -1,0 +1,71 @@
+// The CI gate: a degraded estimator fails --check with the regression listed; the project's
+// own baseline holds.
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "tests/bench/test_util.h"
+
+namespace navbench {
+namespace {
+
+using testing::fresh_dir;
+using testing::run_navbench;
+
+// An "external" estimator that runs the built-in one and then moves every position east by
+// `shift_m`: shift 0 is as good as the built-in, shift 3 is a clear regression.
+std::string shifted_estimator(const std::filesystem::path& dir, double shift_m) {
+  const auto script = dir / ("shift" + std::to_string(static_cast<int>(shift_m)) + ".sh");
+  std::ofstream(script) << "#!/bin/sh\nset -e\n" << NAVBENCH_CLI
+                        << " estimate --in \"$1\" --estimator thesis-parallel-double --out \"$2\" >/dev/null\n"
+                        << "awk -F, -v s=" << shift_m
+                        << " 'NR == 1 {print; next} {printf \"%s,%.9f,%s,%s\\n\", $1, $2 + s, $3, $4}' \"$2/estimate.csv\" > \"$2/x\"\n"
+                        << "mv \"$2/x\" \"$2/estimate.csv\"\n";
+  return "sh " + script.string() + " {in} {out}";
+}
+
+TEST(Gate, DegradedEstimatorFailsTheCheckWithTheRegressionListed) {
+  const auto dir = fresh_dir("gate");
+  const std::string common = "run --scenarios trolley_out_and_back --seeds 2 --quiet --estimators thesis-parallel-double "
+                             "--estimator-name mine --baseline " + (dir / "baseline.json").string();
+  // GIVEN a baseline made with a good estimator
+  const auto good = run_navbench(common + " --out " + (dir / "a").string() + " --estimator-cmd '" + shifted_estimator(dir, 0) +
+                                 "' --update-baseline");
+  ASSERT_EQ(good.exit_code, 0) << good.output;
+  // WHEN the estimator gets worse
+  const auto bad = run_navbench(common + " --out " + (dir / "b").string() + " --estimator-cmd '" + shifted_estimator(dir, 3) + "' --check");
+  // THEN the check fails and names scenario, estimator and metric; the built-in one is fine
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_NE(bad.output.find("| trolley_out_and_back | mine | max_error_m |"), std::string::npos) << bad.output;
+  EXPECT_NE(bad.output.find("baseline"), std::string::npos);
+  EXPECT_EQ(bad.output.find("| trolley_out_and_back | thesis-parallel-double | max_error_m |"), std::string::npos) << bad.output;
+  // AND the unchanged estimator passes
+  const auto same = run_navbench(common + " --out " + (dir / "c").string() + " --estimator-cmd '" + shifted_estimator(dir, 0) + "' --check");
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("no regressions"), std::string::npos);
+}
+
+TEST(Gate, ScenarioExpectLimitIsEnforced) {
+  const auto dir = fresh_dir("expect");
+  const auto scenario = dir / "strict_trolley.yaml";
+  std::string text = testing::read_file(std::filesystem::path(NAVBENCH_SOURCE_DIR) / "scenarios/trolley_out_and_back.yaml");
+  text = text.substr(0, text.find("\nexpect:"));  // replace the shipped limits by an impossible one
+  std::ofstream(scenario) << text << "\nexpect:\n  thesis-parallel-double: {max_error_m: 0.001}\n";
+  const auto r = run_navbench("run --scenarios " + scenario.string() + " --quiet --out " + (dir / "o").string() +
+                              " --baseline " + (dir / "none.json").string() + " --update-baseline --check");
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("| max_error_m | 0.0010 |"), std::string::npos) << r.output;
+  EXPECT_NE(r.output.find("| expect |"), std::string::npos) << r.output;
+}
+
+// The project's own gate: the standard suite, as the README's first command runs it,
+// stays within bench/baseline.json and the scenarios' expect: limits.
+TEST(Gate, StandardSuiteHoldsTheProjectBaseline) {
+  const auto dir = fresh_dir("standard_gate");
+  const auto r = run_navbench("run --suite standard --seeds 10 --quiet --check --out " + dir.string());
+  EXPECT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("no regressions"), std::string::npos) << r.output;
+}
+
+}  // namespace
+}  // namespace navbench
