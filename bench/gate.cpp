@@ -1,5 +1,6 @@
 #include "bench/gate.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
@@ -14,8 +15,8 @@
 namespace navbench::bench {
 
 const std::vector<std::string>& gated_metrics() {
-  static const std::vector<std::string> names = {"ate_rmse_m", "max_error_m", "final_error_m", "ape_aligned_rmse_m",
-                                                 "rpe_5m_rmse_m"};
+  static const std::vector<std::string> names = {"ate_rmse_m",    "max_error_m",        "final_error_m",   "ape_aligned_rmse_m",
+                                                 "rpe_5m_rmse_m", "outage_max_error_m", "outage_drift_pct"};
   return names;
 }
 
@@ -28,8 +29,7 @@ std::map<std::string, std::map<std::string, double>> medians(const SuiteResult& 
       if (!std::isnan(value)) values[r.scenario + "/" + r.estimator][name].push_back(value);
   std::map<std::string, std::map<std::string, double>> out;
   for (const auto& [key, metrics] : values)
-    for (const auto& name : gated_metrics())
-      if (const auto it = metrics.find(name); it != metrics.end()) out[key][name] = percentile(it->second, 50);
+    for (const auto& [name, v] : metrics) out[key][name] = percentile(v, 50);
   return out;
 }
 
@@ -52,8 +52,10 @@ Baseline read_baseline(const std::filesystem::path& path) {
 
 std::string baseline_json(const SuiteResult& result, const Baseline& tolerances) {
   nlohmann::ordered_json m = nlohmann::ordered_json::object();
+  const auto& gated = gated_metrics();
   for (const auto& [key, metrics] : medians(result))
-    for (const auto& [name, value] : metrics) m[key][name] = value;
+    for (const auto& [name, value] : metrics)
+      if (std::find(gated.begin(), gated.end(), name) != gated.end()) m[key][name] = value;
   return nlohmann::ordered_json{{"tolerance_rel", tolerances.tolerance_rel},
                                 {"tolerance_abs_m", tolerances.tolerance_abs_m},
                                 {"seeds", result.plan.seeds},
@@ -76,9 +78,13 @@ std::vector<Regression> find_regressions(const SuiteResult& result, const Baseli
       if (found == now.end()) continue;
       const auto& current = found->second;
       if (const auto e = scenario.expect.find(estimator); e != scenario.expect.end())
-        for (const auto& [metric, limit] : e->second)
-          if (const auto it = current.find(metric); it != current.end() && it->second > limit)
+        for (const auto& [metric, limit] : e->second) {
+          const auto it = current.find(metric);
+          if (it == current.end())
+            out.push_back({scenario_name, estimator, metric, limit, 0, limit, "expect: the run produced no such metric"});
+          else if (it->second > limit)
             out.push_back({scenario_name, estimator, metric, limit, it->second, limit, "expect"});
+        }
       if (!baseline) continue;
       const auto b = baseline->medians.find(key);
       if (b == baseline->medians.end()) continue;

@@ -3,8 +3,8 @@
 //  - the scenario's `expect:` limit for that estimator and metric, or
 //  - the baseline (bench/baseline.json) by more than its tolerance:
 //    now > baseline * (1 + tolerance_rel) + tolerance_abs_m,
-// or when an estimator that has a baseline fails. Only error metrics (lower is better) are
-// gated; the excursion figures are descriptive.
+// or when an estimator fails, or an expect: names a metric the run does not produce. The
+// baseline holds the error metrics (lower is better); the excursion figures are descriptive.
 #include <filesystem>
 #include <map>
 #include <string>
@@ -34,7 +34,7 @@ std::filesystem::path default_baseline_path();
 Baseline read_baseline(const std::filesystem::path& path);
 std::string baseline_json(const SuiteResult& result, const Baseline& tolerances);
 
-// Medians over seeds per (scenario, estimator) for the gated metrics.
+// Medians over seeds per (scenario, estimator) of every metric.
 std::map<std::string, std::map<std::string, double>> medians(const SuiteResult& result);
 
 std::vector<Regression> find_regressions(const SuiteResult& result, const Baseline* baseline);

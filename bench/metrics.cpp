@@ -19,6 +19,28 @@ PositionErrors position_errors(const Track& track, const Truth& truth) {
   return out;
 }
 
+Metrics outage_metrics(const Track& track, const Truth& truth, const std::vector<Interval>& outages) {
+  if (outages.empty()) return {};
+  double worst_error = 0.0, worst_pct = 0.0;
+  for (const auto& o : outages) {
+    const TimeNs a = from_seconds(o.start_s), b = from_seconds(o.end_s);
+    double max_error = 0.0;
+    for (const auto& s : track.samples)
+      if (s.t_ns >= a && s.t_ns < b) max_error = std::max(max_error, (s.p_n - interpolate_truth(truth, s.t_ns).p_n).norm());
+    double distance = 0.0;
+    Vec3 previous = interpolate_truth(truth, a).p_n;
+    for (const auto& s : truth.samples)
+      if (s.t_ns > a && s.t_ns < b) {
+        distance += (s.p_n - previous).norm();
+        previous = s.p_n;
+      }
+    distance += (interpolate_truth(truth, b).p_n - previous).norm();
+    worst_error = std::max(worst_error, max_error);
+    if (distance > 0) worst_pct = std::max(worst_pct, 100.0 * max_error / distance);
+  }
+  return {{"outage_max_error_m", worst_error}, {"outage_drift_pct", worst_pct}};
+}
+
 RigidAlignment umeyama_alignment(const std::vector<Vec3>& est, const std::vector<Vec3>& truth) {
   RigidAlignment out;
   if (est.size() < 3) return out;

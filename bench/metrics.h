@@ -29,6 +29,14 @@ PositionErrors position_errors(const Track& track, const Truth& truth);
 // the truth travels less than 5 m).
 Metrics position_metrics(const Track& track, const Truth& truth);
 
+// GNSS outages (from meta.json): for each [start, end) the largest position error inside it
+// and that error as a percentage of the distance the truth travels in it; the worst outage
+// is reported: outage_max_error_m, outage_drift_pct. No outages: no metrics.
+struct Interval {
+  double start_s = 0.0, end_s = 0.0;
+};
+Metrics outage_metrics(const Track& track, const Truth& truth, const std::vector<Interval>& outages);
+
 // Rigid transform (R, t) minimising sum |R est_i + t - true_i|^2 (Umeyama, no scale).
 struct RigidAlignment {
   Mat3 R = Mat3::Identity();

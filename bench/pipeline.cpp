@@ -1,6 +1,8 @@
 #include "bench/pipeline.h"
 
 #include <chrono>
+#include <cmath>
+#include <fstream>
 #include <mutex>
 
 #include "common/atomic_file.h"
@@ -27,6 +29,19 @@ nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
           {"noise_sigma_counts", t.noise_sigma_counts}};
 }
 
+nlohmann::ordered_json gnss_json(const sim::ScenarioSpec& scenario, const sensormodel::SensorRecording& rec) {
+  nlohmann::ordered_json outages = nlohmann::ordered_json::array();
+  if (scenario.gnss.enabled)
+    for (const auto& o : scenario.gnss.outages) outages.push_back({o.start_s, o.end_s});
+  double sum_sq = 0.0;
+  for (const auto& e : rec.gnss.error_n) sum_sq += e.head<2>().squaredNorm();
+  return {{"enabled", scenario.gnss.enabled},
+          {"rate_hz", scenario.gnss.rate_hz},
+          {"fixes", rec.gnss.fixes.size()},
+          {"horizontal_error_rms_m", rec.gnss.fixes.empty() ? 0.0 : std::sqrt(sum_sq / static_cast<double>(rec.gnss.fixes.size()))},
+          {"outages", outages}};
+}
+
 nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_t seed,
                                  const sensormodel::SensorRecording& rec) {
   const auto& k = rec.key;
@@ -45,7 +60,8 @@ nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_
               kStandardGravity_mps2 / k.accel.counts_per_unit.z()}},
             {"gravity_mps2", k.gravity_mps2},
             {"earth_field_n_uT", {k.earth_field_n_uT.x(), k.earth_field_n_uT.y(), k.earth_field_n_uT.z()}},
-            {"temperature_counts", k.temperature_counts}}}};
+            {"temperature_counts", k.temperature_counts}}},
+          {"gnss", gnss_json(scenario, rec)}};
 }
 
 }  // namespace
@@ -80,18 +96,33 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   if (!options_file.empty()) options = load_yaml_file(options_file);
   const auto estimator = estimator::make_estimator(name, options, options_file.string());
   auto result = estimator::run_on_recording(*estimator, recording_dir);
+  EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage};
   std::filesystem::create_directories(out_dir);
   write_track_csv(out_dir / "estimate.csv", result.estimate.track);
   write_track_tum(out_dir / "estimate.tum", result.estimate.track);
   write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
-  return {seconds_since(start), result.log_report};
+  out.wall_s = seconds_since(start);
+  return out;
+}
+
+std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
+  std::vector<Interval> outages;
+  std::ifstream in(meta_file);
+  if (!in) return outages;
+  const auto meta = nlohmann::json::parse(in, nullptr, false);
+  if (meta.is_discarded()) throw InputError(meta_file.string(), 0, "", "not valid JSON");
+  if (meta.contains("gnss"))
+    for (const auto& o : meta["gnss"]["outages"]) outages.push_back({o[0].get<double>(), o[1].get<double>()});
+  return outages;
 }
 
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
   const Truth truth = read_truth_csv(recording_dir / "truth.csv");
   const auto csv = estimate_dir / "estimate.csv";
   const Track track = read_track(std::filesystem::exists(csv) ? csv : estimate_dir / "estimate.tum");
-  return position_metrics(track, truth);
+  Metrics metrics = position_metrics(track, truth);
+  for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+  return metrics;
 }
 
 nlohmann::ordered_json metrics_json(const Metrics& metrics) {

@@ -25,13 +25,19 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
 struct EstimateResult {
   double wall_s = 0.0;
   BoardLogReport log_report;
+  long gnss_fixes = 0, gnss_damaged = 0;
+  std::string gnss_damage;
 };
+
+// GNSS outages of a recording, from its meta.json (none when absent).
+std::vector<Interval> read_outages(const std::filesystem::path& meta_file);
 
 // Runs a built-in estimator on a recording; writes estimate.csv, estimate.tum, calibration.json.
 EstimateResult estimate_dir(const std::string& estimator, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {});
 
-// Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against truth.csv.
+// Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against truth.csv
+// (and the outages in meta.json).
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir);
 
 nlohmann::ordered_json metrics_json(const Metrics& metrics);

@@ -7,6 +7,7 @@
 #include <nlohmann/json.hpp>
 
 #include "bench/metrics.h"
+#include "bench/pipeline.h"
 #include "bench/scoreboard.h"
 #include "bench/svg_plot.h"
 #include "common/board_datasheet.h"
@@ -150,6 +151,9 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
     }
     top.series.push_back(refs);
   }
+  for (const auto& o : read_outages(dir / "recording" / "meta.json"))
+    for (Plot* p : {&east, &height, &error}) p->shaded_x.emplace_back(o.start_s, o.end_s);
+  if (!error.shaded_x.empty()) error.title += " - GNSS outages shaded";
   html += "<div class=\"plots\">\n" + svg_plot(top) + svg_plot(east) + svg_plot(height);
   if (!error.series.empty()) html += svg_plot(error);
   html += "</div>\n";

@@ -27,8 +27,8 @@ ScoreTable score_table(const SuiteResult& result) {
     const auto key = std::make_pair(r.scenario, r.estimator);
     if (!groups.count(key)) keys.push_back(key);
     groups[key].push_back(&r);
-    if (metric_names.empty())
-      for (const auto& m : r.metrics) metric_names.push_back(m.first);
+    for (const auto& m : r.metrics)
+      if (std::find(metric_names.begin(), metric_names.end(), m.first) == metric_names.end()) metric_names.push_back(m.first);
   }
   ScoreTable table;
   table.header = {"scenario", "estimator", "seeds", "failed"};
@@ -42,8 +42,10 @@ ScoreTable score_table(const SuiteResult& result) {
         ++failed;
         continue;
       }
-      for (std::size_t i = 0; i < metric_names.size() && i < r->metrics.size(); ++i)
-        if (!std::isnan(r->metrics[i].second)) values[i].push_back(r->metrics[i].second);  // undefined: left out
+      for (const auto& [name, value] : r->metrics) {
+        const auto i = static_cast<std::size_t>(std::find(metric_names.begin(), metric_names.end(), name) - metric_names.begin());
+        if (!std::isnan(value)) values[i].push_back(value);  // undefined: left out
+      }
     }
     std::vector<std::string> row = {key.first, key.second, std::to_string(runs.size()), std::to_string(failed)};
     for (const auto& v : values) {

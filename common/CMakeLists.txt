@@ -11,9 +11,10 @@ add_library(navbench_common
   truth_io.cpp
   board_datasheet.cpp
   yaml_options.cpp
-  data_paths.cpp)
+  data_paths.cpp
+  gnss.cpp)
 target_include_directories(navbench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbench_common
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt
-  PRIVATE navbench_warnings)
+  PRIVATE PkgConfig::GeographicLib navbench_warnings)
 target_compile_definitions(navbench_common PRIVATE NAVBENCH_SOURCE_DIR="${NAVBENCH_SOURCE_DIR}")

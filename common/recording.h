@@ -50,6 +50,10 @@ struct SessionInfo {
   std::string board;         // board preset name (its datasheet is public)
   double duration_s = 0.0;   // length of the recording (s); the log has no timestamps
   Vec3 v0_n = Vec3::Zero();  // velocity at the start (m/s), the seed's v0
+  // where the ENU frame is (the start's geodetic position) and when t = 0 was, for GNSS
+  bool has_origin = false;
+  double origin_lat_deg = 0.0, origin_lon_deg = 0.0, origin_height_m = 0.0;
+  double start_utc_s = 0.0;  // UTC time of day at t = 0 (s)
 };
 
 }  // namespace navbench

@@ -34,9 +34,13 @@ std::vector<ReferencePoint> read_reference_points(const std::filesystem::path& p
 }
 
 void write_session_info(const std::filesystem::path& path, const SessionInfo& info) {
-  const nlohmann::ordered_json j = {{"board", info.board},
-                                    {"duration_s", info.duration_s},
-                                    {"v0_mps", {info.v0_n.x(), info.v0_n.y(), info.v0_n.z()}}};
+  nlohmann::ordered_json j = {{"board", info.board},
+                              {"duration_s", info.duration_s},
+                              {"v0_mps", {info.v0_n.x(), info.v0_n.y(), info.v0_n.z()}}};
+  if (info.has_origin) {
+    j["origin"] = {{"lat_deg", info.origin_lat_deg}, {"lon_deg", info.origin_lon_deg}, {"height_m", info.origin_height_m}};
+    j["start_utc_s"] = info.start_utc_s;
+  }
   write_file_atomic(path, j.dump(2) + "\n");
 }
 
@@ -57,6 +61,13 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
     const auto v0 = j.at("v0_mps").get<std::vector<double>>();
     if (v0.size() != 3) throw InputError(file, 0, "v0_mps", "needs 3 values");
     info.v0_n = {v0[0], v0[1], v0[2]};
+    if (j.contains("origin")) {
+      info.has_origin = true;
+      info.origin_lat_deg = j["origin"].at("lat_deg").get<double>();
+      info.origin_lon_deg = j["origin"].at("lon_deg").get<double>();
+      info.origin_height_m = j["origin"].at("height_m").get<double>();
+      info.start_utc_s = j.value("start_utc_s", 0.0);
+    }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, "", e.what());
   }

@@ -21,12 +21,22 @@ struct Estimate {
   nlohmann::ordered_json calibration = nlohmann::ordered_json::object();  // what it estimated
 };
 
+// A GNSS fix converted into the session's ENU frame (recording.json gives the origin).
+struct GnssPosition {
+  TimeNs t_ns = 0;           // time of validity since t = 0
+  Vec3 p_n = Vec3::Zero();   // ENU (m)
+  double hdop = 1.0;
+  double speed_mps = 0.0;    // over ground (m/s)
+  double course_deg = 0.0;   // over ground, from north (deg)
+};
+
 class Estimator {
  public:
   virtual ~Estimator() = default;
   virtual void start(const BoardDatasheet& sheet, const SessionInfo& session) = 0;
   virtual void feed_sample(const LogSlot& slot) = 0;  // damaged slots included (valid = false)
   virtual void feed_reference(const ReferencePoint& point) = 0;
+  virtual void feed_gnss(const GnssPosition& /*fix*/) {}  // estimators that use no GNSS ignore it
   virtual Estimate finish() = 0;  // throws SolveError when the data cannot decide
 };
 

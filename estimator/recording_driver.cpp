@@ -1,11 +1,40 @@
 #include "estimator/recording_driver.h"
 
 #include <algorithm>
+#include <limits>
+
+#include <cmath>
+
+#include <fmt/format.h>
 
 #include "common/board_datasheet.h"
+#include "common/error.h"
+#include "common/gnss.h"
 #include "common/recording_io.h"
 
 namespace navbench::estimator {
+
+namespace {
+
+std::vector<GnssPosition> read_gnss(const std::filesystem::path& file, const SessionInfo& session, DriverResult& result) {
+  std::vector<GnssPosition> fixes;
+  if (!std::filesystem::exists(file)) return fixes;
+  if (!session.has_origin) throw InputError(file.string(), 0, "", "GNSS needs the ENU origin: recording.json has no 'origin'");
+  const NmeaLog log = read_nmea(file);
+  const LocalFrame frame(session.origin_lat_deg, session.origin_lon_deg, session.origin_height_m);
+  for (const auto& f : log.fixes) {
+    double t = f.utc_time_of_day_s - session.start_utc_s;
+    if (t < -43200.0) t += 86400.0;  // the recording ran over midnight
+    fixes.push_back({from_seconds(t), frame.to_enu(f.lat_deg, f.lon_deg, f.height_m), f.hdop, f.speed_mps, f.course_deg});
+  }
+  result.gnss_fixes = static_cast<long>(fixes.size());
+  result.gnss_damaged = log.damaged;
+  for (const auto& d : log.first_damages) result.gnss_damage += fmt::format("{}:{}: {}\n", file.string(), d.line, d.reason);
+  std::sort(fixes.begin(), fixes.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
+  return fixes;
+}
+
+}  // namespace
 
 DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& dir) {
   const SessionInfo session = read_session_info(dir / "recording.json");
@@ -14,20 +43,28 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
   if (std::filesystem::exists(dir / "reference_points.csv")) references = read_reference_points(dir / "reference_points.csv");
   std::sort(references.begin(), references.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
 
+  DriverResult result;
+  const std::vector<GnssPosition> gnss = read_gnss(dir / "gnss.nmea", session, result);
+
   estimator.start(sheet, session);
   BoardLogReader reader(dir / "board.log");
   // nominal time of slot k, to interleave the reference points in time order
   const double period_s = 1.0 / sheet.sample_rate_hz;
-  std::size_t next_reference = 0;
-  long k = 0;
-  while (auto slot = reader.next()) {
-    const TimeNs t_ns = from_seconds((static_cast<double>(k++) + 0.5) * period_s);
+  std::size_t next_reference = 0, next_fix = 0;
+  auto feed_until = [&](TimeNs t_ns) {
     while (next_reference < references.size() && references[next_reference].t_ns <= t_ns)
       estimator.feed_reference(references[next_reference++]);
+    while (next_fix < gnss.size() && gnss[next_fix].t_ns <= t_ns) estimator.feed_gnss(gnss[next_fix++]);
+  };
+  long k = 0;
+  while (auto slot = reader.next()) {
+    feed_until(from_seconds((static_cast<double>(k++) + 0.5) * period_s));
     estimator.feed_sample(*slot);
   }
-  while (next_reference < references.size()) estimator.feed_reference(references[next_reference++]);
-  return {estimator.finish(), reader.report()};
+  feed_until(std::numeric_limits<TimeNs>::max());
+  result.estimate = estimator.finish();
+  result.log_report = reader.report();
+  return result;
 }
 
 }  // namespace navbench::estimator

@@ -8,14 +8,16 @@ namespace navbench::estimator {
 
 std::vector<EstimatorInfo> list_estimators() {
   return {{"thesis-parallel-double",
-           "the seed's parallel-board double integration (eq 2.23) as linear least squares in (sigma, sigma*offset)"}};
+           "the seed's parallel-board double integration (eq 2.23) as linear least squares in (sigma, sigma*offset)"},
+          {"thesis-parallel-double-gnss", "the same, with every GNSS fix as a known position (2 m, 1 sigma) besides the reference points"}};
 }
 
-std::vector<std::string> default_estimators() { return {"thesis-parallel-double"}; }
+std::vector<std::string> default_estimators() { return {"thesis-parallel-double", "thesis-parallel-double-gnss"}; }
 
 std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
-  if (name == "thesis-parallel-double") {
+  if (name == "thesis-parallel-double" || name == "thesis-parallel-double-gnss") {
     ThesisParallelDoubleOptions opt;
+    opt.gnss_fixes = name == "thesis-parallel-double-gnss";
     load_options(options, file, name, opt);
     return std::make_unique<ThesisParallelDouble>(opt);
   }

@@ -46,6 +46,10 @@ void ThesisParallelDouble::feed_sample(const LogSlot& slot) {
 
 void ThesisParallelDouble::feed_reference(const ReferencePoint& point) { references_.push_back(point); }
 
+void ThesisParallelDouble::feed_gnss(const GnssPosition& fix) {
+  if (options_.gnss_fixes) gnss_.push_back({fix.t_ns, fix.p_n, options_.gnss_sigma_m});
+}
+
 Estimate ThesisParallelDouble::finish() {
   if (!have_valid_) throw SolveError("the board log holds no valid sample");
   const std::vector<CountRow> rows = seed_block_average(rows_, options_.smooth);
@@ -70,6 +74,7 @@ Estimate ThesisParallelDouble::finish() {
     throw SolveError("thesis-parallel-double needs the start position: a reference point at t = 0");
   pb.start_n = by_time.front().p_n;
   pb.fixes.assign(by_time.begin() + 1, by_time.end());
+  pb.fixes.insert(pb.fixes.end(), gnss_.begin(), gnss_.end());
 
   const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
   Estimate estimate;

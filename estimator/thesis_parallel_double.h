@@ -12,10 +12,14 @@ struct ThesisParallelDoubleOptions {
   ParallelDoubleOptions solver;
   bool temperature_correction = true;  // apply eq 4.12 before solving
   int smooth = 1;                      // the seed's smooth size (samples); 1 = none
+  bool gnss_fixes = false;             // use GNSS fixes as known positions too
+  double gnss_sigma_m = 2.0;           // assumed GNSS error per coordinate, 1 sigma (m)
   template <class V> void visit(V& v) {
     v("solver", solver, "least-squares solver");
     v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
     v("smooth", smooth, "the seed's smooth size, Listing B.1 (samples)", 1, 100000);
+    v("gnss_fixes", gnss_fixes, "use GNSS fixes as known positions too");
+    v("gnss_sigma_m", gnss_sigma_m, "assumed GNSS error per coordinate, 1 sigma (m)", 0.01, 100.0);
   }
 };
 
@@ -25,6 +29,7 @@ class ThesisParallelDouble final : public Estimator {
   void start(const BoardDatasheet& sheet, const SessionInfo& session) override;
   void feed_sample(const LogSlot& slot) override;
   void feed_reference(const ReferencePoint& point) override;
+  void feed_gnss(const GnssPosition& fix) override;
   Estimate finish() override;
 
  private:
@@ -33,6 +38,7 @@ class ThesisParallelDouble final : public Estimator {
   SessionInfo session_;
   std::vector<CountRow> rows_;
   std::vector<ReferencePoint> references_;
+  std::vector<ReferencePoint> gnss_;
   CountRow last_valid_{};
   bool have_valid_ = false;
   long damaged_before_first_valid_ = 0;

@@ -2,6 +2,7 @@
 add_library(navbench_sensormodel
   board_model.cpp
   board_preset.cpp
+  gnss_receiver.cpp
   triad.cpp
   wmm.cpp)
 target_link_libraries(navbench_sensormodel

@@ -123,7 +123,15 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   const std::string after = format_board_line(sampler.at(sample_time(count)));
   out.tail_fragment = after.substr(0, after.size() / 3);
   out.reference_points = reference_points(scenario, truth, streams.reference_points);
-  out.session = {preset.name, scenario.duration_s, scenario.v0_mps};
+  out.gnss = simulate_gnss(scenario, truth, seed);
+  out.session.board = preset.name;
+  out.session.duration_s = scenario.duration_s;
+  out.session.v0_n = scenario.v0_mps;
+  out.session.has_origin = true;
+  out.session.origin_lat_deg = scenario.origin.lat_deg;
+  out.session.origin_lon_deg = scenario.origin.lon_deg;
+  out.session.origin_height_m = scenario.origin.height_m;
+  out.session.start_utc_s = scenario.gnss.start_utc_s;
   out.key = sampler.key();
   out.key.sample_rate_hz = rate_hz;
   return out;
@@ -138,6 +146,11 @@ void write_recording(const std::string& dir, const SensorRecording& recording) {
   write_file_atomic(root / "board.log", log);
   write_reference_points(root / "reference_points.csv", recording.reference_points);
   write_session_info(root / "recording.json", recording.session);
+  if (!recording.gnss.fixes.empty()) {
+    std::string nmea;
+    for (const auto& fix : recording.gnss.fixes) nmea += format_gga(fix) + format_rmc(fix);
+    write_file_atomic(root / "gnss.nmea", nmea);
+  }
 }
 
 }  // namespace navbench::sensormodel

@@ -7,6 +7,7 @@
 #include "common/recording.h"
 #include "common/truth.h"
 #include "sensormodel/board_preset.h"
+#include "sensormodel/gnss_receiver.h"
 #include "sensormodel/triad.h"
 #include "sim/scenario.h"
 
@@ -25,6 +26,7 @@ struct SensorRecording {
   std::string head_fragment;         // the cut first line the recorder leaves
   std::string tail_fragment;         // the cut last line
   std::vector<ReferencePoint> reference_points;
+  GnssRecord gnss;                   // empty when the scenario has no receiver
   SessionInfo session;
   AnswerKey key;
 };
@@ -32,7 +34,7 @@ struct SensorRecording {
 SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
                        std::uint64_t seed);
 
-// Writes board.log, reference_points.csv and recording.json into `dir`.
+// Writes board.log, reference_points.csv, recording.json and (with GNSS) gnss.nmea into `dir`.
 void write_recording(const std::string& dir, const SensorRecording& recording);
 
 }  // namespace navbench::sensormodel

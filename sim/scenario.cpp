@@ -40,6 +40,9 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
     if (leg.arrive_s > s.duration_s) fail("path.legs", node, "leg arrives after the end of the recording");
     previous = leg.arrive_s;
   }
+  for (std::size_t i = 0; i < s.gnss.outages.size(); ++i)
+    if (s.gnss.outages[i].end_s <= s.gnss.outages[i].start_s)
+      fail("gnss.outages", root["gnss"]["outages"][i], "end_s must be after start_s");
   for (std::size_t i = 0; i < s.reference_points.size(); ++i)
     if (s.reference_points[i].t_s > s.duration_s)
       fail("reference_points", root["reference_points"][i], "time after the end of the recording");

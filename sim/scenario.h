@@ -96,6 +96,40 @@ struct TrolleySpec {
   }
 };
 
+struct OutageSpec {
+  double start_s = 0.0;  // first second without GNSS (s)
+  double end_s = 0.0;    // GNSS back (s)
+  template <class V> void visit(V& v) {
+    v("start_s", start_s, "start of the outage (s)", 0.0, 1e7);
+    v("end_s", end_s, "end of the outage (s)", 0.0, 1e7);
+  }
+};
+
+// A GNSS receiver: fixes at a fixed rate with white and time-correlated (first-order
+// Gauss-Markov) position errors, none during outages; written as NMEA GGA + RMC.
+struct GnssSpec {
+  bool enabled = false;
+  double rate_hz = 1.0;                // fix rate (Hz)
+  double white_sigma_h_m = 0.5;        // white error per horizontal axis, 1 sigma (m)
+  double white_sigma_v_m = 1.0;        // white vertical error, 1 sigma (m)
+  double correlated_sigma_h_m = 1.5;   // Gauss-Markov error per horizontal axis, steady-state 1 sigma (m)
+  double correlated_sigma_v_m = 3.0;   // Gauss-Markov vertical error, steady-state 1 sigma (m)
+  double correlation_time_s = 60.0;    // Gauss-Markov correlation time (s)
+  double start_utc_s = 36000.0;        // UTC time of day at t = 0 (s)
+  std::vector<OutageSpec> outages;     // intervals without fixes (tunnel, indoors)
+  template <class V> void visit(V& v) {
+    v("enabled", enabled, "the scenario has a GNSS receiver");
+    v("rate_hz", rate_hz, "fix rate (Hz)", 0.01, 100.0);
+    v("white_sigma_h_m", white_sigma_h_m, "white error per horizontal axis, 1 sigma (m)", 0.0, 100.0);
+    v("white_sigma_v_m", white_sigma_v_m, "white vertical error, 1 sigma (m)", 0.0, 100.0);
+    v("correlated_sigma_h_m", correlated_sigma_h_m, "Gauss-Markov error per horizontal axis, 1 sigma (m)", 0.0, 100.0);
+    v("correlated_sigma_v_m", correlated_sigma_v_m, "Gauss-Markov vertical error, 1 sigma (m)", 0.0, 100.0);
+    v("correlation_time_s", correlation_time_s, "Gauss-Markov correlation time (s)", 0.1, 1e6);
+    v("start_utc_s", start_utc_s, "UTC time of day at t = 0 (s)", 0.0, 86399.0);
+    v("outages", outages, "intervals without fixes");
+  }
+};
+
 struct ReferencePointSpec {
   double t_s = 0.0;       // time the board is at a known point (s)
   double sigma_m = 0.02;  // how well the user knows the point, per coordinate (m)
@@ -121,6 +155,7 @@ struct ScenarioSpec {
   PathSpec path;
   WalkerSpec walker;
   TrolleySpec trolley;
+  GnssSpec gnss;
   std::vector<ReferencePointSpec> reference_points;
   Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
   // CI gate: estimator -> metric -> largest accepted median over seeds (unit of the metric)
@@ -141,6 +176,7 @@ struct ScenarioSpec {
     v("path", path, "where the board goes");
     v("walker", walker, "walker platform parameters");
     v("trolley", trolley, "trolley platform parameters");
+    v("gnss", gnss, "GNSS receiver");
     v("reference_points", reference_points, "times at which the user knows the board position");
     v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
     v("expect", expect, "CI gate: estimator -> metric -> largest accepted median over seeds", 0.0, 1e9);

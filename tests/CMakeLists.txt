@@ -13,6 +13,7 @@ navbench_test(test_common
   common/board_log_test.cpp
   common/board_datasheet_test.cpp
   common/csv_track_test.cpp
+  common/gnss_test.cpp
   common/random_stream_test.cpp
   common/yaml_options_test.cpp)
 navbench_test(test_sim
@@ -21,7 +22,8 @@ navbench_test(test_sim
   sim/walker_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
-  sensormodel/wmm_test.cpp)
+  sensormodel/wmm_test.cpp
+  sensormodel/gnss_receiver_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp
   estimator/parallel_double_test.cpp

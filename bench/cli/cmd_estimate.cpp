@@ -24,7 +24,10 @@ void add_estimate(CLI::App& app, Action& action) {
       if (r.log_report.damaged > 0)
         std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", opt->in, r.log_report.damaged,
                                  describe_damage(opt->in + "/board.log", r.log_report));
-      std::cout << fmt::format("{}: {} samples -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples, opt->out, r.wall_s);
+      if (r.gnss_damaged > 0)
+        std::cerr << fmt::format("{}/gnss.nmea: {} damaged sentences skipped:\n{}", opt->in, r.gnss_damaged, r.gnss_damage);
+      std::cout << fmt::format("{}: {} samples, {} GNSS fixes -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples,
+                               r.gnss_fixes, opt->out, r.wall_s);
       return 0;
     };
   });

@@ -63,7 +63,7 @@ TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
 
 TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
   const auto one = fresh_dir("run1"), two = fresh_dir("run2");
-  const std::string common = "run --scenarios thesis_out_and_back --seeds 3 --quiet --out ";
+  const std::string common = "run --scenarios thesis_out_and_back --estimators thesis-parallel-double --seeds 3 --quiet --out ";
   const auto r1 = run_navbench(common + one.string() + " --threads 1");
   ASSERT_EQ(r1.exit_code, 0) << r1.output;
   ASSERT_EQ(run_navbench(common + two.string() + " --threads 2").exit_code, 0);

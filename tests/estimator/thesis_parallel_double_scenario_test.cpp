@@ -10,11 +10,11 @@
 namespace navbench::estimator {
 namespace {
 
-double max_error(const std::string& scenario_name, std::uint64_t seed) {
-  const auto dir = testing::fresh_dir(scenario_name + "_" + std::to_string(seed));
+double max_error(const std::string& scenario_name, std::uint64_t seed, const std::string& estimator = "thesis-parallel-double") {
+  const auto dir = testing::fresh_dir(scenario_name + "_" + std::to_string(seed) + "_" + estimator);
   const auto scenario = sim::load_scenario(scenario_name);
   bench::simulate_to_dir(scenario, seed, dir / "rec");
-  bench::estimate_dir("thesis-parallel-double", dir / "rec", dir / "est");
+  bench::estimate_dir(estimator, dir / "rec", dir / "est");
   for (const auto& [name, value] : bench::score_dirs(dir / "rec", dir / "est"))
     if (name == "max_error_m") return value;
   return -1;
@@ -38,6 +38,19 @@ TEST(ThesisParallelDoubleScenario, HandHeldIsWorseThanTrolley) {
   for (std::uint64_t seed = 101; seed <= 105; ++seed)
     worse += max_error("thesis_out_and_back", seed) > max_error("trolley_out_and_back", seed);
   EXPECT_GE(worse, 4);
+}
+
+// Issue 5: with 1 Hz GNSS fixes besides the start and end points the method's error falls.
+TEST(ThesisParallelDoubleScenario, GnssFixesReduceTheErrorOnTheStraightWalk) {
+  std::vector<double> plain, gnss;
+  for (std::uint64_t seed = 101; seed <= 105; ++seed) {
+    plain.push_back(max_error("walk_straight_100m", seed));
+    gnss.push_back(max_error("walk_straight_100m", seed, "thesis-parallel-double-gnss"));
+  }
+  std::sort(plain.begin(), plain.end());
+  std::sort(gnss.begin(), gnss.end());
+  EXPECT_LT(gnss[2], plain[2]) << "median max error";
+  EXPECT_LT(gnss[2], 6.0);  // GNSS itself is about 2 m (1 sigma) per axis
 }
 
 }  // namespace

@@ -1,0 +1,65 @@
+#include "sensormodel/gnss_receiver.h"
+
+#include <cmath>
+#include <numbers>
+
+#include "common/random_stream.h"
+
+namespace navbench::sensormodel {
+
+void date_of_year(double decimal_year, int& year, int& month, int& day) {
+  year = static_cast<int>(std::floor(decimal_year));
+  const bool leap = (year % 4 == 0 && year % 100 != 0) || year % 400 == 0;
+  const int lengths[12] = {31, leap ? 29 : 28, 31, 30, 31, 30, 31, 31, 30, 31, 30, 31};
+  int day_of_year = static_cast<int>(std::floor((decimal_year - year) * (leap ? 366 : 365)));
+  month = 1;
+  while (month < 12 && day_of_year >= lengths[month - 1]) day_of_year -= lengths[month++ - 1];
+  day = day_of_year + 1;
+}
+
+GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, std::uint64_t seed) {
+  GnssRecord out;
+  const sim::GnssSpec& g = scenario.gnss;
+  if (!g.enabled) return out;
+  RandomStream white(seed, "gnss.white"), correlated(seed, "gnss.correlated");
+  const LocalFrame frame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.height_m);
+  int year = 0, month = 0, day = 0;
+  date_of_year(scenario.date_year, year, month, day);
+  const double period_s = 1.0 / g.rate_hz;
+  const double phi = std::exp(-period_s / g.correlation_time_s);
+  const Vec3 sigma_gm(g.correlated_sigma_h_m, g.correlated_sigma_h_m, g.correlated_sigma_v_m);
+  const Vec3 sigma_white(g.white_sigma_h_m, g.white_sigma_h_m, g.white_sigma_v_m);
+  // the Gauss-Markov state starts in its steady state
+  Vec3 gm;
+  for (int i = 0; i < 3; ++i) gm[i] = sigma_gm[i] * correlated.normal();
+  const auto epochs = static_cast<long>(std::floor(scenario.duration_s * g.rate_hz + 1e-9));
+  for (long k = 0; k <= epochs; ++k) {
+    const double t = static_cast<double>(k) * period_s;
+    if (k > 0)
+      for (int i = 0; i < 3; ++i) gm[i] = phi * gm[i] + sigma_gm[i] * std::sqrt(1.0 - phi * phi) * correlated.normal();
+    Vec3 error = gm;
+    for (int i = 0; i < 3; ++i) error[i] += sigma_white[i] * white.normal();
+    bool out_of_view = false;
+    for (const auto& o : g.outages) out_of_view |= t >= o.start_s && t < o.end_s;
+    if (out_of_view) continue;
+    const TimeNs t_ns = from_seconds(t);
+    const TruthSample s = interpolate_truth(truth, t_ns);
+    GnssFix fix;
+    frame.to_geodetic(s.p_n + error, fix.lat_deg, fix.lon_deg, fix.height_m);
+    fix.utc_time_of_day_s = std::fmod(g.start_utc_s + t, 86400.0);
+    fix.speed_mps = std::hypot(s.v_n.x(), s.v_n.y());
+    double course = std::atan2(s.v_n.x(), s.v_n.y()) * 180.0 / std::numbers::pi;
+    fix.course_deg = course < 0 ? course + 360.0 : course;
+    fix.hdop = 0.9;
+    fix.satellites = 9;
+    fix.year = year;
+    fix.month = month;
+    fix.day = day;
+    out.fixes.push_back(fix);
+    out.t_ns.push_back(t_ns);
+    out.error_n.push_back(error);
+  }
+  return out;
+}
+
+}  // namespace navbench::sensormodel

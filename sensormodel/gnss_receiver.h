@@ -1,0 +1,24 @@
+#pragma once
+// The GNSS receiver: truth position plus white and first-order Gauss-Markov errors (named
+// streams gnss.white, gnss.correlated), at the scenario's rate, none during outages; the
+// correlated error keeps evolving through an outage, as a real receiver's does.
+#include <vector>
+
+#include "common/gnss.h"
+#include "common/truth.h"
+#include "sim/scenario.h"
+
+namespace navbench::sensormodel {
+
+struct GnssRecord {
+  std::vector<GnssFix> fixes;
+  std::vector<TimeNs> t_ns;       // time of validity of each fix (since t = 0)
+  std::vector<Vec3> error_n;      // true error of each fix, ENU (m): the answer key
+};
+
+GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, std::uint64_t seed);
+
+// UTC calendar date of a decimal year (day resolution).
+void date_of_year(double decimal_year, int& year, int& month, int& day);
+
+}  // namespace navbench::sensormodel

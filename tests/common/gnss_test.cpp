@@ -1,0 +1,89 @@
+#include "common/gnss.h"
+
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+
+#include <gtest/gtest.h>
+
+#include "common/random_stream.h"
+
+namespace navbench {
+namespace {
+
+std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+  const auto path = std::filesystem::temp_directory_path() / name;
+  std::ofstream(path, std::ios::binary) << text;
+  return path;
+}
+
+// The textbook GGA sentence (NMEA 0183 documentation), checksum 47.
+TEST(Nmea, ReadsTheTextbookSentence) {
+  EXPECT_EQ(nmea_checksum("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "*47");
+  const auto log = read_nmea(write_temp("nb_textbook.nmea", "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"));
+  ASSERT_EQ(log.fixes.size(), 1u) << (log.first_damages.empty() ? "" : log.first_damages[0].reason);
+  EXPECT_NEAR(log.fixes[0].lat_deg, 48 + 7.038 / 60, 1e-12);
+  EXPECT_NEAR(log.fixes[0].lon_deg, 11 + 31.0 / 60, 1e-12);
+  EXPECT_NEAR(log.fixes[0].height_m, 545.4 + 46.9, 1e-9);
+  EXPECT_NEAR(log.fixes[0].utc_time_of_day_s, 12 * 3600 + 35 * 60 + 19, 1e-9);
+}
+
+// Written fixes pass the strict reader and come back within 1 mm in ENU.
+TEST(Nmea, RoundTripsWithin1mmInEnu) {
+  const LocalFrame frame(47.3769, 8.5417, 408.0);
+  RandomStream rng(11, "nmea.round_trip");
+  std::string text;
+  std::vector<Vec3> written;
+  for (int i = 0; i < 500; ++i) {
+    const Vec3 p(rng.uniform(-5000, 5000), rng.uniform(-5000, 5000), rng.uniform(-50, 300));
+    GnssFix fix;
+    frame.to_geodetic(p, fix.lat_deg, fix.lon_deg, fix.height_m);
+    fix.utc_time_of_day_s = 36000 + i;
+    fix.speed_mps = rng.uniform(0, 30);
+    fix.course_deg = rng.uniform(0, 359.99);
+    text += format_gga(fix) + format_rmc(fix);
+    written.push_back(p);
+  }
+  const NmeaLog log = read_nmea(write_temp("nb_round_trip.nmea", text));
+  EXPECT_EQ(log.damaged, 0) << (log.first_damages.empty() ? "" : log.first_damages[0].reason);
+  ASSERT_EQ(log.fixes.size(), written.size());
+  double worst = 0;
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    const auto& f = log.fixes[i];
+    worst = std::max(worst, (frame.to_enu(f.lat_deg, f.lon_deg, f.height_m) - written[i]).norm());
+  }
+  EXPECT_LT(worst, 1e-3);
+  EXPECT_EQ(log.fixes[0].day, 1);
+  EXPECT_EQ(log.fixes[0].year, 2026);
+}
+
+TEST(Nmea, DamagedSentencesAreCountedWithTheirLineAndSkipped) {
+  GnssFix fix;
+  fix.lat_deg = 47.5;
+  fix.lon_deg = -8.25;
+  const std::string good = format_gga(fix);
+  std::string bad_checksum = good;
+  bad_checksum[good.size() - 3] = bad_checksum[good.size() - 3] == '0' ? '1' : '0';
+  const std::string text = good + bad_checksum + "$GPGGA,100000.00,4730.0000000,X,00815.0000000,W,1,08,0.9,1.0,M,0.0,M,,*00\r\n" +
+                           "$GPGSV,1,1,00*79\r\n" + good;
+  const NmeaLog log = read_nmea(write_temp("nb_damaged.nmea", text));
+  EXPECT_EQ(log.fixes.size(), 2u);
+  EXPECT_EQ(log.damaged, 2);
+  EXPECT_EQ(log.ignored, 1);
+  ASSERT_EQ(log.first_damages.size(), 2u);
+  EXPECT_EQ(log.first_damages[0].line, 2);
+  EXPECT_NE(log.first_damages[0].reason.find("checksum"), std::string::npos);
+  EXPECT_EQ(log.first_damages[1].line, 3);
+  EXPECT_NEAR(log.fixes[0].lon_deg, -8.25, 1e-9);
+}
+
+TEST(Nmea, MinutesMustHaveTwoWholeDigits) {
+  const std::string body = "GPGGA,100000.00,47022.6139696,N,008032.5009066,E,1,09,0.9,411.766,M,0.0,M,,";
+  const NmeaLog log = read_nmea(write_temp("nb_minutes.nmea", "$" + body + nmea_checksum(body) + "\r\n"));
+  EXPECT_EQ(log.fixes.size(), 0u);
+  ASSERT_EQ(log.first_damages.size(), 1u);
+  EXPECT_NE(log.first_damages[0].reason.find("latitude"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace navbench
