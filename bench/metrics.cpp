@@ -19,6 +19,43 @@ PositionErrors position_errors(const Track& track, const Truth& truth) {
   return out;
 }
 
+AttitudeError broad_attitude_error(const Quat& q_est_nb, const Quat& q_true_nb) {
+  constexpr double kDeg = 180.0 / 3.14159265358979323846;
+  const Quat e = q_est_nb * q_true_nb.conjugate();
+  const double w = std::abs(e.w()), x = e.x(), y = e.y(), z = std::abs(e.z());
+  // the atan2 forms equal BROAD's 2 acos|w| and 2 acos sqrt(w^2 + z^2) for a unit
+  // quaternion, without acos's loss of precision near zero error
+  AttitudeError out;
+  out.total_deg = 2.0 * std::atan2(std::sqrt(x * x + y * y + z * z), w) * kDeg;
+  out.heading_deg = 2.0 * std::atan2(z, w) * kDeg;
+  out.inclination_deg = 2.0 * std::atan2(std::sqrt(x * x + y * y), std::sqrt(w * w + z * z)) * kDeg;
+  return out;
+}
+
+Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth) {
+  double up_sq = 0, total_sq = 0, heading_sq = 0, incl_sq = 0;
+  bool attitude = true;
+  for (const auto& s : track.samples) {
+    const TruthSample t = interpolate_truth(truth, s.t_ns);
+    up_sq += (s.p_n.z() - t.p_n.z()) * (s.p_n.z() - t.p_n.z());
+    if (!s.q_nb) {
+      attitude = false;
+      continue;
+    }
+    const AttitudeError e = broad_attitude_error(*s.q_nb, t.q_nb);
+    total_sq += e.total_deg * e.total_deg;
+    heading_sq += e.heading_deg * e.heading_deg;
+    incl_sq += e.inclination_deg * e.inclination_deg;
+  }
+  const double n = static_cast<double>(track.samples.size());
+  Metrics m = {{"vertical_rmse_m", std::sqrt(up_sq / n)}};
+  if (attitude)
+    m.insert(m.end(), {{"attitude_rmse_deg", std::sqrt(total_sq / n)},
+                       {"heading_rmse_deg", std::sqrt(heading_sq / n)},
+                       {"inclination_rmse_deg", std::sqrt(incl_sq / n)}});
+  return m;
+}
+
 Metrics outage_metrics(const Track& track, const Truth& truth, const std::vector<Interval>& outages) {
   if (outages.empty()) return {};
   double worst_error = 0.0, worst_pct = 0.0;

@@ -29,6 +29,17 @@ PositionErrors position_errors(const Track& track, const Truth& truth);
 // the truth travels less than 5 m).
 Metrics position_metrics(const Track& track, const Truth& truth);
 
+// vertical_rmse_m: RMSE of the up error. With attitude in every estimate sample, the BROAD
+// orientation errors (../shared/data/README.md): q_err = q_est * conj(q_true) (earth frame),
+// total 2 acos|w|, heading 2 atan|z / w|, inclination 2 acos sqrt(w^2 + z^2), RMSE in deg:
+// attitude_rmse_deg, heading_rmse_deg, inclination_rmse_deg.
+Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth);
+
+struct AttitudeError {
+  double total_deg = 0, heading_deg = 0, inclination_deg = 0;
+};
+AttitudeError broad_attitude_error(const Quat& q_est_nb, const Quat& q_true_nb);
+
 // GNSS outages (from meta.json): for each [start, end) the largest position error inside it
 // and that error as a percentage of the distance the truth travels in it; the worst outage
 // is reported: outage_max_error_m, outage_drift_pct. No outages: no metrics.

@@ -121,6 +121,7 @@ Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesy
   const auto csv = estimate_dir / "estimate.csv";
   const Track track = read_track(std::filesystem::exists(csv) ? csv : estimate_dir / "estimate.tum");
   Metrics metrics = position_metrics(track, truth);
+  for (auto& m : vertical_and_attitude_metrics(track, truth)) metrics.push_back(std::move(m));
   for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
   return metrics;
 }

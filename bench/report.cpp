@@ -1,11 +1,13 @@
 #include "bench/report.h"
 
+#include <algorithm>
 #include <cmath>
 #include <fstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench/gate.h"
 #include "bench/metrics.h"
 #include "bench/pipeline.h"
 #include "bench/scoreboard.h"
@@ -87,6 +89,30 @@ std::string calibration_section(const std::vector<std::string>& estimators, cons
   if (rows.empty()) return "";
   return "<h3>Calibration against the answer key</h3>\n" +
          html_table({"estimator", "accel axis", "scale (m/s^2/count)", "true scale", "offset (counts)", "true offset incl. mean gravity"}, rows);
+}
+
+// Every metric's median over seeds for the scenario's estimators.
+std::string all_metrics_table(const SuiteResult& result, const std::string& scenario) {
+  const auto all = medians(result);
+  std::vector<std::string> names;
+  for (const auto& estimator : result.plan.estimators)
+    if (const auto it = all.find(scenario + "/" + estimator); it != all.end())
+      for (const auto& [name, value] : it->second)
+        if (std::find(names.begin(), names.end(), name) == names.end()) names.push_back(name);
+  if (names.empty()) return "";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& name : names) {
+    std::vector<std::string> row = {name, ""};
+    for (const auto& estimator : result.plan.estimators) {
+      const auto it = all.find(scenario + "/" + estimator);
+      const bool has = it != all.end() && it->second.count(name);
+      row.push_back(has ? fmt::format("{:.4f}", it->second.at(name)) : "-");
+    }
+    rows.push_back(std::move(row));
+  }
+  std::vector<std::string> header = {"metric (median over seeds)", ""};
+  header.insert(header.end(), result.plan.estimators.begin(), result.plan.estimators.end());
+  return "<h3>All metrics</h3>\n" + html_table(header, rows);
 }
 
 std::string scenario_section(const RunPlan& plan, const std::string& scenario_name, const std::filesystem::path& out_dir) {
@@ -175,7 +201,8 @@ std::string report_html(const SuiteResult& result, const std::filesystem::path& 
     for (const auto& f : table.failures) html += "<li>" + escape(f) + "</li>\n";
     html += "</ul>\n";
   }
-  for (const auto& scenario : result.plan.scenarios) html += scenario_section(result.plan, scenario, out_dir);
+  for (const auto& scenario : result.plan.scenarios)
+    html += scenario_section(result.plan, scenario, out_dir) + all_metrics_table(result, sim::load_scenario(scenario).name);
   return html + kSelfCheck + "\n</body></html>\n";
 }
 

@@ -18,6 +18,14 @@ double percentile(std::vector<double> values, double pct) {
   return values[std::clamp<std::size_t>(rank, 1, values.size()) - 1];
 }
 
+const std::vector<std::string>& headline_metrics() {
+  static const std::vector<std::string> names = {
+      "ate_rmse_m",      "max_error_m",      "final_error_m",     "max_excursion_x_m", "ape_aligned_rmse_m",
+      "rpe_5m_rmse_m",   "vertical_rmse_m",  "outage_drift_pct",  "attitude_rmse_deg", "heading_rmse_deg",
+      "detection_f1",    "detection_latency_s"};
+  return names;
+}
+
 ScoreTable score_table(const SuiteResult& result) {
   // group by (scenario, estimator) in first-appearance order
   std::vector<std::pair<std::string, std::string>> keys;
@@ -27,9 +35,13 @@ ScoreTable score_table(const SuiteResult& result) {
     const auto key = std::make_pair(r.scenario, r.estimator);
     if (!groups.count(key)) keys.push_back(key);
     groups[key].push_back(&r);
-    for (const auto& m : r.metrics)
-      if (std::find(metric_names.begin(), metric_names.end(), m.first) == metric_names.end()) metric_names.push_back(m.first);
   }
+  for (const auto& name : headline_metrics())
+    for (const auto& r : result.runs)
+      if (std::any_of(r.metrics.begin(), r.metrics.end(), [&](const auto& m) { return m.first == name; })) {
+        metric_names.push_back(name);
+        break;
+      }
   ScoreTable table;
   table.header = {"scenario", "estimator", "seeds", "failed"};
   table.header.insert(table.header.end(), metric_names.begin(), metric_names.end());
@@ -44,7 +56,7 @@ ScoreTable score_table(const SuiteResult& result) {
       }
       for (const auto& [name, value] : r->metrics) {
         const auto i = static_cast<std::size_t>(std::find(metric_names.begin(), metric_names.end(), name) - metric_names.begin());
-        if (!std::isnan(value)) values[i].push_back(value);  // undefined: left out
+        if (i < metric_names.size() && !std::isnan(value)) values[i].push_back(value);  // undefined: left out
       }
     }
     std::vector<std::string> row = {key.first, key.second, std::to_string(runs.size()), std::to_string(failed)};

@@ -14,6 +14,10 @@ struct ScoreTable {
   std::vector<std::string> failures;  // one line per failed run
 };
 
+// The scoreboard's columns, in this order, where any run has them; results.json and the
+// report's per-scenario tables carry every metric.
+const std::vector<std::string>& headline_metrics();
+
 ScoreTable score_table(const SuiteResult& result);
 std::string scoreboard_markdown(const SuiteResult& result);
 

@@ -63,6 +63,44 @@ TEST(Metrics, RpeOfAScaleErrorIsTheScaleTimesDelta) {
   EXPECT_TRUE(std::isnan(rpe_rmse_m(est, truth, 100.0)));
 }
 
+// BROAD's definitions on closed-form rotations: a pure yaw error is all heading, a pure
+// tilt all inclination.
+TEST(Metrics, BroadAttitudeErrorSplitsHeadingAndInclination) {
+  const Quat truth(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
+  const Quat yawed = Quat(Eigen::AngleAxisd(5.0 * 3.14159265358979323846 / 180, Vec3::UnitZ())) * truth;
+  const Quat tilted = Quat(Eigen::AngleAxisd(3.0 * 3.14159265358979323846 / 180, Vec3::UnitX())) * truth;
+  const AttitudeError y = broad_attitude_error(yawed, truth), t = broad_attitude_error(tilted, truth);
+  EXPECT_NEAR(y.total_deg, 5.0, 1e-9);
+  EXPECT_NEAR(y.heading_deg, 5.0, 1e-9);
+  EXPECT_NEAR(y.inclination_deg, 0.0, 1e-6);
+  EXPECT_NEAR(t.total_deg, 3.0, 1e-9);
+  EXPECT_NEAR(t.heading_deg, 0.0, 1e-9);
+  EXPECT_NEAR(t.inclination_deg, 3.0, 1e-9);
+  EXPECT_NEAR(broad_attitude_error(truth, truth).total_deg, 0.0, 1e-6);
+}
+
+TEST(Metrics, VerticalRmseAndAttitudeOnlyWithAttitude) {
+  const Truth truth = straight_truth();
+  Track track;
+  track.samples = {{from_seconds(1.0), Vec3(0.1, 0, 3), {}}, {from_seconds(2.0), Vec3(0.2, 0, -4), {}}};
+  const Metrics m = vertical_and_attitude_metrics(track, truth);
+  ASSERT_EQ(m.size(), 1u);
+  EXPECT_NEAR(m[0].second, std::sqrt(12.5), 1e-12);
+  for (auto& s : track.samples) s.q_nb = Quat::Identity();
+  EXPECT_EQ(vertical_and_attitude_metrics(track, truth).size(), 4u);
+}
+
+TEST(Metrics, OutageDriftIsTheWorstErrorOverTheDistanceInTheOutage) {
+  const Truth truth = straight_truth();  // 1 m/s
+  Track track;
+  for (int k = 0; k <= 10; ++k) track.samples.push_back({from_seconds(k), Vec3(k + (k >= 4 && k < 6 ? 0.5 * (k - 3) : 0.0), 0, 0), {}});
+  const Metrics m = outage_metrics(track, truth, {{3.0, 7.0}});  // 4 m travelled, worst error 1.0 m at t = 5
+  ASSERT_EQ(m.size(), 2u);
+  EXPECT_NEAR(m[0].second, 1.0, 1e-9);
+  EXPECT_NEAR(m[1].second, 25.0, 1e-6);
+  EXPECT_TRUE(outage_metrics(track, truth, {}).empty());
+}
+
 TEST(Scoreboard, PercentilesAreNearestRank) {
   EXPECT_DOUBLE_EQ(percentile({3, 1, 2}, 50), 2);
   EXPECT_DOUBLE_EQ(percentile({4, 1, 2, 3}, 50), 2.5);
