@@ -1,5 +1,6 @@
 # navbench_bench: metrics, pipeline and suite runner; the navbench command; benchmarks.
 add_library(navbench_bench
+  detection_metrics.cpp
   metrics.cpp
   pipeline.cpp
   scoreboard.cpp

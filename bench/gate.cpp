@@ -15,9 +15,16 @@
 namespace navbench::bench {
 
 const std::vector<std::string>& gated_metrics() {
-  static const std::vector<std::string> names = {"ate_rmse_m",    "max_error_m",        "final_error_m",   "ape_aligned_rmse_m",
-                                                 "rpe_5m_rmse_m", "outage_max_error_m", "outage_drift_pct"};
+  static const std::vector<std::string> names = {
+      "ate_rmse_m",          "max_error_m",        "final_error_m",     "ape_aligned_rmse_m",
+      "rpe_5m_rmse_m",       "outage_max_error_m", "outage_drift_pct",  "vertical_rmse_m",
+      "attitude_rmse_deg",   "heading_rmse_deg",   "detection_f1",      "detection_recall",
+      "detection_precision", "detection_latency_s", "detection_false_alarms_per_min"};
   return names;
+}
+
+bool higher_is_better(const std::string& metric) {
+  return metric == "detection_f1" || metric == "detection_recall" || metric == "detection_precision";
 }
 
 std::filesystem::path default_baseline_path() { return project_root() / "bench" / "baseline.json"; }
@@ -78,12 +85,14 @@ std::vector<Regression> find_regressions(const SuiteResult& result, const Baseli
       if (found == now.end()) continue;
       const auto& current = found->second;
       if (const auto e = scenario.expect.find(estimator); e != scenario.expect.end())
-        for (const auto& [metric, limit] : e->second) {
+        for (const auto& [name, limit] : e->second) {
+          const bool lower_limit = name.rfind("min_", 0) == 0;
+          const std::string metric = lower_limit ? name.substr(4) : name;
           const auto it = current.find(metric);
           if (it == current.end())
             out.push_back({scenario_name, estimator, metric, limit, 0, limit, "expect: the run produced no such metric"});
-          else if (it->second > limit)
-            out.push_back({scenario_name, estimator, metric, limit, it->second, limit, "expect"});
+          else if (lower_limit ? it->second < limit : it->second > limit)
+            out.push_back({scenario_name, estimator, metric, limit, it->second, limit, lower_limit ? "expect (minimum)" : "expect"});
         }
       if (!baseline) continue;
       const auto b = baseline->medians.find(key);
@@ -91,8 +100,13 @@ std::vector<Regression> find_regressions(const SuiteResult& result, const Baseli
       for (const auto& [metric, reference] : b->second) {
         const auto it = current.find(metric);
         if (it == current.end()) continue;
-        const double allowed = reference * (1.0 + baseline->tolerance_rel) + baseline->tolerance_abs_m;
-        if (it->second > allowed) out.push_back({scenario_name, estimator, metric, reference, it->second, allowed, "baseline"});
+        if (higher_is_better(metric)) {
+          const double allowed = reference * (1.0 - baseline->tolerance_rel) - baseline->tolerance_abs_m;
+          if (it->second < allowed) out.push_back({scenario_name, estimator, metric, reference, it->second, allowed, "baseline (minimum)"});
+        } else {
+          const double allowed = reference * (1.0 + baseline->tolerance_rel) + baseline->tolerance_abs_m;
+          if (it->second > allowed) out.push_back({scenario_name, estimator, metric, reference, it->second, allowed, "baseline"});
+        }
       }
     }
   }

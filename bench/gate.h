@@ -29,6 +29,9 @@ struct Regression {
 };
 
 const std::vector<std::string>& gated_metrics();
+// Metrics where higher is better (detection quality): a drop beyond the tolerance regresses,
+// and an expect: key "min_NAME" is a lower limit.
+bool higher_is_better(const std::string& metric);
 
 std::filesystem::path default_baseline_path();
 Baseline read_baseline(const std::filesystem::path& path);

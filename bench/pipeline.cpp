@@ -5,6 +5,7 @@
 #include <fstream>
 #include <mutex>
 
+#include "bench/detection_metrics.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/track_io.h"
@@ -81,6 +82,7 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
   start = std::chrono::steady_clock::now();
   std::filesystem::create_directories(dir);
   sensormodel::write_recording(dir.string(), recording);
+  sensormodel::write_disturbance_key(dir.string(), recording);
   const Truth truth_out = sim::decimate(truth, scenario.truth_rate_hz);
   write_truth_csv(dir / "truth.csv", truth_out);
   write_truth_tum(dir / "truth.tum", truth_out);
@@ -98,8 +100,11 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   auto result = estimator::run_on_recording(*estimator, recording_dir);
   EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage};
   std::filesystem::create_directories(out_dir);
-  write_track_csv(out_dir / "estimate.csv", result.estimate.track);
-  write_track_tum(out_dir / "estimate.tum", result.estimate.track);
+  if (!result.estimate.track.samples.empty()) {
+    write_track_csv(out_dir / "estimate.csv", result.estimate.track);
+    write_track_tum(out_dir / "estimate.tum", result.estimate.track);
+  }
+  if (!result.estimate.detections.empty()) write_detections(out_dir / "detections.csv", result.estimate.detections);
   write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
   out.wall_s = seconds_since(start);
   return out;
@@ -117,12 +122,21 @@ std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
 }
 
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
-  const Truth truth = read_truth_csv(recording_dir / "truth.csv");
-  const auto csv = estimate_dir / "estimate.csv";
-  const Track track = read_track(std::filesystem::exists(csv) ? csv : estimate_dir / "estimate.tum");
-  Metrics metrics = position_metrics(track, truth);
-  for (auto& m : vertical_and_attitude_metrics(track, truth)) metrics.push_back(std::move(m));
-  for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+  const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
+  const bool has_track = std::filesystem::exists(csv) || std::filesystem::exists(tum);
+  if (!has_track && !std::filesystem::exists(detections))
+    throw InputError(estimate_dir.string(), 0, "", "holds no estimate.csv, estimate.tum or detections.csv");
+  Metrics metrics;
+  if (has_track) {
+    const Truth truth = read_truth_csv(recording_dir / "truth.csv");
+    const Track track = read_track(std::filesystem::exists(csv) ? csv : tum);
+    metrics = position_metrics(track, truth);
+    for (auto& m : vertical_and_attitude_metrics(track, truth)) metrics.push_back(std::move(m));
+    for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+  }
+  const auto key = recording_dir / "disturbance.csv";
+  if (std::filesystem::exists(detections) && std::filesystem::exists(key))
+    for (auto& m : detection_metrics(read_disturbance_key(key), read_detections(detections))) metrics.push_back(std::move(m));
   return metrics;
 }
 

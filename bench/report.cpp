@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
+#include "bench/detection_metrics.h"
 #include "bench/gate.h"
 #include "bench/metrics.h"
 #include "bench/pipeline.h"
@@ -89,6 +90,55 @@ std::string calibration_section(const std::vector<std::string>& estimators, cons
   if (rows.empty()) return "";
   return "<h3>Calibration against the answer key</h3>\n" +
          html_table({"estimator", "accel axis", "scale (m/s^2/count)", "true scale", "offset (counts)", "true offset incl. mean gravity"}, rows);
+}
+
+// Where the scenario has magnetic disturbances: the timeline (true heading error, the
+// disturbed intervals shaded, each detector's flags) and the precision/recall curve over
+// the detector threshold (the disturbance study).
+std::string disturbance_plots(const RunPlan& plan, const std::filesystem::path& dir) {
+  const auto key_file = dir / "recording" / "disturbance.csv";
+  if (!std::filesystem::exists(key_file)) return "";
+  const auto labels = read_disturbance_key(key_file);
+  if (std::none_of(labels.begin(), labels.end(), [](const auto& l) { return l.disturbed; })) return "";
+  Plot timeline{"Magnetic disturbance timeline (disturbed shaded)", "time (s)", "heading error (deg)", {}, {}, false, 1300, 300};
+  Series error{"true heading error", {}, {}, palette(0)};
+  for (const auto& l : labels) {
+    error.x.push_back(to_seconds(l.t_ns));
+    error.y.push_back(l.heading_error_deg);
+  }
+  timeline.series.push_back(error);
+  for (std::size_t i = 0; i < labels.size(); ++i)
+    if (labels[i].disturbed && (i == 0 || !labels[i - 1].disturbed)) {
+      std::size_t j = i;
+      while (j + 1 < labels.size() && labels[j + 1].disturbed) ++j;
+      timeline.shaded_x.emplace_back(to_seconds(labels[i].t_ns), to_seconds(labels[j].t_ns));
+    }
+  Plot curve{"Disturbance study: precision against recall over the threshold (0.25x to 4x the gate)", "recall", "precision", {}, {}};
+  std::size_t colour = 1;
+  double level = 0.0;
+  for (const auto& name : plan.estimators) {
+    const auto file = dir / name / "detections.csv";
+    if (!std::filesystem::exists(file)) continue;
+    const auto detections = read_detections(file);
+    Series flags{name + " flags", {}, {}, palette(colour), false, true};
+    level -= 1.0;
+    for (const auto& d : detections)
+      if (d.flagged) {
+        flags.x.push_back(to_seconds(d.t_ns));
+        flags.y.push_back(level);
+      }
+    if (!flags.x.empty()) timeline.series.push_back(flags);
+    Series pr{name, {}, {}, palette(colour)};
+    for (const auto& [recall, precision] : precision_recall_curve(labels, detections)) {
+      pr.x.push_back(recall);
+      pr.y.push_back(precision);
+    }
+    if (!pr.x.empty()) curve.series.push_back(pr);
+    ++colour;
+  }
+  std::string html = "<div class=\"plots\">\n" + svg_plot(timeline);
+  if (!curve.series.empty()) html += svg_plot(curve);
+  return html + "</div>\n";
 }
 
 // Every metric's median over seeds for the scenario's estimators.
@@ -182,7 +232,7 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
   if (!error.shaded_x.empty()) error.title += " - GNSS outages shaded";
   html += "<div class=\"plots\">\n" + svg_plot(top) + svg_plot(east) + svg_plot(height);
   if (!error.series.empty()) html += svg_plot(error);
-  html += "</div>\n";
+  html += "</div>\n" + disturbance_plots(plan, dir);
   return html + calibration_section(plan.estimators, dir, truth);
 }
 

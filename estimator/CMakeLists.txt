@@ -1,6 +1,7 @@
 # navbench_estimator: reads recordings (never truth) and estimates tracks and calibration.
 add_library(navbench_estimator
   block_average.cpp
+  gyro_mag_detector.cpp
   parallel_double_solver.cpp
   recording_driver.cpp
   registry.cpp

@@ -16,8 +16,16 @@
 
 namespace navbench::estimator {
 
+// A disturbance detector's verdict on one board sample.
+struct Detection {
+  TimeNs t_ns = 0;
+  double score = 0.0;  // test statistic over its threshold: > 1 means flagged (1)
+  bool flagged = false;
+};
+
 struct Estimate {
-  Track track;                    // offline track
+  Track track;                    // offline track (empty for a pure detector)
+  std::vector<Detection> detections;  // magnetic-disturbance flags (detectors only)
   nlohmann::ordered_json calibration = nlohmann::ordered_json::object();  // what it estimated
 };
 

@@ -3,6 +3,7 @@ add_library(navbench_sensormodel
   board_model.cpp
   board_preset.cpp
   gnss_receiver.cpp
+  magnetic_disturbance.cpp
   triad.cpp
   wmm.cpp)
 target_link_libraries(navbench_sensormodel

@@ -7,6 +7,7 @@
 
 #include "common/atomic_file.h"
 #include "common/board_log.h"
+#include "common/csv.h"
 #include "common/recording_io.h"
 #include "sensormodel/wmm.h"
 
@@ -35,23 +36,34 @@ std::uint16_t quantise(double counts, int max_code) {
   return static_cast<std::uint16_t>(std::clamp(rounded, 0.0, static_cast<double>(max_code)));
 }
 
+// One board sample and the disturbance the magnetometer saw in it.
+struct Sampled {
+  BoardSample sample;
+  DisturbanceSample disturbance;
+};
+
 class BoardSampler {
  public:
-  BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT)
+  BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT,
+               const sim::MagneticSpec& magnetic)
       : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
         accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale),
         gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale),
         mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale),
-        field_n_uT_(field_n_uT) {}
+        field_n_uT_(field_n_uT), magnetic_(magnetic) {}
 
-  BoardSample at(TimeNs t_ns) {
+  Sampled at(TimeNs t_ns) {
     const TruthSample s = interpolate_truth(truth_, t_ns);
+    const Vec3 disturbance_n = disturbance_field_uT(magnetic_, s.p_n);
+    Sampled result;
+    result.disturbance = {to_seconds(t_ns), disturbance_n, heading_error_deg(field_n_uT_, disturbance_n), false};
+    result.disturbance.disturbed = std::abs(result.disturbance.heading_error_deg) > magnetic_.label_threshold_deg;
+    BoardSample& out = result.sample;
     const int max_code = sheet_.adc.max_code();
     const double temperature_counts = sheet_.degC_to_temperature_counts(s.temperature_degC);
     const Vec3 accel = accel_.counts(s.f_b / kStandardGravity_mps2, temperature_counts, streams_.accel_noise);
     const Vec3 gyro = gyro_.counts(s.omega_b * kRadToDeg, temperature_counts, streams_.gyro_noise);
-    const Vec3 mag = mag_.counts(s.q_nb.conjugate() * field_n_uT_, temperature_counts, streams_.mag_noise);
-    BoardSample out;
+    const Vec3 mag = mag_.counts(s.q_nb.conjugate() * (field_n_uT_ + disturbance_n), temperature_counts, streams_.mag_noise);
     out[LogColumn::kTemperature] =
         quantise(temperature_counts + errors_.temperature.noise_sigma_counts * streams_.temperature_noise.normal(), max_code);
     out[LogColumn::kAccelX] = quantise(accel.x(), max_code);
@@ -67,7 +79,7 @@ class BoardSampler {
       out.counts[static_cast<int>(LogColumn::kGas1) + i] = quantise(
           errors_.gas.mean_counts[static_cast<std::size_t>(i)] + errors_.gas.noise_sigma_counts * streams_.gas_noise.normal(),
           max_code);
-    return out;
+    return result;
   }
 
   AnswerKey key() const {
@@ -88,6 +100,7 @@ class BoardSampler {
   Streams& streams_;
   Triad accel_, gyro_, mag_;
   Vec3 field_n_uT_;
+  const sim::MagneticSpec& magnetic_;
 };
 
 std::vector<ReferencePoint> reference_points(const sim::ScenarioSpec& scenario, const Truth& truth, RandomStream& rng) {
@@ -110,17 +123,21 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   Streams streams(seed);
   const auto& o = scenario.origin;
   const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, scenario.date_year);
-  BoardSampler sampler(preset, truth, streams, field_n_uT);
+  BoardSampler sampler(preset, truth, streams, field_n_uT, scenario.magnetic);
   SensorRecording out;
   const double rate_hz = preset.datasheet.sample_rate_hz;
   const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));
   auto sample_time = [&](long k) { return from_seconds((static_cast<double>(k) + 0.5) / rate_hz); };
   // the recorder's cut first line: the end of the line before the first complete one
-  const std::string before = format_board_line(sampler.at(sample_time(-1)));
+  const std::string before = format_board_line(sampler.at(sample_time(-1)).sample);
   out.head_fragment = before.substr(before.size() / 2);
   out.samples.reserve(static_cast<std::size_t>(count));
-  for (long k = 0; k < count; ++k) out.samples.push_back(sampler.at(sample_time(k)));
-  const std::string after = format_board_line(sampler.at(sample_time(count)));
+  for (long k = 0; k < count; ++k) {
+    const Sampled s = sampler.at(sample_time(k));
+    out.samples.push_back(s.sample);
+    out.disturbance.push_back(s.disturbance);  // all undisturbed without dipoles: false alarms still count
+  }
+  const std::string after = format_board_line(sampler.at(sample_time(count)).sample);
   out.tail_fragment = after.substr(0, after.size() / 3);
   out.reference_points = reference_points(scenario, truth, streams.reference_points);
   out.gnss = simulate_gnss(scenario, truth, seed);
@@ -135,6 +152,15 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   out.key = sampler.key();
   out.key.sample_rate_hz = rate_hz;
   return out;
+}
+
+void write_disturbance_key(const std::string& dir, const SensorRecording& recording) {
+  if (recording.disturbance.empty()) return;
+  std::string text = csv_line({"t_s", "b_dist_e_uT", "b_dist_n_uT", "b_dist_u_uT", "heading_error_deg", "disturbed"});
+  for (const auto& d : recording.disturbance)
+    text += csv_line({csv_number(d.t_s), csv_number(d.field_n_uT.x()), csv_number(d.field_n_uT.y()), csv_number(d.field_n_uT.z()),
+                      csv_number(d.heading_error_deg), d.disturbed ? "1" : "0"});
+  write_file_atomic(std::filesystem::path(dir) / "disturbance.csv", text);
 }
 
 void write_recording(const std::string& dir, const SensorRecording& recording) {

@@ -8,6 +8,7 @@
 #include "common/truth.h"
 #include "sensormodel/board_preset.h"
 #include "sensormodel/gnss_receiver.h"
+#include "sensormodel/magnetic_disturbance.h"
 #include "sensormodel/triad.h"
 #include "sim/scenario.h"
 
@@ -27,6 +28,7 @@ struct SensorRecording {
   std::string tail_fragment;         // the cut last line
   std::vector<ReferencePoint> reference_points;
   GnssRecord gnss;                   // empty when the scenario has no receiver
+  std::vector<DisturbanceSample> disturbance;  // per board sample (all undisturbed without dipoles)
   SessionInfo session;
   AnswerKey key;
 };
@@ -35,6 +37,9 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
                        std::uint64_t seed);
 
 // Writes board.log, reference_points.csv, recording.json and (with GNSS) gnss.nmea into `dir`.
+void write_recording(const std::string& dir, const SensorRecording& recording);
+// The disturbance answer key (disturbance.csv), for scoring only.
+void write_disturbance_key(const std::string& dir, const SensorRecording& recording);
 void write_recording(const std::string& dir, const SensorRecording& recording);
 
 }  // namespace navbench::sensormodel

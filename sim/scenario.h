@@ -63,6 +63,7 @@ struct WalkerSpec {
   double board_mass_kg = 0.15;        // board mass (kg)
   double board_lever_m = 0.04;        // wrist-to-board-centre distance (m)
   double vibration_rms_mps2 = 0.0;    // vertical vibration of the carrier while moving, 8-20 Hz (m/s^2 RMS)
+  double still_until_s = 0.0;         // the board rests until then; the hand's wander fades in over 2 s (s)
   template <class V> void visit(V& v) {
     v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
     v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
@@ -76,6 +77,7 @@ struct WalkerSpec {
     v("board_mass_kg", board_mass_kg, "board mass (kg)", 0.01, 5.0);
     v("board_lever_m", board_lever_m, "wrist-to-board-centre distance (m)", 0.0, 0.3);
     v("vibration_rms_mps2", vibration_rms_mps2, "vertical vibration while moving, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
+    v("still_until_s", still_until_s, "board at rest until then (a static start); the hand's wander fades in over 2 s (s)", 0.0, 1e6);
   }
 };
 
@@ -130,6 +132,25 @@ struct GnssSpec {
   }
 };
 
+// A static magnetic dipole near the path (a parked car, a steel door frame, a lamp post).
+struct DipoleSpec {
+  Vec3 position_m = Vec3::Zero();  // ENU (m)
+  Vec3 moment_Am2 = Vec3::Zero();  // magnetic moment, ENU (A m^2)
+  template <class V> void visit(V& v) {
+    v("position_m", position_m, "dipole position, ENU (m)");
+    v("moment_Am2", moment_Am2, "magnetic moment, ENU (A m^2)");
+  }
+};
+
+struct MagneticSpec {
+  std::vector<DipoleSpec> dipoles;
+  double label_threshold_deg = 2.0;  // a sample is "disturbed" when the heading error exceeds this (deg)
+  template <class V> void visit(V& v) {
+    v("dipoles", dipoles, "static dipoles (closed-form dipole field)");
+    v("label_threshold_deg", label_threshold_deg, "heading error that labels a sample disturbed (deg)", 0.01, 180.0);
+  }
+};
+
 struct ReferencePointSpec {
   double t_s = 0.0;       // time the board is at a known point (s)
   double sigma_m = 0.02;  // how well the user knows the point, per coordinate (m)
@@ -156,6 +177,7 @@ struct ScenarioSpec {
   WalkerSpec walker;
   TrolleySpec trolley;
   GnssSpec gnss;
+  MagneticSpec magnetic;
   std::vector<ReferencePointSpec> reference_points;
   Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
   // CI gate: estimator -> metric -> largest accepted median over seeds (unit of the metric)
@@ -177,6 +199,7 @@ struct ScenarioSpec {
     v("walker", walker, "walker platform parameters");
     v("trolley", trolley, "trolley platform parameters");
     v("gnss", gnss, "GNSS receiver");
+    v("magnetic", magnetic, "magnetic disturbances");
     v("reference_points", reference_points, "times at which the user knows the board position");
     v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
     v("expect", expect, "CI gate: estimator -> metric -> largest accepted median over seeds", 0.0, 1e9);

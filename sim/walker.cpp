@@ -43,7 +43,7 @@ class WalkerReference {
         vibration_rng_(seed, "platform.vibration"),
         // position RMS of a vibration whose acceleration RMS is given, at the band's centre
         vibration_(spec.walker.vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
-        yaw0_(spec.path.yaw_deg * kDegToRad) {
+        yaw0_(spec.path.yaw_deg * kDegToRad), still_until_s_(spec.walker.still_until_s) {
     const Vec3 lever(spec.walker.board_lever_m, 0, 0);
     board_offset_n_ = Eigen::AngleAxisd(yaw0_, Vec3::UnitZ()) * (kHandOffset_m + lever);
   }
@@ -59,9 +59,10 @@ class WalkerReference {
     }
     r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t);
     r.torso[3] = {yaw0_, 0.0, 0.0};
-    r.wrist[0] = yaw_.at(t);
-    r.wrist[1] = pitch_.at(t);
-    r.wrist[2] = roll_.at(t);
+    const Kin hand = hand_gate(t);
+    r.wrist[0] = hand * yaw_.at(t);
+    r.wrist[1] = hand * pitch_.at(t);
+    r.wrist[2] = hand * roll_.at(t);
     r.stationary = s.stationary;
     return r;
   }
@@ -74,7 +75,19 @@ class WalkerReference {
   RandomStream vibration_rng_;
   Wander vibration_;
   double yaw0_;
+  double still_until_s_;
   Vec3 board_offset_n_;
+
+  // 0 while the board rests, then a quintic smoothstep to 1 over 2 s (continuous acceleration)
+  Kin hand_gate(double t) const {
+    if (still_until_s_ <= 0.0) return {1.0, 0.0, 0.0};
+    constexpr double kFade_s = 2.0;
+    const double u = (t - still_until_s_) / kFade_s;
+    if (u <= 0.0) return {};
+    if (u >= 1.0) return {1.0, 0.0, 0.0};
+    return {u * u * u * (10 + u * (-15 + 6 * u)), 30 * u * u * (1 - u) * (1 - u) / kFade_s,
+            60 * u * (1 - u) * (1 - 2 * u) / (kFade_s * kFade_s)};
+  }
 };
 
 // Computed torque for the torso (exact tracking of its reference) and a spring-damper with

@@ -23,11 +23,13 @@ navbench_test(test_sim
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/wmm_test.cpp
-  sensormodel/gnss_receiver_test.cpp)
+  sensormodel/gnss_receiver_test.cpp
+  sensormodel/magnetic_disturbance_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp
   estimator/parallel_double_test.cpp
-  estimator/thesis_parallel_double_scenario_test.cpp)
+  estimator/thesis_parallel_double_scenario_test.cpp
+  estimator/gyro_mag_detector_test.cpp)
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp
@@ -35,5 +37,6 @@ navbench_test(test_bench
   bench/gate_test.cpp
   bench/external_test.cpp
   bench/shard_test.cpp
-  bench/report_test.cpp)
+  bench/report_test.cpp
+  bench/detection_metrics_test.cpp)
 add_dependencies(test_bench navbench)

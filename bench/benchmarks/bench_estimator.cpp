@@ -1,9 +1,15 @@
-// thesis-parallel-double on recordings of growing length, up to the 10.5 h (2.8 M samples)
+// The estimators' costs. thesis-parallel-double's solver on recordings of growing length, up to the 10.5 h (2.8 M samples)
 // that exhausted the seed's MATLAB. Items are samples.
 #include <benchmark/benchmark.h>
 
 #include "common/random_stream.h"
+#include <filesystem>
+
+#include "bench/pipeline.h"
 #include "estimator/parallel_double_solver.h"
+#include "estimator/recording_driver.h"
+#include "estimator/registry.h"
+#include "sim/scenario.h"
 
 namespace {
 
@@ -32,5 +38,20 @@ void BM_ParallelDoubleSolve(benchmark::State& state) {
 BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
+
+// The disturbance detector on a simulated walk (items: board samples).
+void BM_GyroMagDetector(benchmark::State& state) {
+  const auto dir = std::filesystem::temp_directory_path() / "navbench_bench_detector";
+  navbench::bench::simulate_to_dir(navbench::sim::load_scenario("walk_magnetic_disturbances"), 1, dir);
+  long samples = 0;
+  for (auto _ : state) {
+    auto detector = navbench::estimator::make_estimator("gyro-mag-consistency");
+    const auto result = navbench::estimator::run_on_recording(*detector, dir);
+    samples += result.log_report.samples;
+    benchmark::DoNotOptimize(result.estimate.detections.data());
+  }
+  state.SetItemsProcessed(samples);
+}
+BENCHMARK(BM_GyroMagDetector)->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

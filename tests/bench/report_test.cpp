@@ -39,13 +39,15 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   const std::string dom = render_dom(dir / "report.html", dir / "chromium-profile");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-plots=\"(\\d+)\" data-plots-ok=\"(\\d+)\""))) << dom.substr(0, 500);
-  // 3 scenarios x (top view, east, height, error)
-  EXPECT_EQ(m[1].str(), "12");
+  // 4 scenarios x (top view, east, height, error), and the disturbance timeline and study
+  EXPECT_EQ(m[1].str(), "18");
   EXPECT_EQ(m[2].str(), m[1].str());
   EXPECT_NE(dom.find("Scoreboard"), std::string::npos);
   EXPECT_NE(dom.find("Calibration against the answer key"), std::string::npos);
   EXPECT_NE(dom.find("GNSS outages shaded"), std::string::npos);
   EXPECT_NE(dom.find("class=\"shade\""), std::string::npos);
+  EXPECT_NE(dom.find("Magnetic disturbance timeline"), std::string::npos);
+  EXPECT_NE(dom.find("Disturbance study"), std::string::npos);
 }
 
 }  // namespace

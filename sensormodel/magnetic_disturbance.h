@@ -1,0 +1,28 @@
+#pragma once
+// Magnetic disturbances in the scenario: static dipoles, closed form
+//   B(r) = mu0 / (4 pi) * (3 (m . u) u - m) / |r|^3,  u = r / |r|,  r = p - p_dipole,
+// which is 0.1 * (3 (m . u) u - m) / |r|^3 uT for m in A m^2 and r in m. The per-sample
+// answer key holds the disturbance field and the heading error it causes for a compass
+// that levels itself perfectly (heading of the horizontal field, Earth + disturbance vs Earth).
+#include <vector>
+
+#include "common/frames.h"
+#include "sim/scenario.h"
+
+namespace navbench::sensormodel {
+
+// Dipole field at p_n (uT, ENU); within 5 cm of a dipole the distance is held at 5 cm.
+Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n);
+Vec3 disturbance_field_uT(const sim::MagneticSpec& spec, const Vec3& p_n);
+
+// Heading change (deg, wrapped to +-180) that a disturbance adds to the Earth field's.
+double heading_error_deg(const Vec3& earth_n_uT, const Vec3& disturbance_n_uT);
+
+struct DisturbanceSample {
+  double t_s = 0.0;
+  Vec3 field_n_uT = Vec3::Zero();
+  double heading_error_deg = 0.0;
+  bool disturbed = false;
+};
+
+}  // namespace navbench::sensormodel
