@@ -7,6 +7,7 @@
 
 #include "bench/detection_metrics.h"
 #include "common/atomic_file.h"
+#include "common/board_datasheet.h"
 #include "common/error.h"
 #include "common/track_io.h"
 #include "common/truth_io.h"
@@ -121,6 +122,34 @@ std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
   return outages;
 }
 
+// Accelerometer calibration against the answer key, where the estimator reports one:
+// cal_accel_{x,y,z}_scale_err_pct (relative to the true scale) and
+// cal_accel_{x,y,z}_offset_err_counts (against the true zero plus the mean gravity
+// projection, which a parallel-board method folds into its offset).
+Metrics calibration_metrics(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir,
+                            const Truth& truth) {
+  std::ifstream cal_in(estimate_dir / "calibration.json"), meta_in(recording_dir / "meta.json");
+  if (!cal_in || !meta_in) return {};
+  const auto cal = nlohmann::json::parse(cal_in, nullptr, false), meta = nlohmann::json::parse(meta_in, nullptr, false);
+  if (cal.is_discarded() || meta.is_discarded() || !cal.contains("accel") || !meta.contains("answer_key")) return {};
+  Vec3 mean_f = Vec3::Zero();
+  for (const auto& s : truth.samples) mean_f += s.f_b;
+  mean_f /= static_cast<double>(truth.samples.size());
+  const auto& key = meta["answer_key"];
+  Metrics m;
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const auto& c = cal["accel"][axes[a]];
+    const double true_scale = key["accel_scale_mps2_per_count"][a].get<double>();
+    const double true_offset = key["accel"]["zero_counts"][a].get<double>() +
+                               key["accel"]["counts_per_unit"][a].get<double>() * mean_f[a] / kStandardGravity_mps2;
+    m.emplace_back(fmt::format("cal_accel_{}_scale_err_pct", axes[a]),
+                   100.0 * (c["scale_mps2_per_count"].get<double>() / true_scale - 1.0));
+    m.emplace_back(fmt::format("cal_accel_{}_offset_err_counts", axes[a]), c["offset_counts"].get<double>() - true_offset);
+  }
+  return m;
+}
+
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
   const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
   const bool has_track = std::filesystem::exists(csv) || std::filesystem::exists(tum);
@@ -133,6 +162,7 @@ Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesy
     metrics = position_metrics(track, truth);
     for (auto& m : vertical_and_attitude_metrics(track, truth)) metrics.push_back(std::move(m));
     for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+    for (auto& m : calibration_metrics(recording_dir, estimate_dir, truth)) metrics.push_back(std::move(m));
   }
   const auto key = recording_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

@@ -227,11 +227,25 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
     }
     top.series.push_back(refs);
   }
-  for (const auto& o : read_outages(dir / "recording" / "meta.json"))
+  const auto outages = read_outages(dir / "recording" / "meta.json");
+  for (const auto& o : outages)
     for (Plot* p : {&east, &height, &error}) p->shaded_x.emplace_back(o.start_s, o.end_s);
   if (!error.shaded_x.empty()) error.title += " - GNSS outages shaded";
+  // error growth against the time since the last fix before each outage
+  Plot growth{"Error growth during GNSS outages", "time since the last fix (s)", "error (m)", {}, {}};
+  for (const auto& e : error.series) {
+    Series g{e.name, {}, {}, e.color};
+    for (const auto& o : outages)
+      for (std::size_t i = 0; i < e.x.size(); ++i)
+        if (e.x[i] >= o.start_s && e.x[i] < o.end_s) {
+          g.x.push_back(e.x[i] - o.start_s);
+          g.y.push_back(e.y[i]);
+        }
+    if (!g.x.empty()) growth.series.push_back(g);
+  }
   html += "<div class=\"plots\">\n" + svg_plot(top) + svg_plot(east) + svg_plot(height);
   if (!error.series.empty()) html += svg_plot(error);
+  if (!growth.series.empty()) html += svg_plot(growth);
   html += "</div>\n" + disturbance_plots(plan, dir);
   return html + calibration_section(plan.estimators, dir, truth);
 }

@@ -19,6 +19,7 @@ void add_merge(CLI::App& app, Action& action);
 void add_list(CLI::App& app, Action& action);
 void add_interpolate(CLI::App& app, Action& action);
 void add_convert_wmm(CLI::App& app, Action& action);
+void add_plot(CLI::App& app, Action& action);
 
 // "X,Y,Z" -> vector; throws CLI::ValidationError naming the option.
 Vec3 parse_vec3(const std::string& text, const std::string& option);

@@ -30,6 +30,7 @@ int main(int argc, char** argv) {
   navbench::cli::add_list(app, action);
   navbench::cli::add_interpolate(app, action);
   navbench::cli::add_convert_wmm(app, action);
+  navbench::cli::add_plot(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

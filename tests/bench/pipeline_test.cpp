@@ -1,4 +1,5 @@
 // End-to-end through the navbench command: simulate, estimate, score, run, interpolate.
+#include <algorithm>
 #include <fstream>
 
 #include <gtest/gtest.h>
@@ -75,6 +76,18 @@ TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
   EXPECT_TRUE(results["runs"][2]["metrics"].contains("ate_rmse_m"));
   EXPECT_TRUE(std::filesystem::exists(one / "scoreboard.md"));
   EXPECT_TRUE(std::filesystem::exists(one / "timing.json"));
+}
+
+TEST(Pipeline, PlotDrawsTheTruthPath) {
+  const auto rec = fresh_dir("plot");
+  ASSERT_EQ(run_navbench("simulate --scenario trolley_out_and_back --out " + rec.string()).exit_code, 0);
+  const auto r = run_navbench("plot --in " + rec.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const std::string svg = read_file(rec / "truth.svg");
+  EXPECT_EQ(svg.rfind("<svg", 0), 0u);
+  EXPECT_EQ(std::count(svg.begin(), svg.end(), '\n') > 10, true);
+  EXPECT_NE(svg.find("<polyline class=\"series\""), std::string::npos);
+  EXPECT_NE(svg.find("Truth path from above"), std::string::npos);
 }
 
 TEST(Pipeline, InterpolateIsTheSeedsCall) {
