@@ -19,12 +19,13 @@ const std::vector<std::string>& gated_metrics() {
       "ate_rmse_m",          "max_error_m",        "final_error_m",     "ape_aligned_rmse_m",
       "rpe_5m_rmse_m",       "outage_max_error_m", "outage_drift_pct",  "vertical_rmse_m",
       "attitude_rmse_deg",   "heading_rmse_deg",   "detection_f1",      "detection_recall",
-      "detection_precision", "detection_latency_s", "detection_false_alarms_per_min"};
+      "detection_precision", "detection_latency_s", "detection_false_alarms_per_min", "floor_correct_pct"};
   return names;
 }
 
 bool higher_is_better(const std::string& metric) {
-  return metric == "detection_f1" || metric == "detection_recall" || metric == "detection_precision";
+  return metric == "detection_f1" || metric == "detection_recall" || metric == "detection_precision" ||
+         metric == "floor_correct_pct";
 }
 
 std::filesystem::path default_baseline_path() { return project_root() / "bench" / "baseline.json"; }

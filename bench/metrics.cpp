@@ -32,11 +32,14 @@ AttitudeError broad_attitude_error(const Quat& q_est_nb, const Quat& q_true_nb) 
   return out;
 }
 
-Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth) {
-  double up_sq = 0, total_sq = 0, heading_sq = 0, incl_sq = 0;
+Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth, double floor_height_m) {
+  double up_sq = 0, total_sq = 0, heading_sq = 0, incl_sq = 0, floors_right = 0;
   bool attitude = true;
+  const double z0 = track.samples.front().p_n.z();
+  const bool floors_change = std::any_of(truth.samples.begin(), truth.samples.end(), [](const auto& s) { return s.floor != 0; });
   for (const auto& s : track.samples) {
     const TruthSample t = interpolate_truth(truth, s.t_ns);
+    floors_right += std::lround((s.p_n.z() - z0) / floor_height_m) == t.floor;
     up_sq += (s.p_n.z() - t.p_n.z()) * (s.p_n.z() - t.p_n.z());
     if (!s.q_nb) {
       attitude = false;
@@ -49,6 +52,7 @@ Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth) {
   }
   const double n = static_cast<double>(track.samples.size());
   Metrics m = {{"vertical_rmse_m", std::sqrt(up_sq / n)}};
+  if (floors_change) m.emplace_back("floor_correct_pct", 100.0 * floors_right / n);
   if (attitude)
     m.insert(m.end(), {{"attitude_rmse_deg", std::sqrt(total_sq / n)},
                        {"heading_rmse_deg", std::sqrt(heading_sq / n)},

@@ -29,11 +29,12 @@ PositionErrors position_errors(const Track& track, const Truth& truth);
 // the truth travels less than 5 m).
 Metrics position_metrics(const Track& track, const Truth& truth);
 
-// vertical_rmse_m: RMSE of the up error. With attitude in every estimate sample, the BROAD
+// vertical_rmse_m: RMSE of the up error; floor_correct_pct: where the truth changes floor,
+// the share of estimate samples whose floor (round((z - z_start) / floor height)) is right. With attitude in every estimate sample, the BROAD
 // orientation errors (../shared/data/README.md): q_err = q_est * conj(q_true) (earth frame),
 // total 2 acos|w|, heading 2 atan|z / w|, inclination 2 acos sqrt(w^2 + z^2), RMSE in deg:
 // attitude_rmse_deg, heading_rmse_deg, inclination_rmse_deg.
-Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth);
+Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth, double floor_height_m = 3.0);
 
 struct AttitudeError {
   double total_deg = 0, heading_deg = 0, inclination_deg = 0;

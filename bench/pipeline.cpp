@@ -53,6 +53,7 @@ nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_
           {"duration_s", scenario.duration_s},
           {"sample_rate_hz", k.sample_rate_hz},
           {"samples", rec.samples.size()},
+          {"floor_height_m", scenario.floor_height_m},
           {"answer_key",
            {{"accel", triad_json(k.accel)},
             {"gyro", triad_json(k.gyro)},
@@ -150,6 +151,12 @@ Metrics calibration_metrics(const std::filesystem::path& recording_dir, const st
   return m;
 }
 
+double read_floor_height(const std::filesystem::path& meta_file) {
+  std::ifstream in(meta_file);
+  const auto meta = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
+  return meta.is_object() ? meta.value("floor_height_m", 3.0) : 3.0;
+}
+
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
   const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
   const bool has_track = std::filesystem::exists(csv) || std::filesystem::exists(tum);
@@ -160,7 +167,7 @@ Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesy
     const Truth truth = read_truth_csv(recording_dir / "truth.csv");
     const Track track = read_track(std::filesystem::exists(csv) ? csv : tum);
     metrics = position_metrics(track, truth);
-    for (auto& m : vertical_and_attitude_metrics(track, truth)) metrics.push_back(std::move(m));
+    for (auto& m : vertical_and_attitude_metrics(track, truth, read_floor_height(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
     for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
     for (auto& m : calibration_metrics(recording_dir, estimate_dir, truth)) metrics.push_back(std::move(m));
   }

@@ -26,6 +26,7 @@ TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns) {
   out.omega_b = (1 - u) * a.omega_b + u * b.omega_b;
   out.temperature_degC = (1 - u) * a.temperature_degC + u * b.temperature_degC;
   out.stationary = a.stationary && b.stationary;
+  out.floor = u < 0.5 ? a.floor : b.floor;
   return out;
 }
 

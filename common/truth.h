@@ -17,6 +17,7 @@ struct TruthSample {
   Vec3 omega_b = Vec3::Zero();    // angular rate of the board w.r.t. ENU, board frame (rad/s)
   double temperature_degC = 0.0;  // board temperature (degC)
   bool stationary = false;        // the platform stands still (reference speed zero)
+  int floor = 0;                  // storey: round((z - z_start) / floor height)
 };
 
 struct Truth {

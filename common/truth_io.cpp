@@ -1,5 +1,7 @@
 #include "common/truth_io.h"
 
+#include <cmath>
+
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/error.h"
@@ -11,7 +13,7 @@ const std::vector<std::string> kTruthHeader = {
     "t_s",          "p_e_m",        "p_n_m",        "p_u_m",           "v_e_mps",   "v_n_mps",
     "v_u_mps",      "qw",           "qx",           "qy",              "qz",        "f_x_mps2",
     "f_y_mps2",     "f_z_mps2",     "omega_x_rads", "omega_y_rads",    "omega_z_rads",
-    "temperature_degC", "stationary"};
+    "temperature_degC", "stationary", "floor"};
 
 }  // namespace
 
@@ -26,7 +28,7 @@ void write_truth_csv(const std::filesystem::path& path, const Truth& truth) {
                       csv_number(s.q_nb.y()), csv_number(s.q_nb.z()), csv_number(s.f_b.x()),
                       csv_number(s.f_b.y()), csv_number(s.f_b.z()), csv_number(s.omega_b.x()),
                       csv_number(s.omega_b.y()), csv_number(s.omega_b.z()),
-                      csv_number(s.temperature_degC), s.stationary ? "1" : "0"});
+                      csv_number(s.temperature_degC), s.stationary ? "1" : "0", std::to_string(s.floor)});
   }
   write_file_atomic(path, text);
 }
@@ -60,6 +62,7 @@ Truth read_truth_csv(const std::filesystem::path& path) {
     s.omega_b = {at(14), at(15), at(16)};
     s.temperature_degC = at(17);
     s.stationary = at(18) != 0.0;
+    s.floor = static_cast<int>(std::lround(at(19)));
     if (!truth.samples.empty() && s.t_ns <= truth.samples.back().t_ns)
       throw InputError(table.file, table.row_lines[r], "t_s", "time does not increase");
     truth.samples.push_back(s);

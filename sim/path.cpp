@@ -1,6 +1,8 @@
 #include "sim/path.h"
 
 #include <algorithm>
+#include <cmath>
+#include <numbers>
 
 namespace navbench::sim {
 namespace {
@@ -81,6 +83,35 @@ PathState LegPath::at(double t) const {
     out.stationary = false;
   }
   return out;
+}
+
+HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * std::numbers::pi / 180.0) {
+  double current = initial_, previous_arrival = 0.0;
+  for (const Leg& leg : spec.legs) {
+    if (!std::isnan(leg.yaw_deg)) {
+      const double target = leg.yaw_deg * std::numbers::pi / 180.0;
+      if (target != current) {
+        const double duration = std::min(2.0, leg.depart_s - previous_arrival);
+        turns_.push_back({leg.depart_s - duration, leg.depart_s, current, target});
+        current = target;
+      }
+    }
+    previous_arrival = leg.arrive_s;
+  }
+}
+
+Kin HeadingProfile::at(double t) const {
+  double yaw = initial_;
+  for (const Turn& turn : turns_) {
+    if (t <= turn.t0) break;
+    if (t >= turn.t1) {
+      yaw = turn.to;
+      continue;
+    }
+    const double T = turn.t1 - turn.t0, u = (t - turn.t0) / T, d = turn.to - turn.from;
+    return {turn.from + d * smooth(u), d * smooth_d1(u) / T, d * smooth_d2(u) / (T * T)};
+  }
+  return {yaw, 0.0, 0.0};
 }
 
 }  // namespace navbench::sim

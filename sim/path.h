@@ -38,4 +38,18 @@ class LegPath {
   Vec3 start_;
 };
 
+// The board heading over time (rad): constant while moving, smooth turns while standing.
+class HeadingProfile {
+ public:
+  explicit HeadingProfile(const PathSpec& spec);
+  Kin at(double t_s) const;
+
+ private:
+  struct Turn {
+    double t0, t1, from, to;  // (s, s, rad, rad)
+  };
+  double initial_;
+  std::vector<Turn> turns_;
+};
+
 }  // namespace navbench::sim

@@ -1,6 +1,7 @@
 #include "sim/scenario.h"
 
 #include <algorithm>
+#include <cmath>
 
 #include "common/data_paths.h"
 #include "common/yaml_options.h"
@@ -38,6 +39,8 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
     if (leg.arrive_s - leg.depart_s < 2.0 * s.path.ramp_s)
       fail("path.legs", node, "leg shorter than two speed ramps (path.ramp_s)");
     if (leg.arrive_s > s.duration_s) fail("path.legs", node, "leg arrives after the end of the recording");
+    if (!std::isnan(leg.yaw_deg) && leg.depart_s - previous < 0.5)
+      fail("path.legs", node, "a leg that turns (yaw_deg) needs at least 0.5 s standing before it departs");
     previous = leg.arrive_s;
   }
   for (std::size_t i = 0; i < s.gnss.outages.size(); ++i)

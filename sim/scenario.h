@@ -3,6 +3,7 @@
 // path, which board records it, and what the user knows (reference points). Every key is
 // declared once in a visit() with its unit; unknown keys are rejected with file and line.
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <string>
 #include <vector>
@@ -24,14 +25,18 @@ struct GeodeticOrigin {
 
 // One leg of a path: stand until depart_s, then move along a straight line to `to`,
 // arriving (at rest) at arrive_s, with smooth speed ramps (continuous acceleration).
+// The board's heading may change only while standing: a leg with yaw_deg turns the walker
+// in place during the 2 s (or the whole pause, if shorter) before it departs.
 struct Leg {
   Vec3 to = Vec3::Zero();  // end point of the leg, ENU (m)
   double depart_s = 0.0;   // start of motion (s)
   double arrive_s = 0.0;   // end of motion (s)
+  double yaw_deg = std::numeric_limits<double>::quiet_NaN();  // heading on this leg (deg); absent: keep
   template <class V> void visit(V& v) {
     v("to", to, "end point of the leg, ENU (m)");
     v("depart_s", depart_s, "time the leg starts moving (s)", 0.0, 1e7);
     v("arrive_s", arrive_s, "time the leg arrives at rest (s)", 0.0, 1e7);
+    v("yaw_deg", yaw_deg, "board heading on this leg, yaw from east (deg); turned to while standing before it", -720.0, 720.0);
   }
 };
 
@@ -180,6 +185,7 @@ struct ScenarioSpec {
   MagneticSpec magnetic;
   std::vector<ReferencePointSpec> reference_points;
   Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
+  double floor_height_m = 3.0;    // storey height: truth's floor index is round((z - z0) / this) (m)
   // CI gate: estimator -> metric -> largest accepted median over seeds (unit of the metric)
   std::map<std::string, std::map<std::string, double>> expect;
 
@@ -202,6 +208,7 @@ struct ScenarioSpec {
     v("magnetic", magnetic, "magnetic disturbances");
     v("reference_points", reference_points, "times at which the user knows the board position");
     v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
+    v("floor_height_m", floor_height_m, "storey height for the truth's floor index (m)", 1.0, 20.0);
     v("expect", expect, "CI gate: estimator -> metric -> largest accepted median over seeds", 0.0, 1e9);
   }
 };

@@ -43,9 +43,8 @@ class WalkerReference {
         vibration_rng_(seed, "platform.vibration"),
         // position RMS of a vibration whose acceleration RMS is given, at the band's centre
         vibration_(spec.walker.vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
-        yaw0_(spec.path.yaw_deg * kDegToRad), still_until_s_(spec.walker.still_until_s) {
-    const Vec3 lever(spec.walker.board_lever_m, 0, 0);
-    board_offset_n_ = Eigen::AngleAxisd(yaw0_, Vec3::UnitZ()) * (kHandOffset_m + lever);
+        heading_(spec.path), still_until_s_(spec.walker.still_until_s) {
+    board_offset_b_ = kHandOffset_m + Vec3(spec.walker.board_lever_m, 0, 0);
   }
 
   JointReference at(double t) const {
@@ -53,12 +52,14 @@ class WalkerReference {
     const GaitOffset g = gait_.at(t, s);
     const Vec3 forward = s.forward_n, lateral = Vec3::UnitZ().cross(forward), up = Vec3::UnitZ();
     JointReference r;
+    const Kin yaw = heading_.at(t);
+    const Kin offset[3] = {rotated_offset(yaw, 0), rotated_offset(yaw, 1), {board_offset_b_.z(), 0.0, 0.0}};
     for (int i = 0; i < 3; ++i) {
-      const Kin along{s.p_n[i] - board_offset_n_[i], s.v_n[i], s.a_n[i]};
+      const Kin along = Kin{s.p_n[i], s.v_n[i], s.a_n[i]} - offset[i];
       r.torso[i] = along + g.forward * forward[i] + g.lateral * lateral[i] + g.up * up[i];
     }
     r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t);
-    r.torso[3] = {yaw0_, 0.0, 0.0};
+    r.torso[3] = yaw;
     const Kin hand = hand_gate(t);
     r.wrist[0] = hand * yaw_.at(t);
     r.wrist[1] = hand * pitch_.at(t);
@@ -74,9 +75,18 @@ class WalkerReference {
   Wander roll_, pitch_, yaw_;
   RandomStream vibration_rng_;
   Wander vibration_;
-  double yaw0_;
+  HeadingProfile heading_;
   double still_until_s_;
-  Vec3 board_offset_n_;
+  Vec3 board_offset_b_;  // board relative to the torso at zero joint angles, torso frame (m)
+
+  // component i (x or y) of Rz(yaw) * board_offset_b with its derivatives: the hand swings
+  // round the torso when the walker turns
+  Kin rotated_offset(const Kin& yaw, int i) const {
+    const double c = std::cos(yaw.p), s = std::sin(yaw.p), ox = board_offset_b_.x(), oy = board_offset_b_.y();
+    const double p = i == 0 ? c * ox - s * oy : s * ox + c * oy;
+    const double d1 = i == 0 ? -s * ox - c * oy : c * ox - s * oy;  // d/dyaw
+    return {p, yaw.v * d1, yaw.a * d1 - yaw.v * yaw.v * p};
+  }
 
   // 0 while the board rests, then a quintic smoothstep to 1 over 2 s (continuous acceleration)
   Kin hand_gate(double t) const {
@@ -243,6 +253,7 @@ Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravi
     out.omega_b = {s[gyro], s[gyro + 1], s[gyro + 2]};
     out.temperature_degC = spec.temperature_degC;
     out.stationary = r.stationary;
+    out.floor = static_cast<int>(std::lround((out.p_n.z() - spec.path.start.z()) / spec.floor_height_m));
     truth.samples.push_back(out);
   }
   return truth;

@@ -1,6 +1,9 @@
 #include "sim/walker.h"
 
 #include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <tuple>
 
 #include <gtest/gtest.h>
 
@@ -118,6 +121,56 @@ TEST(Trolley, BoardStaysParallelWithinTheFloorTilt) {
   EXPECT_GT(worst_tilt, 0.005);
   EXPECT_LT(worst_yaw, 0.3);
   EXPECT_NEAR((interpolate_truth(truth, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).norm(), 0.0, 0.01);
+}
+
+}  // namespace
+}  // namespace navbench::sim
+
+namespace navbench::sim {
+namespace {
+
+// Stairs with half turns: the physics identities still hold, the landings are at the
+// storey heights and the truth's floor index follows them.
+TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
+  const char* file = std::getenv("NAVBENCH_STAIRS_FILE");  // for trying physics steps by hand
+  const ScenarioSpec spec = file ? load_scenario_file(file) : load_scenario("stairs_3_floors");
+  const Truth dense = simulate(spec, 1);
+  for (const auto& [t, z, floor] : std::vector<std::tuple<double, double, int>>{{23.0, 3, 1}, {41.0, 6, 2}, {57.5, 9, 3}, {90.0, 3, 1}, {114.0, 0, 0}}) {
+    const TruthSample s = interpolate_truth(dense, from_seconds(t));
+    EXPECT_NEAR(s.p_n.z(), z, 0.05) << t;
+    EXPECT_EQ(s.floor, floor) << t;
+  }
+  // heading after the first half turn
+  const Vec3 x_n = interpolate_truth(dense, from_seconds(33.0)).q_nb * Vec3::UnitX();
+  EXPECT_LT(x_n.x(), -0.99);
+  // double integration of the 100 Hz truth reproduces the position
+  const Truth truth = decimate(dense, 100.0);
+  Vec3 p = truth.samples.front().p_n, v = truth.samples.front().v_n;
+  const Vec3 g_n(0, 0, -truth.gravity_mps2);
+  double worst = 0;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const auto& a = truth.samples[i - 1];
+    const auto& b = truth.samples[i];
+    const double dt = to_seconds(b.t_ns - a.t_ns);
+    const Vec3 v_next = v + 0.5 * dt * (Vec3(a.q_nb * a.f_b + g_n) + Vec3(b.q_nb * b.f_b + g_n));
+    p += 0.5 * dt * (v + v_next);
+    v = v_next;
+    worst = std::max(worst, (p - b.p_n).norm());
+  }
+  RecordProperty("max_position_error_m", std::to_string(worst));
+  EXPECT_LT(worst, 0.05);
+}
+
+TEST(Stairs, TurningNeedsAPause) {
+  const auto path = std::filesystem::temp_directory_path() / "navbench_turn_no_pause.yaml";
+  std::ofstream(path) << "duration_s: 30\npath:\n  ramp_s: 1\n  legs:\n    - {to: [5, 0, 0], depart_s: 1, arrive_s: 8}\n"
+                         "    - {to: [0, 0, 0], yaw_deg: 180, depart_s: 8.2, arrive_s: 15}\n";
+  try {
+    load_scenario_file(path);
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find(":6: field 'path.legs': a leg that turns"), std::string::npos) << e.what();
+  }
 }
 
 }  // namespace
