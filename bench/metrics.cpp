@@ -62,12 +62,17 @@ Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth, do
 
 Metrics outage_metrics(const Track& track, const Truth& truth, const std::vector<Interval>& outages) {
   if (outages.empty()) return {};
-  double worst_error = 0.0, worst_pct = 0.0;
+  double worst_error = 0.0, worst_pct = 0.0, worst_end = 0.0;
   for (const auto& o : outages) {
     const TimeNs a = from_seconds(o.start_s), b = from_seconds(o.end_s);
-    double max_error = 0.0;
+    double max_error = 0.0, end_error = 0.0;
     for (const auto& s : track.samples)
-      if (s.t_ns >= a && s.t_ns < b) max_error = std::max(max_error, (s.p_n - interpolate_truth(truth, s.t_ns).p_n).norm());
+      if (s.t_ns >= a && s.t_ns < b) {
+        const double e = (s.p_n - interpolate_truth(truth, s.t_ns).p_n).norm();
+        max_error = std::max(max_error, e);
+        end_error = e;  // the last sample before the fixes return
+      }
+    worst_end = std::max(worst_end, end_error);
     double distance = 0.0;
     Vec3 previous = interpolate_truth(truth, a).p_n;
     for (const auto& s : truth.samples)
@@ -79,7 +84,7 @@ Metrics outage_metrics(const Track& track, const Truth& truth, const std::vector
     worst_error = std::max(worst_error, max_error);
     if (distance > 0) worst_pct = std::max(worst_pct, 100.0 * max_error / distance);
   }
-  return {{"outage_max_error_m", worst_error}, {"outage_drift_pct", worst_pct}};
+  return {{"outage_max_error_m", worst_error}, {"outage_drift_pct", worst_pct}, {"outage_end_error_m", worst_end}};
 }
 
 RigidAlignment umeyama_alignment(const std::vector<Vec3>& est, const std::vector<Vec3>& truth) {

@@ -95,9 +95,10 @@ TEST(Metrics, OutageDriftIsTheWorstErrorOverTheDistanceInTheOutage) {
   Track track;
   for (int k = 0; k <= 10; ++k) track.samples.push_back({from_seconds(k), Vec3(k + (k >= 4 && k < 6 ? 0.5 * (k - 3) : 0.0), 0, 0), {}});
   const Metrics m = outage_metrics(track, truth, {{3.0, 7.0}});  // 4 m travelled, worst error 1.0 m at t = 5
-  ASSERT_EQ(m.size(), 2u);
+  ASSERT_EQ(m.size(), 3u);
   EXPECT_NEAR(m[0].second, 1.0, 1e-9);
   EXPECT_NEAR(m[1].second, 25.0, 1e-6);
+  EXPECT_NEAR(m[2].second, 0.0, 1e-9);  // at t = 6 the track is back on the truth
   EXPECT_TRUE(outage_metrics(track, truth, {}).empty());
 }
 
