@@ -36,11 +36,12 @@ BoardDatasheet load_board_datasheet(const std::filesystem::path& preset_file) {
   return sheet;
 }
 
-BoardDatasheet load_board_datasheet_by_name(const std::string& name) {
+std::filesystem::path existing_board_preset_path(const std::string& name) {
   const auto path = board_preset_path(name);
-  if (!std::filesystem::exists(path))
-    throw InputError(fmt::format("unknown board preset '{}' (no {})", name, path.string()));
-  return load_board_datasheet(path);
+  if (!std::filesystem::exists(path)) throw InputError(fmt::format("unknown board preset '{}' (no {})", name, path.string()));
+  return path;
 }
+
+BoardDatasheet load_board_datasheet_by_name(const std::string& name) { return load_board_datasheet(existing_board_preset_path(name)); }
 
 }  // namespace navbench

@@ -88,5 +88,7 @@ BoardDatasheet load_board_datasheet(const std::filesystem::path& preset_file);
 // By preset name, from the shipped presets.
 BoardDatasheet load_board_datasheet_by_name(const std::string& name);
 std::filesystem::path board_preset_path(const std::string& name);
+// The same, or InputError "unknown board preset" when no such file is shipped.
+std::filesystem::path existing_board_preset_path(const std::string& name);
 
 }  // namespace navbench

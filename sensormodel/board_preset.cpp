@@ -18,12 +18,7 @@ BoardPreset load_board_preset(const std::filesystem::path& path) {
   return preset;
 }
 
-BoardPreset load_board_preset_by_name(const std::string& name) {
-  const auto path = board_preset_path(name);
-  if (!std::filesystem::exists(path))
-    throw InputError(fmt::format("unknown board preset '{}' (no {})", name, path.string()));
-  return load_board_preset(path);
-}
+BoardPreset load_board_preset_by_name(const std::string& name) { return load_board_preset(existing_board_preset_path(name)); }
 
 std::vector<std::string> list_board_presets() {
   std::vector<std::string> names;

@@ -22,10 +22,9 @@ const ScenarioSpec& thesis() {
 double tilt_deg(const Quat& q_nb) { return std::acos(std::clamp((q_nb * Vec3::UnitZ()).z(), -1.0, 1.0)) * kRadToDeg; }
 
 // Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
-// with gravity added back, integrated twice (trapezoid) reproduces the truth position.
-TEST(Walker, SpecificForceIntegratesToThePositionAt100Hz) {
-  const Truth dense = simulate(thesis(), 1);
-  const Truth truth = decimate(dense, 100.0);
+// with gravity added back, integrated twice (trapezoid); the largest distance from the
+// truth position.
+double double_integration_error_m(const Truth& truth) {
   Vec3 p = truth.samples.front().p_n, v = truth.samples.front().v_n;
   const Vec3 g_n(0, 0, -truth.gravity_mps2);
   auto accel_n = [&](const TruthSample& s) { return Vec3(s.q_nb * s.f_b + g_n); };
@@ -39,6 +38,13 @@ TEST(Walker, SpecificForceIntegratesToThePositionAt100Hz) {
     v = v_next;
     worst = std::max(worst, (p - b.p_n).norm());
   }
+  return worst;
+}
+
+// Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
+// with gravity added back, integrated twice (trapezoid) reproduces the truth position.
+TEST(Walker, SpecificForceIntegratesToThePositionAt100Hz) {
+  const double worst = double_integration_error_m(decimate(simulate(thesis(), 1), 100.0));
   EXPECT_LT(worst, 0.05);  // issue 2: within 5 cm over the 38 s
   RecordProperty("max_position_error_m", std::to_string(worst));
 }
@@ -144,19 +150,7 @@ TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
   const Vec3 x_n = interpolate_truth(dense, from_seconds(33.0)).q_nb * Vec3::UnitX();
   EXPECT_LT(x_n.x(), -0.99);
   // double integration of the 100 Hz truth reproduces the position
-  const Truth truth = decimate(dense, 100.0);
-  Vec3 p = truth.samples.front().p_n, v = truth.samples.front().v_n;
-  const Vec3 g_n(0, 0, -truth.gravity_mps2);
-  double worst = 0;
-  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
-    const auto& a = truth.samples[i - 1];
-    const auto& b = truth.samples[i];
-    const double dt = to_seconds(b.t_ns - a.t_ns);
-    const Vec3 v_next = v + 0.5 * dt * (Vec3(a.q_nb * a.f_b + g_n) + Vec3(b.q_nb * b.f_b + g_n));
-    p += 0.5 * dt * (v + v_next);
-    v = v_next;
-    worst = std::max(worst, (p - b.p_n).norm());
-  }
+  const double worst = double_integration_error_m(decimate(dense, 100.0));
   RecordProperty("max_position_error_m", std::to_string(worst));
   EXPECT_LT(worst, 0.05);
 }
