@@ -24,7 +24,8 @@ add_executable(navbench
   cli/cmd_list.cpp
   cli/cmd_interpolate.cpp
   cli/cmd_convert_wmm.cpp
-  cli/cmd_plot.cpp)
+  cli/cmd_plot.cpp
+  cli/cmd_calibrate.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 
 if(NAVBENCH_BUILD_BENCHMARKS)

@@ -4,6 +4,7 @@ add_library(navbench_estimator
   gyro_mag_detector.cpp
   parallel_double_solver.cpp
   recording_driver.cpp
+  static_calibration.cpp
   registry.cpp
   thesis_parallel_double.cpp)
 target_link_libraries(navbench_estimator

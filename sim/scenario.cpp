@@ -9,9 +9,10 @@
 namespace navbench::sim {
 namespace {
 
+// A file path (with an extension) as given; a name, also "study/NAME", under `dir`.
 std::filesystem::path resolve(const std::string& name_or_file, const std::filesystem::path& dir) {
   const std::filesystem::path as_path(name_or_file);
-  if (as_path.has_extension() || name_or_file.find('/') != std::string::npos) return as_path;
+  if (as_path.has_extension()) return as_path;
   return dir / (name_or_file + ".yaml");
 }
 

@@ -29,7 +29,8 @@ navbench_test(test_estimator
   estimator/block_average_test.cpp
   estimator/parallel_double_test.cpp
   estimator/thesis_parallel_double_scenario_test.cpp
-  estimator/gyro_mag_detector_test.cpp)
+  estimator/gyro_mag_detector_test.cpp
+  estimator/static_calibration_test.cpp)
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp

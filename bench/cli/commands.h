@@ -20,6 +20,8 @@ void add_list(CLI::App& app, Action& action);
 void add_interpolate(CLI::App& app, Action& action);
 void add_convert_wmm(CLI::App& app, Action& action);
 void add_plot(CLI::App& app, Action& action);
+void add_calibrate(CLI::App& app, Action& action);
+void add_study(CLI::App& app, Action& action);
 
 // "X,Y,Z" -> vector; throws CLI::ValidationError naming the option.
 Vec3 parse_vec3(const std::string& text, const std::string& option);

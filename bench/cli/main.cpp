@@ -31,6 +31,8 @@ int main(int argc, char** argv) {
   navbench::cli::add_interpolate(app, action);
   navbench::cli::add_convert_wmm(app, action);
   navbench::cli::add_plot(app, action);
+  navbench::cli::add_calibrate(app, action);
+  navbench::cli::add_study(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

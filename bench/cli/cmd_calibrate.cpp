@@ -1,0 +1,141 @@
+// navbench calibrate gyro|temperature and navbench study gyro-angle: the seed's chapter 4.
+#include <iostream>
+#include <memory>
+
+#include <fmt/format.h>
+#include <nlohmann/json.hpp>
+
+#include "bench/cli/commands.h"
+#include "bench/pipeline.h"
+#include "bench/svg_plot.h"
+#include "common/atomic_file.h"
+#include "estimator/static_calibration.h"
+#include "sim/scenario.h"
+
+namespace navbench::cli {
+namespace {
+
+constexpr LogColumn kGyro[3] = {LogColumn::kGyroX, LogColumn::kGyroY, LogColumn::kGyroZ};
+constexpr LogColumn kAccel[3] = {LogColumn::kAccelX, LogColumn::kAccelY, LogColumn::kAccelZ};
+constexpr const char* kAxes[3] = {"x", "y", "z"};
+
+BoardLog read_log_reporting(const std::string& file) {
+  BoardLog log = read_board_log(file);
+  if (log.report.damaged > 0) std::cerr << fmt::format("{}: {} damaged lines skipped:\n{}", file, log.report.damaged, describe_damage(file, log.report));
+  return log;
+}
+
+void write_json(const std::string& file, const nlohmann::ordered_json& j) {
+  if (file.empty()) return;
+  write_file_atomic(file, j.dump(2) + "\n");
+  std::cout << "written: " << file << "\n";
+}
+
+}  // namespace
+
+void add_calibrate(CLI::App& app, Action& action) {
+  struct Options {
+    std::string log, indoor, outdoor, board = "thesis2006", out;
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("calibrate", "The seed's calibrations on board logs (chapter 4)");
+  sub->require_subcommand(1);
+  CLI::App* gyro = sub->add_subcommand("gyro", "Gyro offsets from a recording at rest (Table 4.6 procedure)");
+  gyro->add_option("--log", opt->log, "board log recorded at rest")->required()->check(CLI::ExistingFile);
+  gyro->add_option("--board", opt->board, "board preset (temperature model)");
+  gyro->add_option("--out", opt->out, "write the offsets to this JSON file");
+  gyro->callback([opt, &action] {
+    action = [opt] {
+      const BoardDatasheet sheet = load_board_datasheet_by_name(opt->board);
+      const BoardLog log = read_log_reporting(opt->log);
+      nlohmann::ordered_json j;
+      std::cout << fmt::format("{:<5} {:>14} {:>10}   ({} samples, temperature-corrected)\n", "axis", "offset", "+-", log.report.samples);
+      for (int a = 0; a < 3; ++a) {
+        const auto m = estimator::channel_mean(log, kGyro[a], &sheet.gyro);
+        std::cout << fmt::format("{:<5} {:>14.4f} {:>10.4f}\n", kAxes[a], m.counts, m.sigma_counts);
+        j["gyro_offset_counts"][kAxes[a]] = {{"value", m.counts}, {"sigma", m.sigma_counts}};
+      }
+      write_json(opt->out, j);
+      return 0;
+    };
+  });
+  CLI::App* temperature = sub->add_subcommand("temperature", "Temperature coefficients from two recordings at rest (eq 4.8-4.11, 4.19-4.20)");
+  temperature->add_option("--indoor", opt->indoor, "board log at rest, first temperature")->required()->check(CLI::ExistingFile);
+  temperature->add_option("--outdoor", opt->outdoor, "board log at rest, second temperature")->required()->check(CLI::ExistingFile);
+  temperature->add_option("--board", opt->board, "board preset (calibration temperature T_cal)");
+  temperature->add_option("--out", opt->out, "write the coefficients to this JSON file");
+  temperature->callback([opt, &action] {
+    action = [opt] {
+      const BoardDatasheet sheet = load_board_datasheet_by_name(opt->board);
+      const BoardLog indoor = read_log_reporting(opt->indoor), outdoor = read_log_reporting(opt->outdoor);
+      const auto t1 = estimator::channel_mean(indoor, LogColumn::kTemperature), t2 = estimator::channel_mean(outdoor, LogColumn::kTemperature);
+      std::cout << fmt::format("temperature: {:.4f} counts ({:.2f} degC) and {:.4f} counts ({:.2f} degC)\n", t1.counts,
+                               sheet.temperature_counts_to_degC(t1.counts), t2.counts, sheet.temperature_counts_to_degC(t2.counts));
+      nlohmann::ordered_json j;
+      for (const auto& [name, columns, triad] : {std::tuple{"accel", kAccel, &sheet.accel}, std::tuple{"gyro", kGyro, &sheet.gyro}}) {
+        for (int a = 0; a < 3; ++a) {
+          const auto c = estimator::temperature_coefficient(estimator::channel_mean(indoor, columns[a]), t1,
+                                                            estimator::channel_mean(outdoor, columns[a]), t2, triad->temp_cal_counts);
+          std::cout << fmt::format("{} {}: {:.6e} +- {:.1e} per count (datasheet {:.6e})\n", name, kAxes[a], c.per_count, c.sigma,
+                                   triad->temp_coeff_per_count);
+          j[name][kAxes[a]] = {{"temp_coeff_per_count", c.per_count}, {"sigma", c.sigma}};
+        }
+      }
+      write_json(opt->out, j);
+      return 0;
+    };
+  });
+}
+
+void add_study(CLI::App& app, Action& action) {
+  struct Options {
+    std::uint64_t seed = 1;
+    std::string out = "study-gyro-angle";
+  };
+  auto opt = std::make_shared<Options>();
+  CLI::App* sub = app.add_subcommand("study", "Studies from the seed");
+  sub->require_subcommand(1);
+  CLI::App* gyro = sub->add_subcommand("gyro-angle", "The seed's Table 4.8: a 90 deg turn recorded for 20 s and 40 s, double vs single integration");
+  gyro->add_option("--seed", opt->seed, "seed of the simulated recordings");
+  gyro->add_option("--out", opt->out, "output directory (recordings, study.json, study.svg)");
+  gyro->callback([opt, &action] {
+    action = [opt] {
+      const std::filesystem::path out(opt->out);
+      auto simulate = [&](const std::string& name) {
+        const auto dir = out / name;
+        bench::simulate_to_dir(sim::load_scenario("study/" + name), opt->seed, dir);
+        return dir;
+      };
+      const auto calibration_dir = simulate("gyro_static_calibration");
+      const BoardDatasheet sheet = load_board_datasheet_by_name("thesis2006");
+      const auto offset = estimator::channel_mean(read_board_log(calibration_dir / "board.log"), LogColumn::kGyroZ, &sheet.gyro);
+      std::cout << fmt::format("gyro z offset from the 30 s calibration recording: {:.4f} +- {:.4f} counts\n\n", offset.counts,
+                               offset.sigma_counts);
+      std::cout << fmt::format("{:<22} {:>18} {:>18} {:>22} {:>12}\n", "recording", "single integ. (deg)", "seed double (deg)",
+                               "offset for 90 deg", "difference");
+      nlohmann::ordered_json j = {{"offset_counts", offset.counts}, {"offset_sigma_counts", offset.sigma_counts}};
+      bench::Plot plot{"Gyro angle of a 90 deg turn: single vs the seed's double integration", "time (s)", "angle (deg)", {}, {}};
+      std::size_t colour = 1;
+      for (const char* name : {"gyro_turn_20s", "gyro_turn_40s"}) {
+        const auto dir = simulate(name);
+        const auto scenario = sim::load_scenario(std::string("study/") + name);
+        const auto angle = estimator::gyro_turn_angle(read_board_log(dir / "board.log"), LogColumn::kGyroZ, scenario.duration_s, offset.counts, sheet);
+        std::cout << fmt::format("{:<22} {:>18.2f} {:>18.2f} {:>22.4f} {:>12.4f}\n", name, angle.single_deg, angle.seed_double_deg,
+                                 angle.offset_for_90_counts, offset.counts - angle.offset_for_90_counts);
+        j["recordings"][name] = {{"duration_s", scenario.duration_s}, {"single_integration_deg", angle.single_deg},
+                                 {"seed_double_integration_deg", angle.seed_double_deg},
+                                 {"offset_for_90_deg_counts", angle.offset_for_90_counts}};
+        plot.series.push_back({std::string(name) + " single", angle.t_s, angle.single_path_deg, bench::palette(colour)});
+        plot.series.push_back({std::string(name) + " seed double", angle.t_s, angle.seed_path_deg, bench::palette(colour), true});
+        ++colour;
+      }
+      write_file_atomic(out / "study.json", j.dump(2) + "\n");
+      write_file_atomic(out / "study.svg", bench::svg_plot(plot));
+      std::cout << fmt::format("\nThe seed (Table 4.8): 413.09 deg (20 s) and 600.48 deg (40 s) by double integration.\n"
+                               "written: {}, {}\n", (out / "study.json").string(), (out / "study.svg").string());
+      return 0;
+    };
+  });
+}
+
+}  // namespace navbench::cli

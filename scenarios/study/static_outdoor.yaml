@@ -1,0 +1,19 @@
+# The seed's temperature calibration (sec 4.3.1, Table 4.2/4.4): the board lies flat and
+# still for 60 s at 3.8 degC. Simulate indoor and outdoor with the same seed: the same
+# power-up, the board carried outdoors running (the procedure assumes unchanged offsets).
+name: static_outdoor
+description: "Board at rest, flat, 60 s at 3.8 degC (the seed's temperature calibration)."
+seed: 1
+duration_s: 60
+platform: trolley
+board: thesis2006
+temperature_degC: 3.8
+origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
+path:
+  legs: []
+trolley:
+  floor_tilt_deg: 0.0
+  heading_wander_deg: 0.0
+  vibration_rms_mps2: 0.0
+reference_points:
+  - {t_s: 0, sigma_m: 0.01}
