@@ -2,6 +2,7 @@
 add_library(navbench_estimator
   block_average.cpp
   gyro_mag_detector.cpp
+  magnetometer_angles.cpp
   parallel_double_solver.cpp
   recording_driver.cpp
   static_calibration.cpp
