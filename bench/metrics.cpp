@@ -119,31 +119,33 @@ double rpe_rmse_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth, 
 
 Metrics position_metrics(const Track& track, const Truth& truth) {
   if (track.samples.empty()) throw InputError("estimate holds no track samples");
-  const PositionErrors e = position_errors(track, truth);
-  double sum_sq = 0.0, max_error = 0.0;
-  for (double v : e.error_m) {
-    sum_sq += v * v;
-    max_error = std::max(max_error, v);
-  }
-  double excursion = 0.0;
-  for (const auto& s : track.samples) excursion = std::max(excursion, std::abs(s.p_n.x() - track.samples.front().p_n.x()));
-  double truth_excursion = 0.0;
-  for (const auto& s : truth.samples)
-    truth_excursion = std::max(truth_excursion, std::abs(s.p_n.x() - truth.samples.front().p_n.x()));
+  // the truth at the estimate's times, once, for every metric below
   std::vector<Vec3> est_p, true_p;
   for (const auto& s : track.samples) {
     est_p.push_back(s.p_n);
     true_p.push_back(interpolate_truth(truth, s.t_ns).p_n);
   }
+  double sum_sq = 0.0, max_error = 0.0;
+  for (std::size_t i = 0; i < est_p.size(); ++i) {
+    const double v = (est_p[i] - true_p[i]).norm();
+    sum_sq += v * v;
+    max_error = std::max(max_error, v);
+  }
+  double excursion = 0.0;
+  for (const auto& p : est_p) excursion = std::max(excursion, std::abs(p.x() - est_p.front().x()));
+  double truth_excursion = 0.0;
+  for (const auto& s : truth.samples)
+    truth_excursion = std::max(truth_excursion, std::abs(s.p_n.x() - truth.samples.front().p_n.x()));
   const RigidAlignment align = umeyama_alignment(est_p, true_p);
   double aligned_sq = 0.0;
   for (std::size_t i = 0; i < est_p.size(); ++i) aligned_sq += (align.R * est_p[i] + align.t - true_p[i]).squaredNorm();
-  return {{"ate_rmse_m", std::sqrt(sum_sq / static_cast<double>(e.error_m.size()))},
+  const double n = static_cast<double>(est_p.size());
+  return {{"ate_rmse_m", std::sqrt(sum_sq / n)},
           {"max_error_m", max_error},
-          {"final_error_m", e.error_m.back()},
+          {"final_error_m", (est_p.back() - true_p.back()).norm()},
           {"max_excursion_x_m", excursion},
           {"truth_max_excursion_x_m", truth_excursion},
-          {"ape_aligned_rmse_m", std::sqrt(aligned_sq / static_cast<double>(est_p.size()))},
+          {"ape_aligned_rmse_m", std::sqrt(aligned_sq / n)},
           {"rpe_5m_rmse_m", rpe_rmse_m(est_p, true_p, 5.0)}};
 }
 
