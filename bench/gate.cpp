@@ -19,7 +19,8 @@ const std::vector<std::string>& gated_metrics() {
       "ate_rmse_m",          "max_error_m",        "final_error_m",     "ape_aligned_rmse_m",
       "rpe_5m_rmse_m",       "outage_max_error_m", "outage_drift_pct",  "outage_end_error_m", "vertical_rmse_m",
       "attitude_rmse_deg",   "heading_rmse_deg",   "detection_f1",      "detection_recall",
-      "detection_precision", "detection_latency_s", "detection_false_alarms_per_min", "floor_correct_pct"};
+      "detection_precision", "detection_latency_s", "detection_false_alarms_per_min", "floor_correct_pct",
+      "failed_runs"};
   return names;
 }
 
@@ -38,6 +39,12 @@ std::map<std::string, std::map<std::string, double>> medians(const SuiteResult& 
   std::map<std::string, std::map<std::string, double>> out;
   for (const auto& [key, metrics] : values)
     for (const auto& [name, v] : metrics) out[key][name] = percentile(v, 50);
+  // failed_runs: how many seeds the estimator could not solve (a count, not a median), so that
+  // a method that fails by design on a scenario is recorded, and one more failure is caught
+  for (const auto& r : result.runs) {
+    double& failed = out[r.scenario + "/" + r.estimator]["failed_runs"];
+    if (!r.error.empty()) failed += 1.0;
+  }
   return out;
 }
 
@@ -74,11 +81,18 @@ std::string baseline_json(const SuiteResult& result, const Baseline& tolerances)
 std::vector<Regression> find_regressions(const SuiteResult& result, const Baseline* baseline) {
   std::vector<Regression> out;
   const auto now = medians(result);
-  // failures of estimators that have a baseline or an expectation
-  for (const auto& r : result.runs)
-    if (!r.error.empty()) out.push_back({r.scenario, r.estimator, "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
-  for (const auto& entry : result.plan.scenarios) {
-    const auto scenario = sim::load_scenario(entry);
+  std::vector<sim::ScenarioSpec> scenarios;
+  for (const auto& entry : result.plan.scenarios) scenarios.push_back(sim::load_scenario(entry));
+  // a failure of an estimator with an expectation is a regression; other failures are
+  // counted (failed_runs) and gated against the baseline's count
+  for (const auto& r : result.runs) {
+    const bool expected = std::any_of(scenarios.begin(), scenarios.end(), [&](const auto& s) {
+      return s.name == r.scenario && s.expect.count(r.estimator) > 0;
+    });
+    if (!r.error.empty() && expected)
+      out.push_back({r.scenario, r.estimator, "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
+  }
+  for (const auto& scenario : scenarios) {
     const std::string& scenario_name = scenario.name;
     for (const auto& estimator : result.plan.estimators) {
       const std::string key = scenario_name + "/" + estimator;

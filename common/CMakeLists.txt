@@ -12,7 +12,8 @@ add_library(navbench_common
   board_datasheet.cpp
   yaml_options.cpp
   data_paths.cpp
-  gnss.cpp)
+  gnss.cpp
+  normal_gravity.cpp)
 target_include_directories(navbench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbench_common
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt

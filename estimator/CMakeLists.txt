@@ -1,6 +1,10 @@
 # navbench_estimator: reads recordings (never truth) and estimates tracks and calibration.
 add_library(navbench_estimator
+  attitude_filter.cpp
   block_average.cpp
+  board_readings.cpp
+  interpolation_solver.cpp
+  thesis_interpolation.cpp
   gyro_mag_detector.cpp
   magnetometer_angles.cpp
   parallel_double_solver.cpp

@@ -1,8 +1,11 @@
 #include "estimator/registry.h"
 
+#include <tuple>
+
 #include "common/error.h"
 #include "common/yaml_options.h"
 #include "estimator/gyro_mag_detector.h"
+#include "estimator/thesis_interpolation.h"
 #include "estimator/thesis_parallel_double.h"
 
 namespace navbench::estimator {
@@ -11,11 +14,19 @@ std::vector<EstimatorInfo> list_estimators() {
   return {{"thesis-parallel-double",
            "the seed's parallel-board double integration (eq 2.23) as linear least squares in (sigma, sigma*offset)"},
           {"thesis-parallel-double-gnss", "the same, with every GNSS fix as a known position (2 m, 1 sigma) besides the reference points"},
+          {"thesis-parallel-single", "the seed's parallel-board single integration with direction (eq 2.25): speed |v| along the board's travel axis, Levenberg-Marquardt"},
+          {"thesis-parallel-single-gnss", "the same, with every GNSS fix as a known position"},
+          {"thesis-free-double", "the seed's free-moving double integration (eq 2.27-2.28) with scale, offset and gravity unknown, attitude from a gyro-accelerometer-magnetometer filter"},
+          {"thesis-free-double-gnss", "the same, with every GNSS fix as a known position"},
+          {"thesis-free-single", "the seed's free-moving single integration with direction (eq 2.29), Levenberg-Marquardt"},
+          {"thesis-free-single-gnss", "the same, with every GNSS fix as a known position"},
           {"gyro-mag-consistency", "magnetic-disturbance detector: magnetometer heading gated against the gyro-propagated heading (the seed's proposal)"}};
 }
 
 std::vector<std::string> default_estimators() {
-  return {"thesis-parallel-double", "thesis-parallel-double-gnss", "gyro-mag-consistency"};
+  return {"thesis-parallel-double", "thesis-parallel-double-gnss", "thesis-parallel-single", "thesis-parallel-single-gnss",
+          "thesis-free-double",     "thesis-free-double-gnss",     "thesis-free-single",     "thesis-free-single-gnss",
+          "gyro-mag-consistency"};
 }
 
 std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
@@ -24,6 +35,15 @@ std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::N
     opt.gnss_fixes = name == "thesis-parallel-double-gnss";
     load_options(options, file, name, opt);
     return std::make_unique<ThesisParallelDouble>(opt);
+  }
+  for (const auto& [base, free_board, integration] :
+       {std::tuple{"thesis-parallel-single", false, Integration::kSingle}, std::tuple{"thesis-free-double", true, Integration::kDouble},
+        std::tuple{"thesis-free-single", true, Integration::kSingle}}) {
+    if (name != base && name != std::string(base) + "-gnss") continue;
+    ThesisInterpolationOptions opt;
+    opt.gnss_fixes = name != base;
+    load_options(options, file, name, opt);
+    return std::make_unique<ThesisInterpolation>(name, free_board, integration, opt);
   }
   if (name == "gyro-mag-consistency") {
     GyroMagOptions opt;

@@ -3,6 +3,7 @@
 #include <algorithm>
 
 #include "common/error.h"
+#include "estimator/known_positions.h"
 #include "estimator/temperature_correction.h"
 
 namespace navbench::estimator {
@@ -33,16 +34,7 @@ void ThesisParallelDouble::start(const BoardDatasheet& sheet, const SessionInfo&
   session_ = session;
 }
 
-void ThesisParallelDouble::feed_sample(const LogSlot& slot) {
-  // a damaged line keeps its time slot: hold the last good sample (or fill later)
-  if (slot.valid) {
-    for (int c = 0; c < kLogColumns; ++c) last_valid_[static_cast<std::size_t>(c)] = slot.sample.counts[static_cast<std::size_t>(c)];
-    if (!have_valid_)
-      for (auto& row : rows_) row = last_valid_;
-    have_valid_ = true;
-  }
-  rows_.push_back(last_valid_);
-}
+void ThesisParallelDouble::feed_sample(const LogSlot& slot) { samples_.feed(slot); }
 
 void ThesisParallelDouble::feed_reference(const ReferencePoint& point) { references_.push_back(point); }
 
@@ -51,11 +43,11 @@ void ThesisParallelDouble::feed_gnss(const GnssPosition& fix) {
 }
 
 Estimate ThesisParallelDouble::finish() {
-  if (!have_valid_) throw SolveError("the board log holds no valid sample");
-  const std::vector<CountRow> rows = seed_block_average(rows_, options_.smooth);
+  if (!samples_.any_valid()) throw SolveError("the board log holds no valid sample");
+  const std::vector<CountRow> rows = seed_block_average(samples_.rows(), options_.smooth);
   ParallelDoubleProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
-  pb.dt_s = session_.duration_s / static_cast<double>(rows_.size()) * options_.smooth;
+  pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
   pb.v0_n = session_.v0_n;
   pb.nominal_offset_counts = sheet_.accel.zero_counts;
   pb.nominal_scale_mps2_per_count = 1.0 / sheet_.accel_counts_per_mps2();
@@ -68,13 +60,9 @@ Estimate ThesisParallelDouble::finish() {
     }
     pb.counts.push_back(a);
   }
-  auto by_time = references_;
-  std::sort(by_time.begin(), by_time.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
-  if (by_time.empty() || by_time.front().t_ns != 0)
-    throw SolveError("thesis-parallel-double needs the start position: a reference point at t = 0");
-  pb.start_n = by_time.front().p_n;
-  pb.fixes.assign(by_time.begin() + 1, by_time.end());
-  pb.fixes.insert(pb.fixes.end(), gnss_.begin(), gnss_.end());
+  KnownPositions known = known_positions(references_, gnss_, "thesis-parallel-double");
+  pb.start_n = known.start_n;
+  pb.fixes = std::move(known.fixes);
 
   const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
   Estimate estimate;

@@ -4,6 +4,7 @@
 // (Listing B.1). The board frame is taken as the navigation frame, as the seed did.
 #include "estimator/block_average.h"
 #include "estimator/estimator.h"
+#include "estimator/held_samples.h"
 #include "estimator/parallel_double_solver.h"
 
 namespace navbench::estimator {
@@ -36,12 +37,9 @@ class ThesisParallelDouble final : public Estimator {
   ThesisParallelDoubleOptions options_;
   BoardDatasheet sheet_;
   SessionInfo session_;
-  std::vector<CountRow> rows_;
+  HeldSamples samples_;
   std::vector<ReferencePoint> references_;
   std::vector<ReferencePoint> gnss_;
-  CountRow last_valid_{};
-  bool have_valid_ = false;
-  long damaged_before_first_valid_ = 0;
 };
 
 }  // namespace navbench::estimator

@@ -20,6 +20,17 @@ path:
 walker:
   tilt_wander_deg: 1.0           # a hand holding a board level drifts by about a degree
   yaw_wander_deg: 0.5
+# GNSS as if the walk were outdoors (the seed's was not): 1 Hz fixes for the -gnss
+# variants, which use them besides the three points; the other estimators ignore them.
+gnss:
+  enabled: true
+  rate_hz: 1
+  white_sigma_h_m: 0.5
+  white_sigma_v_m: 1.0
+  correlated_sigma_h_m: 1.5
+  correlated_sigma_v_m: 3.0
+  correlation_time_s: 60
+  start_utc_s: 36000
 reference_points:
   - {t_s: 0, sigma_m: 0.02}
   - {t_s: 16, sigma_m: 0.02}

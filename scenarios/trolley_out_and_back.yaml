@@ -21,6 +21,17 @@ trolley:
   floor_tilt_deg: 0.03
   heading_wander_deg: 0.05
   vibration_rms_mps2: 0.3
+# GNSS as if the walk were outdoors (the seed's was not): 1 Hz fixes for the -gnss
+# variants, which use them besides the three points; the other estimators ignore them.
+gnss:
+  enabled: true
+  rate_hz: 1
+  white_sigma_h_m: 0.5
+  white_sigma_v_m: 1.0
+  correlated_sigma_h_m: 1.5
+  correlated_sigma_v_m: 3.0
+  correlation_time_s: 60
+  start_utc_s: 36000
 reference_points:
   - {t_s: 0, sigma_m: 0.02}
   - {t_s: 16, sigma_m: 0.02}

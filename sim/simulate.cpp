@@ -2,17 +2,14 @@
 
 #include <cmath>
 
-#include <GeographicLib/NormalGravity.hpp>
-
 #include "common/error.h"
+#include "common/normal_gravity.h"
 #include "sim/walker.h"
 
 namespace navbench::sim {
 
 double local_gravity_mps2(const GeodeticOrigin& origin) {
-  double gamma_y = 0, gamma_z = 0;
-  GeographicLib::NormalGravity::WGS84().Gravity(origin.lat_deg, origin.height_m, gamma_y, gamma_z);
-  return std::hypot(gamma_y, gamma_z);
+  return normal_gravity_mps2(origin.lat_deg, origin.height_m);
 }
 
 namespace {

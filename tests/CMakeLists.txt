@@ -31,7 +31,9 @@ navbench_test(test_estimator
   estimator/thesis_parallel_double_scenario_test.cpp
   estimator/gyro_mag_detector_test.cpp
   estimator/static_calibration_test.cpp
-  estimator/magnetometer_angles_test.cpp)
+  estimator/magnetometer_angles_test.cpp
+  estimator/interpolation_solver_test.cpp
+  estimator/thesis_interpolation_scenario_test.cpp)
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp

@@ -6,6 +6,7 @@
 #include <filesystem>
 
 #include "bench/pipeline.h"
+#include "estimator/interpolation_solver.h"
 #include "estimator/parallel_double_solver.h"
 #include "estimator/recording_driver.h"
 #include "estimator/registry.h"
@@ -36,6 +37,48 @@ void BM_ParallelDoubleSolve(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
 BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(benchmark::kMillisecond);
+
+// The Levenberg-Marquardt solver of the other three methods on the same counts, with a fix
+// every 10 minutes placed where the model puts the board at known unknowns (so the fit is
+// consistent, as on real data); the free board turns slowly so that gravity and offsets
+// separate. Arg 1: 0 parallel-single, 1 free-double, 2 free-single.
+void BM_InterpolationSolve(benchmark::State& state) {
+  namespace est = navbench::estimator;
+  const auto linear = synthetic_problem(static_cast<std::size_t>(state.range(0)));
+  est::InterpolationProblem pb;
+  pb.dt_s = linear.dt_s;
+  pb.counts = linear.counts;
+  pb.nominal_offset_counts = linear.nominal_offset_counts;
+  pb.nominal_scale = navbench::Vec3::Constant(linear.nominal_scale_mps2_per_count);
+  pb.free_board = state.range(1) > 0;
+  pb.integration = state.range(1) == 1 ? est::Integration::kDouble : est::Integration::kSingle;
+  Eigen::VectorXd theta(pb.free_board ? 9 : 6);
+  theta.head<3>() = pb.nominal_scale * 1.01;
+  theta.segment<3>(3) = pb.nominal_scale.cwiseProduct(navbench::Vec3(0.2, -0.3, 140.5));
+  if (pb.free_board) {
+    theta.segment<3>(3) = pb.nominal_scale.cwiseProduct(navbench::Vec3(0.2, -0.3, 0.5));
+    theta.tail<3>() = navbench::Vec3(0, 0, 140 * pb.nominal_scale.z());
+    for (std::size_t i = 0; i < pb.counts.size(); ++i)
+      pb.q_nb.emplace_back(Eigen::AngleAxisd(1e-4 * static_cast<double>(i), navbench::Vec3::UnitZ()));
+  }
+  const auto step = static_cast<std::size_t>(600.0 / pb.dt_s);
+  for (std::size_t k = std::min(step, pb.counts.size()); k <= pb.counts.size(); k += std::min(step, pb.counts.size())) {
+    navbench::Vec3 s_k;
+    Eigen::MatrixXd unused;
+    est::interpolation_position(pb, pb.integration, theta, k, s_k, unused);
+    pb.fixes.push_back({navbench::from_seconds(static_cast<double>(k) * pb.dt_s), s_k, 0.02});
+  }
+  est::InterpolationOptions options;
+  options.max_misfit_m = 1e9;
+  options.max_condition = 1e16;
+  for (auto _ : state) {
+    const auto solution = est::solve_interpolation(pb, options);
+    benchmark::DoNotOptimize(solution.path_n.data());
+    state.counters["iterations"] = solution.iterations;
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_InterpolationSolve)->ArgsProduct({{2829, 2812000}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

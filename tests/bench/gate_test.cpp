@@ -45,6 +45,28 @@ TEST(Gate, DegradedEstimatorFailsTheCheckWithTheRegressionListed) {
   EXPECT_NE(same.output.find("no regressions"), std::string::npos);
 }
 
+// A method that fails by design on a scenario (the seed's single integration on its own walk)
+// is recorded as a count in the baseline; one more failure is a regression.
+TEST(Gate, FailuresAreCountedAndOneMoreIsARegression) {
+  const auto dir = fresh_dir("gate_failures");
+  const std::string common = "run --scenarios trolley_out_and_back --seeds 2 --quiet --estimators thesis-parallel-double "
+                             "--estimator-name flaky --baseline " + (dir / "baseline.json").string();
+  // an external program that fails on seed 2 only (its log names the seed), then on both
+  auto flaky = [&](const std::string& name, const std::string& fail_when) {
+    const auto script = dir / (name + ".sh");
+    std::ofstream(script) << "#!/bin/sh\n" << NAVBENCH_CLI << " estimate --in \"$1\" --estimator thesis-parallel-double --out \"$2\" >/dev/null\n"
+                          << "case \"$1\" in " << fail_when << ") echo 'cannot solve' >&2; exit 3;; esac\n";
+    return "sh " + script.string() + " {in} {out}";
+  };
+  const auto base = run_navbench(common + " --out " + (dir / "a").string() + " --estimator-cmd '" + flaky("one", "*seed2*") +
+                                 "' --update-baseline --check");
+  ASSERT_EQ(base.exit_code, 0) << base.output;
+  EXPECT_NE(testing::read_file(dir / "baseline.json").find("\"failed_runs\": 1"), std::string::npos);
+  const auto worse = run_navbench(common + " --out " + (dir / "b").string() + " --estimator-cmd '" + flaky("all", "*") + "' --check");
+  EXPECT_EQ(worse.exit_code, 1) << worse.output;
+  EXPECT_NE(worse.output.find("| trolley_out_and_back | flaky | failed_runs |"), std::string::npos) << worse.output;
+}
+
 TEST(Gate, ScenarioExpectLimitIsEnforced) {
   const auto dir = fresh_dir("expect");
   const auto scenario = dir / "strict_trolley.yaml";

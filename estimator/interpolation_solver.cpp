@@ -1,0 +1,354 @@
+#include "estimator/interpolation_solver.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Dense>
+#include <fmt/format.h>
+
+#include "common/error.h"
+
+namespace navbench::estimator {
+namespace {
+
+using Vector = Eigen::VectorXd;
+using Matrix = Eigen::MatrixXd;
+using Jacobian = Eigen::Matrix<double, 3, 9>;  // d s / d theta; a parallel board uses the first 6 columns
+
+constexpr double kExactPointSigma_m = 1e-3;  // reference points given without sigma weigh as 1 mm
+
+// A position at a fractional sample index x: s(x) = (1 - u) s_k + u s_{k+1}.
+struct FixSite {
+  std::size_t k = 0;
+  double u = 0.0;
+};
+
+class Model {
+ public:
+  Model(const InterpolationProblem& pb, Integration integration)
+      : pb_(pb), integration_(integration), n_(pb.free_board ? 9 : 6) {}
+  int unknowns() const { return n_; }
+
+  // s and d s / d theta at the sample indices `at` (ascending); path_out gets every s_k.
+  void evaluate(const Vector& theta, const std::vector<std::size_t>& at, std::vector<Vec3>& s_at,
+                std::vector<Jacobian>& j_at, std::vector<Vec3>* path_out = nullptr) const {
+    const Vec3 p = theta.segment<3>(0), q = theta.segment<3>(3);
+    const Vec3 g = pb_.free_board ? Vec3(theta.segment<3>(6)) : Vec3(Vec3::Zero());
+    Jacobian dv = Jacobian::Zero(), ds = Jacobian::Zero(), dacc = Jacobian::Zero();
+    if (pb_.free_board) dacc.middleCols<3>(6) = -Mat3::Identity();
+    Vec3 v = pb_.v0_n, s = pb_.start_n;
+    s_at.clear();
+    j_at.clear();
+    std::size_t next = 0;
+    auto record = [&](std::size_t k) {
+      while (next < at.size() && at[next] == k) {
+        s_at.push_back(s);
+        j_at.push_back(ds);
+        ++next;
+      }
+      if (path_out) path_out->push_back(s);
+    };
+    record(0);
+    const double dt = pb_.dt_s;
+    for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
+      const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
+      const Vec3 a = pb_.counts[j - 1] - pb_.nominal_offset_counts;
+      for (int c = 0; c < 3; ++c) dacc.col(c) = R.col(c) * a[c];
+      dacc.middleCols<3>(3) = -R;
+      v += dt * (R * (p.cwiseProduct(a) - q) - g);
+      dv += dt * dacc;
+      if (integration_ == Integration::kDouble) {
+        s += dt * v;
+        ds += dt * dv;
+      } else {
+        const Vec3 direction = R * pb_.travel_axis_b;
+        const double speed = v.norm();
+        s += dt * speed * direction;
+        if (speed > 0) ds += (dt / speed) * direction * (v.transpose() * dv);
+      }
+      record(j);
+    }
+  }
+
+ private:
+  const InterpolationProblem& pb_;
+  Integration integration_;
+  int n_;
+};
+
+struct Fit {
+  Vector residual;
+  Matrix jacobian;
+  double cost() const { return residual.squaredNorm(); }
+};
+
+class LeastSquares {
+ public:
+  LeastSquares(const InterpolationProblem& pb, const InterpolationOptions& opt, const Model& model)
+      : pb_(pb), opt_(opt), model_(model) {
+    const double max_k = static_cast<double>(pb.counts.size());
+    for (const auto& fix : pb.fixes) {
+      const double x = std::clamp(to_seconds(fix.t_ns) / pb.dt_s, 0.0, max_k);
+      const auto k = static_cast<std::size_t>(std::min(std::floor(x), max_k - 1));
+      sites_.push_back({k, x - static_cast<double>(k)});
+      indices_.push_back(k);
+      indices_.push_back(k + 1);
+    }
+    std::sort(indices_.begin(), indices_.end());
+    indices_.erase(std::unique(indices_.begin(), indices_.end()), indices_.end());
+  }
+
+  int prior_rows() const {
+    int rows = opt_.scale_prior_rel_sigma > 0 ? 3 : 0;
+    rows += opt_.offset_prior_counts > 0 ? 3 : 0;
+    if (pb_.free_board) {
+      rows += opt_.gravity_prior_mps2 > 0 ? 1 : 0;
+      rows += opt_.gravity_tilt_prior_deg > 0 ? 2 : 0;
+    }
+    return rows;
+  }
+  int rows() const { return 3 * static_cast<int>(pb_.fixes.size()) + prior_rows(); }
+
+  // positions at the fixes (m), for the misfit
+  std::vector<Vec3> at_fixes(const Vector& theta) const {
+    std::vector<Vec3> s;
+    std::vector<Jacobian> J;
+    model_.evaluate(theta, indices_, s, J);
+    std::vector<Vec3> out;
+    for (const auto& site : sites_) {
+      const std::size_t a = index_of(site.k), b = index_of(site.k + 1);
+      out.push_back((1 - site.u) * s[a] + site.u * s[b]);
+    }
+    return out;
+  }
+
+  Fit fit(const Vector& theta) const {
+    std::vector<Vec3> s;
+    std::vector<Jacobian> J;
+    model_.evaluate(theta, indices_, s, J);
+    const int n = model_.unknowns();
+    Fit f{Vector::Zero(rows()), Matrix::Zero(rows(), n)};
+    int row = 0;
+    for (std::size_t i = 0; i < sites_.size(); ++i) {
+      const auto& site = sites_[i];
+      const std::size_t a = index_of(site.k), b = index_of(site.k + 1);
+      const double w = 1.0 / (pb_.fixes[i].sigma_m > 0 ? pb_.fixes[i].sigma_m : kExactPointSigma_m);
+      const Vec3 position = (1 - site.u) * s[a] + site.u * s[b];
+      const Jacobian jac = (1 - site.u) * J[a] + site.u * J[b];
+      f.residual.segment<3>(row) = w * (position - pb_.fixes[i].p_n);
+      f.jacobian.middleRows(row, 3) = w * jac.leftCols(n);
+      row += 3;
+    }
+    add_priors(theta, f, row);
+    return f;
+  }
+
+ private:
+  std::size_t index_of(std::size_t k) const {
+    return static_cast<std::size_t>(std::lower_bound(indices_.begin(), indices_.end(), k) - indices_.begin());
+  }
+
+  void add_priors(const Vector& theta, Fit& f, int row) const {
+    if (opt_.scale_prior_rel_sigma > 0)
+      for (int a = 0; a < 3; ++a, ++row) {
+        const double sigma = opt_.scale_prior_rel_sigma * std::abs(pb_.nominal_scale[a]);
+        f.residual[row] = (theta[a] - pb_.nominal_scale[a]) / sigma;
+        f.jacobian(row, a) = 1.0 / sigma;
+      }
+    if (opt_.offset_prior_counts > 0)
+      for (int a = 0; a < 3; ++a, ++row) {
+        // q = p (o - c): the prior on o - c, in m/s^2 at the datasheet scale
+        const double sigma = opt_.offset_prior_counts * std::abs(pb_.nominal_scale[a]);
+        f.residual[row] = (theta[3 + a] - pb_.offset_prior_q[a]) / sigma;
+        f.jacobian(row, 3 + a) = 1.0 / sigma;
+      }
+    if (!pb_.free_board) return;
+    const Vec3 g = theta.segment<3>(6);
+    if (opt_.gravity_prior_mps2 > 0) {
+      f.residual[row] = (g.norm() - pb_.gravity_mps2) / opt_.gravity_prior_mps2;
+      f.jacobian.block<1, 3>(row, 6) = g.transpose() / (g.norm() * opt_.gravity_prior_mps2);
+      ++row;
+    }
+    if (opt_.gravity_tilt_prior_deg > 0) {
+      const double sigma = pb_.gravity_mps2 * std::sin(opt_.gravity_tilt_prior_deg * std::numbers::pi / 180.0);
+      for (int a = 0; a < 2; ++a, ++row) {
+        f.residual[row] = g[a] / sigma;
+        f.jacobian(row, 6 + a) = 1.0 / sigma;
+      }
+    }
+  }
+
+  const InterpolationProblem& pb_;
+  const InterpolationOptions& opt_;
+  const Model& model_;
+  std::vector<FixSite> sites_;
+  std::vector<std::size_t> indices_;
+};
+
+// Levenberg-Marquardt with Marquardt's diagonal scaling; returns the iterations taken. Every
+// trial costs a pass over the recording, so it stops as soon as a step no longer changes
+// the cost or the unknowns beyond rounding.
+int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations) {
+  Fit current = ls.fit(theta);
+  double lambda = 1e-6;
+  for (int it = 1; it <= max_iterations; ++it) {
+    const Matrix A = current.jacobian.transpose() * current.jacobian;
+    const Vector gradient = current.jacobian.transpose() * current.residual;
+    const Vector diagonal = A.diagonal().cwiseMax(1e-300);
+    for (;;) {
+      Matrix damped = A;
+      damped.diagonal() += lambda * diagonal;
+      const Vector step = damped.ldlt().solve(-gradient);
+      // the step in units of the residuals it moves: below rounding, nothing is left to do
+      if (step.cwiseProduct(diagonal.cwiseSqrt()).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
+      Fit trial = ls.fit(theta + step);
+      if (trial.cost() <= current.cost()) {
+        // a change far below one unit of chi^2 per residual is rounding, not progress
+        const bool converged = current.cost() - trial.cost() <= 1e-9 * (current.cost() + static_cast<double>(ls.rows()));
+        theta += step;
+        current = std::move(trial);
+        lambda = std::max(lambda / 10.0, 1e-12);
+        if (converged) return it;
+        break;
+      }
+      lambda *= 10.0;
+      if (lambda > 1e8) return it;  // no descent left: at the minimum to rounding
+    }
+  }
+  return max_iterations;
+}
+
+Vector initial_guess(const InterpolationProblem& pb) {
+  const int n = pb.free_board ? 9 : 6;
+  Vector theta = Vector::Zero(n);
+  theta.segment<3>(0) = pb.nominal_scale;
+  // over a whole recording the mean acceleration is about zero: the mean measurement is gravity
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t i = 0; i < pb.counts.size(); ++i) {
+    const Vec3 f = pb.nominal_scale.cwiseProduct(pb.counts[i] - pb.nominal_offset_counts);
+    mean += pb.q_nb.empty() ? f : Vec3(pb.q_nb[i] * f);
+  }
+  mean /= static_cast<double>(pb.counts.size());
+  if (pb.free_board) {
+    theta.segment<3>(6) = mean;
+  } else {
+    theta.segment<3>(3) = mean;
+  }
+  return theta;
+}
+
+void check_determined(const LeastSquares& ls, const InterpolationProblem& pb, int n) {
+  if (ls.rows() >= n) return;
+  throw SolveError(fmt::format(
+      "{} known positions give {} equations and the priors {} more, for {} unknowns ({}): the problem is "
+      "underdetermined (the seed's free-moving case: three points, 6 independent equations, 9 unknowns); "
+      "give more fixes or switch the priors on",
+      pb.fixes.size(), 3 * pb.fixes.size(), ls.prior_rows(), n,
+      pb.free_board ? "scale, offset and gravity per axis" : "scale and offset per axis"));
+}
+
+double checked_condition(const Matrix& jacobian, const InterpolationProblem& pb, const InterpolationOptions& opt) {
+  const Vector scale = jacobian.colwise().norm().transpose();
+  const auto names = interpolation_unknown_names(pb.free_board);
+  for (int c = 0; c < scale.size(); ++c)
+    if (scale[c] == 0.0)
+      throw SolveError(fmt::format("{} does not enter the model at the fixes and has no prior", names[static_cast<std::size_t>(c)]));
+  const Matrix scaled = jacobian * scale.cwiseInverse().asDiagonal();
+  const Eigen::JacobiSVD<Matrix> svd(scaled, Eigen::ComputeThinV);
+  const Vector sv = svd.singularValues();
+  const double condition = sv[0] / sv[sv.size() - 1];
+  if (condition < opt.max_condition) return condition;
+  // name the unknowns that the weakest direction mixes
+  const Vector weakest = svd.matrixV().col(sv.size() - 1).cwiseAbs();
+  std::vector<int> order(static_cast<std::size_t>(weakest.size()));
+  for (int i = 0; i < weakest.size(); ++i) order[static_cast<std::size_t>(i)] = i;
+  std::sort(order.begin(), order.end(), [&](int a, int b) { return weakest[a] > weakest[b]; });
+  throw SolveError(fmt::format(
+      "ill-conditioned (condition number {:.3g}): the fixes cannot separate {} from {}; "
+      "give priors, more fixes, or motion that excites them",
+      condition, names[static_cast<std::size_t>(order[0])], names[static_cast<std::size_t>(order[1])]));
+}
+
+void check_misfit(const LeastSquares& ls, const InterpolationProblem& pb, const InterpolationOptions& opt,
+                  const Vector& theta, InterpolationSolution& out) {
+  const std::vector<Vec3> at = ls.at_fixes(theta);
+  for (std::size_t i = 0; i < at.size(); ++i) {
+    const double miss = (at[i] - pb.fixes[i].p_n).cwiseAbs().maxCoeff();
+    out.worst_misfit_m = std::max(out.worst_misfit_m, miss);
+    if (miss > std::max(opt.max_misfit_m, 5.0 * pb.fixes[i].sigma_m))
+      throw SolveError(fmt::format(
+          "the model cannot pass through the known positions: it misses the one at t = {:.3f} s by {:.3g} m{}",
+          to_seconds(pb.fixes[i].t_ns), miss,
+          pb.integration == Integration::kSingle
+              ? " (single integration moves the board only forward along its travel axis: it cannot follow "
+                "motion backwards or sideways, such as walking back without turning)"
+              : ""));
+  }
+}
+
+void fill_calibration(const InterpolationProblem& pb, const Vector& theta, const Matrix& cov, InterpolationSolution& out) {
+  for (int a = 0; a < 3; ++a) {
+    AxisCalibration& c = out.axes[static_cast<std::size_t>(a)];
+    const double p = theta[a], q = theta[3 + a];
+    c.scale_mps2_per_count = p;
+    c.offset_counts = pb.nominal_offset_counts[a] + q / p;
+    c.scale_sigma = std::sqrt(cov(a, a));
+    const Eigen::Vector2d grad(-q / (p * p), 1.0 / p);  // o = c + q / p
+    Eigen::Matrix2d c2;
+    c2 << cov(a, a), cov(a, 3 + a), cov(3 + a, a), cov(3 + a, 3 + a);
+    c.offset_sigma_counts = std::sqrt(grad.dot(c2 * grad));
+    c.condition = out.condition;
+  }
+  if (pb.free_board) {
+    out.gravity_n = theta.segment<3>(6);
+    out.gravity_sigma_n = cov.diagonal().segment<3>(6).cwiseSqrt();
+  }
+}
+
+}  // namespace
+
+void interpolation_position(const InterpolationProblem& problem, Integration integration, const Eigen::VectorXd& theta,
+                            std::size_t k, Vec3& s_k, Eigen::MatrixXd& ds_dtheta) {
+  std::vector<Vec3> s;
+  std::vector<Jacobian> J;
+  Model(problem, integration).evaluate(theta, {k}, s, J);
+  if (s.empty()) throw SolveError(fmt::format("sample {} is beyond the recording ({} samples)", k, problem.counts.size()));
+  s_k = s.front();
+  ds_dtheta = J.front().leftCols(theta.size());
+}
+
+std::vector<std::string> interpolation_unknown_names(bool free_board) {
+  std::vector<std::string> names = {"scale x", "scale y", "scale z", "offset x", "offset y", "offset z"};
+  if (free_board) names.insert(names.end(), {"gravity x", "gravity y", "gravity z"});
+  return names;
+}
+
+InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
+  if (pb.counts.empty()) throw SolveError("no samples");
+  if (!(pb.dt_s > 0)) throw SolveError("sample interval must be positive");
+  if (!pb.q_nb.empty() && pb.q_nb.size() != pb.counts.size()) throw SolveError("one attitude per sample is needed");
+  if (pb.free_board && pb.q_nb.empty()) throw SolveError("a free-moving board needs its attitude");
+  Vector theta = initial_guess(pb);
+  InterpolationSolution out;
+  // double integration first: it is linear, so its solution is unique and starts single integration
+  const Model linear(pb, Integration::kDouble);
+  const LeastSquares linear_ls(pb, opt, linear);
+  check_determined(linear_ls, pb, linear.unknowns());
+  out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations);
+  const Model model(pb, pb.integration);
+  const LeastSquares ls(pb, opt, model);
+  if (pb.integration == Integration::kSingle) out.iterations += levenberg_marquardt(ls, theta, opt.max_iterations);
+  const Fit fit = ls.fit(theta);
+  // a model that cannot meet the fixes is the more basic failure: report it first
+  check_misfit(ls, pb, opt, theta, out);
+  out.condition = checked_condition(fit.jacobian, pb, opt);
+  fill_calibration(pb, theta, (fit.jacobian.transpose() * fit.jacobian).inverse(), out);
+  std::vector<Vec3> s;
+  std::vector<Jacobian> J;
+  out.path_n.reserve(pb.counts.size() + 1);
+  model.evaluate(theta, {}, s, J, &out.path_n);
+  return out;
+}
+
+}  // namespace navbench::estimator

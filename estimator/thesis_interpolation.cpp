@@ -1,0 +1,145 @@
+#include "estimator/thesis_interpolation.h"
+
+#include <numbers>
+
+#include "common/error.h"
+#include "common/normal_gravity.h"
+#include "estimator/board_readings.h"
+#include "estimator/known_positions.h"
+#include "estimator/magnetometer_angles.h"
+
+namespace navbench::estimator {
+namespace {
+
+constexpr double kRad = std::numbers::pi / 180.0;
+
+// The seed's attitude: the change of the eq 4.14-4.17 angles since the start, into eq 2.4.
+std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const std::vector<CountRow>& rows) {
+  const SeedAngles start = seed_magnetometer_angles(readings.b_b(rows.front()));
+  std::vector<Quat> out;
+  out.reserve(rows.size());
+  for (const auto& row : rows) {
+    const SeedAngles a = seed_magnetometer_angles(readings.b_b(row));
+    out.emplace_back(seed_rotation((a.alpha_deg - start.alpha_deg) * kRad, (a.beta_deg - start.beta_deg) * kRad,
+                                   (a.gamma_deg - start.gamma_deg) * kRad));
+  }
+  return out;
+}
+
+std::vector<Quat> filter_attitudes(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_n,
+                                   double dt_s, AttitudeFilterGains gains) {
+  Vec3 gravity_b = Vec3::Zero(), field_b = Vec3::Zero();
+  for (std::size_t k = 0; k < static_n; ++k) {
+    gravity_b += readings.f_b(rows[k]);
+    field_b += readings.b_b(rows[k]);
+  }
+  AttitudeFilter filter(gravity_b, field_b / static_cast<double>(static_n), readings.omega_b(rows.front()), gains);
+  std::vector<Quat> out;
+  out.reserve(rows.size());
+  for (const auto& row : rows) {
+    // the attitude over the sample interval: its start and end averaged
+    const Quat before = filter.q_nb();
+    const Vec3 b = readings.b_b(row);
+    filter.update(readings.omega_b(row), readings.f_b(row), std::nullopt, dt_s, &b);
+    out.push_back(before.slerp(0.5, filter.q_nb()));
+  }
+  return out;
+}
+
+nlohmann::ordered_json calibration_json(const InterpolationSolution& solution, bool free_board) {
+  nlohmann::ordered_json j;
+  const char* names[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const auto& c = solution.axes[static_cast<std::size_t>(a)];
+    j["accel"][names[a]] = {{"scale_mps2_per_count", c.scale_mps2_per_count},
+                            {"offset_counts", c.offset_counts},
+                            {"scale_sigma_mps2_per_count", c.scale_sigma},
+                            {"offset_sigma_counts", c.offset_sigma_counts}};
+  }
+  if (free_board) {
+    j["gravity_n_mps2"] = {solution.gravity_n.x(), solution.gravity_n.y(), solution.gravity_n.z()};
+    j["gravity_sigma_n_mps2"] = {solution.gravity_sigma_n.x(), solution.gravity_sigma_n.y(), solution.gravity_sigma_n.z()};
+  }
+  j["solver"] = {{"condition", solution.condition}, {"iterations", solution.iterations}, {"worst_misfit_m", solution.worst_misfit_m}};
+  return j;
+}
+
+// The parallel board's offset prior: what it reads at rest at the start (q carries gravity).
+Vec3 static_mean_q(const InterpolationProblem& pb, std::size_t static_n) {
+  Vec3 mean = Vec3::Zero();
+  for (std::size_t k = 0; k < static_n; ++k) mean += pb.counts[k] - pb.nominal_offset_counts;
+  return pb.nominal_scale.cwiseProduct(mean / static_cast<double>(static_n));
+}
+
+}  // namespace
+
+ThesisInterpolation::ThesisInterpolation(std::string name, bool free_board, Integration integration,
+                                         ThesisInterpolationOptions options)
+    : name_(std::move(name)), free_board_(free_board), integration_(integration), options_(std::move(options)) {
+  if (options_.attitude != "filter" && options_.attitude != "seed-angles")
+    throw InputError(fmt::format("{}: attitude '{}' is not one of 'filter', 'seed-angles'", name_, options_.attitude));
+  if (!(options_.travel_axis_b.norm() > 0)) throw InputError(fmt::format("{}: travel_axis_b must not be zero", name_));
+  options_.travel_axis_b.normalize();
+}
+
+void ThesisInterpolation::start(const BoardDatasheet& sheet, const SessionInfo& session) {
+  sheet_ = sheet;
+  session_ = session;
+}
+
+void ThesisInterpolation::feed_gnss(const GnssPosition& fix) {
+  if (options_.gnss_fixes) gnss_.push_back({fix.t_ns, fix.p_n, options_.gnss_sigma_m});
+}
+
+std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& rows, double dt_s) const {
+  const std::size_t static_n = static_start_samples(rows.size(), dt_s * static_cast<double>(rows.size()),
+                                                    options_.static_start_s, name_.c_str());
+  const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
+  if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
+  return filter_attitudes(readings, rows, static_n, dt_s, {options_.tilt_time_s, 1.0, options_.field_time_s});
+}
+
+Estimate ThesisInterpolation::finish() {
+  if (!samples_.any_valid()) throw SolveError(fmt::format("{}: the board log holds no valid sample", name_));
+  const std::vector<CountRow> rows = seed_block_average(samples_.rows(), options_.smooth);
+  InterpolationProblem pb;
+  // the log has no timestamps: dt = duration / number of samples (Listing B.4)
+  pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
+  pb.free_board = free_board_;
+  pb.integration = integration_;
+  pb.travel_axis_b = options_.travel_axis_b;
+  pb.v0_n = session_.v0_n;
+  pb.nominal_offset_counts = sheet_.accel.zero_counts;
+  pb.nominal_scale = sheet_.accel.axis_sign / sheet_.accel_counts_per_mps2();
+  pb.gravity_mps2 = session_.has_origin ? normal_gravity_mps2(session_.origin_lat_deg, session_.origin_height_m)
+                                        : kStandardGravity_mps2;
+  const BoardReadings readings(sheet_, Vec3::Zero());
+  pb.counts.reserve(rows.size());
+  for (const auto& row : rows)
+    pb.counts.push_back(options_.temperature_correction ? readings.accel_counts(row) : readings.raw_accel_counts(row));
+  // a parallel board keeps its attitude (R = I); single integration on it moves along d only
+  if (free_board_) pb.q_nb = attitudes(rows, pb.dt_s);
+  else
+    pb.offset_prior_q = static_mean_q(pb, static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, name_.c_str()));
+  KnownPositions known = known_positions(references_, gnss_, name_);
+  pb.start_n = known.start_n;
+  pb.fixes = std::move(known.fixes);
+
+  InterpolationSolution solution;
+  try {
+    solution = solve_interpolation(pb, options_.solver);
+  } catch (const SolveError& e) {
+    throw SolveError(fmt::format("{}: {}", name_, e.what()));
+  }
+  Estimate estimate;
+  for (std::size_t k = 0; k < solution.path_n.size(); ++k) {
+    // the attitude at s_k is the one at the end of sample k (the track of a free board has it)
+    std::optional<Quat> q_nb;
+    if (!pb.q_nb.empty()) q_nb = pb.q_nb[std::min(k, pb.q_nb.size() - 1)];
+    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), solution.path_n[k], q_nb});
+  }
+  estimate.calibration = calibration_json(solution, free_board_);
+  return estimate;
+}
+
+}  // namespace navbench::estimator

@@ -1,0 +1,72 @@
+#pragma once
+// Estimators "thesis-parallel-single" (eq 2.25), "thesis-free-double" (eq 2.27-2.28) and
+// "thesis-free-single" (eq 2.29): the seed's other three interpolation methods, through the
+// one model of interpolation_solver.h, with its temperature correction (eq 4.12) and
+// optional smoothing (Listing B.1) first.
+//
+// A free-moving board needs its attitude R_i. The seed takes it from the magnetometer angles
+// (eq 4.14-4.17 into eq 2.4, relative to the start: `attitude: seed-angles`); those angles
+// are projections of the field, not rotations, and see nothing about the field line. The
+// default (`attitude: filter`) is the gyro-accelerometer-magnetometer filter of
+// attitude_filter.h with the magnetometer as a full vector (it dips 64 deg and does not see
+// acceleration) and the accelerometer slow; its frame is level with the board's starting
+// heading. Either way
+// the navigation frame is the board's at the start, as in the seed: the scenario must start
+// with the board's x axis along the frame's x (east).
+#include <string>
+
+#include "estimator/attitude_filter.h"
+#include "estimator/estimator.h"
+#include "estimator/held_samples.h"
+#include "estimator/interpolation_solver.h"
+
+namespace navbench::estimator {
+
+struct ThesisInterpolationOptions {
+  InterpolationOptions solver;
+  bool temperature_correction = true;  // apply eq 4.12 before solving
+  int smooth = 1;                      // the seed's smooth size (samples); 1 = none
+  bool gnss_fixes = false;             // use GNSS fixes as known positions too
+  double gnss_sigma_m = 2.0;           // assumed GNSS error per coordinate, 1 sigma (m)
+  std::string attitude = "filter";     // free board: "filter" or "seed-angles"
+  double static_start_s = 1.0;         // the recording starts at rest this long (s): gyro zero, offset prior
+  double tilt_time_s = 2.0;            // filter: accelerometer tilt correction time constant (s)
+  double field_time_s = 1.0;           // filter: magnetometer full-vector correction time constant (s)
+  Vec3 travel_axis_b = Vec3::UnitX();  // single integration: board axis along the direction of travel
+  template <class V> void visit(V& v) {
+    v("solver", solver, "Levenberg-Marquardt solver and priors");
+    v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
+    v("smooth", smooth, "the seed's smooth size, Listing B.1 (samples)", 1, 100000);
+    v("gnss_fixes", gnss_fixes, "use GNSS fixes as known positions too");
+    v("gnss_sigma_m", gnss_sigma_m, "assumed GNSS error per coordinate, 1 sigma (m)", 0.01, 100.0);
+    v("attitude", attitude, "free board: attitude from 'filter' (gyro, accelerometer, magnetometer) or 'seed-angles' (eq 4.14-4.17, 2.4)");
+    v("static_start_s", static_start_s, "the recording starts at rest for this long (s): gyro zero, offset prior", 0.01, 600.0);
+    v("tilt_time_s", tilt_time_s, "filter: accelerometer tilt correction time constant (s)", 0.01, 1000.0);
+    v("field_time_s", field_time_s, "filter: magnetometer full-vector correction time constant (s)", 0.01, 1000.0);
+    v("travel_axis_b", travel_axis_b, "single integration: board axis along the direction of travel, x y z");
+  }
+};
+
+class ThesisInterpolation final : public Estimator {
+ public:
+  // name: the registry name (for messages); free_board and integration choose the method.
+  ThesisInterpolation(std::string name, bool free_board, Integration integration, ThesisInterpolationOptions options);
+  void start(const BoardDatasheet& sheet, const SessionInfo& session) override;
+  void feed_sample(const LogSlot& slot) override { samples_.feed(slot); }
+  void feed_reference(const ReferencePoint& point) override { references_.push_back(point); }
+  void feed_gnss(const GnssPosition& fix) override;
+  Estimate finish() override;
+
+ private:
+  std::vector<Quat> attitudes(const std::vector<CountRow>& rows, double dt_s) const;
+  std::string name_;
+  bool free_board_;
+  Integration integration_;
+  ThesisInterpolationOptions options_;
+  BoardDatasheet sheet_;
+  SessionInfo session_;
+  HeldSamples samples_;
+  std::vector<ReferencePoint> references_, gnss_;
+};
+
+}  // namespace navbench::estimator

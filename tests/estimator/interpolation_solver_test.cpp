@@ -1,0 +1,231 @@
+#include "estimator/interpolation_solver.h"
+
+#include <cmath>
+#include <numbers>
+
+#include <gtest/gtest.h>
+
+#include "common/error.h"
+#include "estimator/parallel_double_solver.h"
+
+namespace navbench::estimator {
+namespace {
+
+constexpr double kDt = 1.0 / 74.4;
+const Vec3 kZero(2040, 2040, 1980);          // datasheet zero c (counts)
+const Vec3 kScale = Vec3::Constant(9.80665 / 140);  // datasheet p (m/s^2 per count)
+
+// Noise-free discrete data exactly as the model has it: acc_i = R_i (p . (a_i - c) - q) - g_n,
+// v_j = v0 + dt sum acc_i, s_k = s0 + dt sum v_j. The board turns about z (heading psi) and
+// rolls about its x axis; it moves along its x axis at a positive speed, so the single-
+// integration model (s += dt |v| R d, d = x) describes the same path.
+struct Synthetic {
+  InterpolationProblem problem;
+  std::vector<Vec3> path;  // k = 0..N
+  Vec3 p, o, g_n;
+};
+
+Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool rotating = true) {
+  Synthetic s;
+  auto& pb = s.problem;
+  pb.dt_s = kDt;
+  pb.free_board = free_board;
+  pb.nominal_offset_counts = kZero;
+  pb.nominal_scale = kScale;
+  pb.gravity_mps2 = 9.8071;
+  s.p = {0.0701, 0.0689, 0.0712};
+  s.o = {2041.3, 2037.8, 1983.4};
+  s.g_n = free_board ? Vec3(0.12, -0.2, 9.8071) : Vec3::Zero();
+  pb.start_n = {0.5, -1.0, 0.2};
+  const int n = 2829;
+  auto velocity = [&](int j) {
+    const double t = j * kDt;
+    const double psi = rotating ? 0.6 * std::sin(0.15 * t) : 0.0;
+    const double speed = 1.0 + 0.4 * std::sin(0.5 * t);
+    return Vec3(speed * std::cos(psi), speed * std::sin(psi), 0.1 * std::sin(0.3 * t));
+  };
+  auto attitude = [&](int j) {
+    // x along the velocity (heading psi, pitched up with the climb), rolling about x
+    const double t = j * kDt;
+    const Vec3 v = velocity(j);
+    const double psi = std::atan2(v.y(), v.x()), pitch = std::atan2(v.z(), v.head<2>().norm());
+    const double roll = rotating ? 0.3 * std::sin(0.7 * t) : 0.0;
+    if (!rotating) return Quat::Identity();
+    return Quat(Eigen::AngleAxisd(psi, Vec3::UnitZ()) * Eigen::AngleAxisd(-pitch, Vec3::UnitY()) *
+                Eigen::AngleAxisd(roll, Vec3::UnitX()));
+  };
+  pb.v0_n = velocity(0);
+  Vec3 v = pb.v0_n, pos = pb.start_n;
+  s.path.push_back(pos);
+  for (int j = 1; j <= n; ++j) {
+    const Vec3 v_next = velocity(j);
+    const Vec3 acc = (v_next - v) / kDt;
+    const Quat q = free_board ? attitude(j) : Quat::Identity();
+    if (free_board) pb.q_nb.push_back(q);
+    // counts that make the model's acceleration exactly acc
+    pb.counts.push_back(s.o + (q.conjugate() * (acc + s.g_n)).cwiseQuotient(s.p));
+    v = v_next;
+    pos += kDt * v;
+    s.path.push_back(pos);
+  }
+  for (double t : fix_times_s) {
+    const auto k = static_cast<std::size_t>(std::llround(t / kDt));
+    pb.fixes.push_back({from_seconds(static_cast<double>(k) * kDt), s.path[k], 0.01});
+  }
+  return s;
+}
+
+InterpolationOptions no_priors() {
+  InterpolationOptions o;
+  o.scale_prior_rel_sigma = o.offset_prior_counts = o.gravity_prior_mps2 = o.gravity_tilt_prior_deg = 0.0;
+  return o;
+}
+
+double worst_path_error(const InterpolationSolution& sol, const Synthetic& s) {
+  double worst = 0;
+  for (std::size_t k = 0; k < s.path.size(); ++k) worst = std::max(worst, (sol.path_n[k] - s.path[k]).norm());
+  return worst;
+}
+
+std::vector<double> every(double step_s, double end_s) {
+  std::vector<double> t;
+  for (double x = step_s; x <= end_s; x += step_s) t.push_back(x);
+  return t;
+}
+
+void expect_recovered(const InterpolationSolution& sol, const Synthetic& s) {
+  for (int a = 0; a < 3; ++a) {
+    const auto& c = sol.axes[static_cast<std::size_t>(a)];
+    EXPECT_NEAR(c.scale_mps2_per_count / s.p[a] - 1.0, 0.0, 1e-6) << a;
+    EXPECT_NEAR(c.offset_counts - s.o[a], 0.0, 1e-4) << a;
+  }
+  if (s.problem.free_board) {
+    EXPECT_LT((sol.gravity_n - s.g_n).norm(), 1e-5);
+  }
+  EXPECT_LT(worst_path_error(sol, s), 1e-3);
+}
+
+TEST(InterpolationSolver, AnalyticJacobianMatchesCentralDifferences) {
+  for (const Integration mode : {Integration::kDouble, Integration::kSingle}) {
+    const Synthetic s = make_synthetic(true, {});
+    Eigen::VectorXd theta(9);
+    theta << 0.07, 0.069, 0.071, 0.05, -0.02, 0.4, 0.1, -0.1, 9.8;
+    Vec3 s_k;
+    Eigen::MatrixXd J;
+    interpolation_position(s.problem, mode, theta, 1500, s_k, J);
+    for (int c = 0; c < 9; ++c) {
+      const double h = 1e-6 * std::max(1.0, std::abs(theta[c]));
+      Eigen::VectorXd plus = theta, minus = theta;
+      plus[c] += h;
+      minus[c] -= h;
+      Vec3 sp, sm;
+      Eigen::MatrixXd unused;
+      interpolation_position(s.problem, mode, plus, 1500, sp, unused);
+      interpolation_position(s.problem, mode, minus, 1500, sm, unused);
+      const Vec3 numeric = (sp - sm) / (2 * h);
+      EXPECT_LT((numeric - J.col(c)).norm(), 1e-5 * (1.0 + numeric.norm())) << "column " << c;
+    }
+  }
+}
+
+TEST(InterpolationSolver, ParallelDoubleAgreesWithTheLinearSolver) {
+  // GIVEN the seed's three points on a parallel board, no priors
+  const Synthetic s = make_synthetic(false, {16.0, 2829 * kDt});
+  const auto sol = solve_interpolation(s.problem, no_priors());
+  ParallelDoubleProblem linear;
+  linear.dt_s = kDt;
+  linear.counts = s.problem.counts;
+  linear.start_n = s.problem.start_n;
+  linear.v0_n = s.problem.v0_n;
+  linear.fixes = s.problem.fixes;
+  linear.nominal_offset_counts = kZero;
+  linear.nominal_scale_mps2_per_count = kScale.x();
+  ParallelDoubleOptions plain;
+  plain.scale_prior_rel_sigma = 0;
+  const auto reference = solve_parallel_double(linear, plain);
+  // THEN both recover the truth and agree on the path to far below a millimetre
+  expect_recovered(sol, s);
+  for (std::size_t k = 0; k < sol.path_n.size(); k += 97) EXPECT_LT((sol.path_n[k] - reference.path_n[k]).norm(), 1e-6) << k;
+}
+
+TEST(InterpolationSolver, FreeDoubleRecoversScaleOffsetGravityAndPath) {
+  // GIVEN a turning, rolling board with a fix every 4 s and no priors
+  const Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  const auto sol = solve_interpolation(s.problem, no_priors());
+  expect_recovered(sol, s);
+}
+
+TEST(InterpolationSolver, FreeSingleRecoversThePathOfABoardMovingAlongItsAxis) {
+  Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  s.problem.integration = Integration::kSingle;
+  const auto sol = solve_interpolation(s.problem, no_priors());
+  expect_recovered(sol, s);
+}
+
+TEST(InterpolationSolver, SeedsThreePointsCannotDetermineTheFreeBoard) {
+  // the seed's finding: start, reference and end give 6 equations for 9 unknowns
+  const Synthetic s = make_synthetic(true, {16.0, 2829 * kDt});
+  try {
+    solve_interpolation(s.problem, no_priors());
+    FAIL() << "expected a SolveError";
+  } catch (const SolveError& e) {
+    EXPECT_NE(std::string(e.what()).find("underdetermined"), std::string::npos) << e.what();
+  }
+  // with the priors (datasheet scale and zero, normal gravity) the same problem is decided:
+  // the path passes through the three points, the priors fill in what they cannot tell
+  InterpolationOptions priors;
+  const auto sol = solve_interpolation(s.problem, priors);
+  EXPECT_LT(sol.worst_misfit_m, 0.01);
+  EXPECT_LT(std::abs(sol.gravity_n.norm() - 9.8071), 0.05);
+}
+
+TEST(InterpolationSolver, ABoardThatNeverTurnsCannotSeparateOffsetFromGravity) {
+  // a "free" board that keeps its attitude: R_i q and g_n are the same thing
+  Synthetic s = make_synthetic(true, every(4.0, 38.0), false);
+  try {
+    solve_interpolation(s.problem, no_priors());
+    FAIL() << "expected a SolveError";
+  } catch (const SolveError& e) {
+    const std::string what = e.what();
+    EXPECT_NE(what.find("ill-conditioned"), std::string::npos) << what;
+    EXPECT_NE(what.find("offset"), std::string::npos) << what;
+    EXPECT_NE(what.find("gravity"), std::string::npos) << what;
+  }
+}
+
+TEST(InterpolationSolver, SingleIntegrationCannotWalkBackWithoutTurning) {
+  // GIVEN a parallel board that goes out 10 m along x and comes back (the seed's walk)
+  Synthetic s = make_synthetic(false, {}, false);
+  auto& pb = s.problem;
+  pb.counts.clear();
+  pb.v0_n = Vec3::Zero();
+  const int n = 2829;
+  for (int i = 1; i <= n; ++i) {
+    const double t = i * kDt;
+    const double acc = 0.3 * std::sin(2 * std::numbers::pi * t / (n * kDt));  // out, brake, back
+    pb.counts.push_back(s.o + Vec3(acc, 0, 9.81).cwiseQuotient(s.p));
+  }
+  pb.integration = Integration::kSingle;
+  pb.fixes = {{from_seconds(n * kDt / 2), Vec3(pb.start_n + Vec3(0, 0, 0)), 0.02}, {from_seconds(n * kDt), pb.start_n, 0.02}};
+  // the double-integrated path at mid-time is well ahead; put the fix there
+  {
+    Synthetic copy = s;
+    copy.problem.integration = Integration::kDouble;
+    copy.problem.fixes.clear();
+    Vec3 sk;
+    Eigen::MatrixXd unused;
+    Eigen::VectorXd theta(6);
+    theta << s.p, s.p.cwiseProduct(s.o - kZero) + Vec3(0, 0, 9.81);
+    interpolation_position(copy.problem, Integration::kDouble, theta, static_cast<std::size_t>(n / 2), sk, unused);
+    pb.fixes.front().p_n = sk;
+  }
+  try {
+    solve_interpolation(pb, {});
+    FAIL() << "expected a SolveError";
+  } catch (const SolveError& e) {
+    EXPECT_NE(std::string(e.what()).find("cannot pass through the known positions"), std::string::npos) << e.what();
+  }
+}
+
+}  // namespace
+}  // namespace navbench::estimator
