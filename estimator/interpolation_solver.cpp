@@ -191,24 +191,29 @@ class LeastSquares {
 // the cost or the unknowns beyond rounding.
 int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations) {
   Fit current = ls.fit(theta);
-  double lambda = 1e-6;
+  double lambda = 1e-12;  // start as Gauss-Newton: the model is linear but for |g| and |v|
   for (int it = 1; it <= max_iterations; ++it) {
-    const Matrix A = current.jacobian.transpose() * current.jacobian;
-    const Vector gradient = current.jacobian.transpose() * current.residual;
-    const Vector diagonal = A.diagonal().cwiseMax(1e-300);
+    // columns scaled to unit norm, and the damped problem solved by QR on the augmented
+    // system [J D^-1; sqrt(lambda) I]: normal equations would square a condition number
+    // that reaches 1e8 on long recordings and make each step inexact
+    const Vector scale = current.jacobian.colwise().norm().transpose().cwiseMax(1e-300);
+    const Matrix scaled = current.jacobian * scale.cwiseInverse().asDiagonal();
+    const auto n = scaled.cols();
     for (;;) {
-      Matrix damped = A;
-      damped.diagonal() += lambda * diagonal;
-      const Vector step = damped.ldlt().solve(-gradient);
+      Matrix augmented(scaled.rows() + n, n);
+      augmented << scaled, std::sqrt(lambda) * Matrix::Identity(n, n);
+      Vector rhs = Vector::Zero(scaled.rows() + n);
+      rhs.head(scaled.rows()) = -current.residual;
+      const Vector step = scale.cwiseInverse().asDiagonal() * augmented.colPivHouseholderQr().solve(rhs);
       // the step in units of the residuals it moves: below rounding, nothing is left to do
-      if (step.cwiseProduct(diagonal.cwiseSqrt()).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
+      if (step.cwiseProduct(scale).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
       Fit trial = ls.fit(theta + step);
       if (trial.cost() <= current.cost()) {
         // a change far below one unit of chi^2 per residual is rounding, not progress
         const bool converged = current.cost() - trial.cost() <= 1e-9 * (current.cost() + static_cast<double>(ls.rows()));
         theta += step;
         current = std::move(trial);
-        lambda = std::max(lambda / 10.0, 1e-12);
+        lambda = std::max(lambda / 10.0, 1e-15);
         if (converged) return it;
         break;
       }
