@@ -26,8 +26,11 @@ struct FixSite {
 
 class Model {
  public:
-  Model(const InterpolationProblem& pb, Integration integration)
-      : pb_(pb), integration_(integration), n_(pb.free_board ? 9 : 6) {}
+  // centre: the counts the offsets are measured from (theta's q = p (o - centre))
+  Model(const InterpolationProblem& pb, Integration integration, const Vec3& centre)
+      : pb_(pb), integration_(integration), centre_(centre), n_(pb.free_board ? 9 : 6) {}
+  const Vec3& centre() const { return centre_; }
+  bool linear() const { return integration_ == Integration::kDouble; }
   int unknowns() const { return n_; }
 
   // s and d s / d theta at the sample indices `at` (ascending); path_out gets every s_k.
@@ -53,7 +56,7 @@ class Model {
     const double dt = pb_.dt_s;
     for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
       const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
-      const Vec3 a = pb_.counts[j - 1] - pb_.nominal_offset_counts;
+      const Vec3 a = pb_.counts[j - 1] - centre_;
       for (int c = 0; c < 3; ++c) dacc.col(c) = R.col(c) * a[c];
       dacc.middleCols<3>(3) = -R;
       v += dt * (R * (p.cwiseProduct(a) - q) - g);
@@ -74,8 +77,15 @@ class Model {
  private:
   const InterpolationProblem& pb_;
   Integration integration_;
+  Vec3 centre_;
   int n_;
 };
+
+// The offset prior's centre in theta's q (measured from `centre`): offset_prior_q is
+// measured from the datasheet zero c, and q_centre = q_c - p (centre - c).
+Vec3 offset_prior_centre(const InterpolationProblem& pb, const Vec3& centre) {
+  return pb.offset_prior_q - pb.nominal_scale.cwiseProduct(centre - pb.nominal_offset_counts);
+}
 
 struct Fit {
   Vector residual;
@@ -114,7 +124,7 @@ class LeastSquares {
   std::vector<Vec3> at_fixes(const Vector& theta) const {
     std::vector<Vec3> s;
     std::vector<Jacobian> J;
-    model_.evaluate(theta, indices_, s, J);
+    evaluate(theta, s, J);
     std::vector<Vec3> out;
     for (const auto& site : sites_) {
       const std::size_t a = index_of(site.k), b = index_of(site.k + 1);
@@ -126,7 +136,7 @@ class LeastSquares {
   Fit fit(const Vector& theta) const {
     std::vector<Vec3> s;
     std::vector<Jacobian> J;
-    model_.evaluate(theta, indices_, s, J);
+    evaluate(theta, s, J);
     const int n = model_.unknowns();
     Fit f{Vector::Zero(rows()), Matrix::Zero(rows(), n)};
     int row = 0;
@@ -145,6 +155,22 @@ class LeastSquares {
   }
 
  private:
+  // Double integration is linear in theta: one pass over the recording gives s and J at the
+  // fixes, and every later theta is s0 + J (theta - theta0), so Levenberg-Marquardt does not
+  // go over the recording again. Single integration needs a pass per evaluation.
+  void evaluate(const Vector& theta, std::vector<Vec3>& s, std::vector<Jacobian>& J) const {
+    if (!model_.linear()) return model_.evaluate(theta, indices_, s, J);
+    if (cached_theta_.size() == 0) {
+      model_.evaluate(theta, indices_, cached_s_, cached_j_);
+      cached_theta_ = theta;
+    }
+    Eigen::Matrix<double, 9, 1> delta = Eigen::Matrix<double, 9, 1>::Zero();
+    delta.head(theta.size()) = theta - cached_theta_;
+    s.resize(cached_s_.size());
+    for (std::size_t i = 0; i < s.size(); ++i) s[i] = cached_s_[i] + cached_j_[i] * delta;
+    J = cached_j_;
+  }
+
   std::size_t index_of(std::size_t k) const {
     return static_cast<std::size_t>(std::lower_bound(indices_.begin(), indices_.end(), k) - indices_.begin());
   }
@@ -160,11 +186,14 @@ class LeastSquares {
       for (int a = 0; a < 3; ++a, ++row) {
         // q = p (o - c): the prior on o - c, in m/s^2 at the datasheet scale
         const double sigma = opt_.offset_prior_counts * std::abs(pb_.nominal_scale[a]);
-        f.residual[row] = (theta[3 + a] - pb_.offset_prior_q[a]) / sigma;
+        f.residual[row] = (theta[3 + a] - offset_prior_centre(pb_, model_.centre())[a]) / sigma;
         f.jacobian(row, 3 + a) = 1.0 / sigma;
       }
     if (!pb_.free_board) return;
+    // gravity: its magnitude is the normal gravity at the place; it points near the frame's up
     const Vec3 g = theta.segment<3>(6);
+    const Vec3 up = pb_.up_n.normalized();
+    const Vec3 across1 = up.unitOrthogonal(), across2 = up.cross(across1);
     if (opt_.gravity_prior_mps2 > 0) {
       f.residual[row] = (g.norm() - pb_.gravity_mps2) / opt_.gravity_prior_mps2;
       f.jacobian.block<1, 3>(row, 6) = g.transpose() / (g.norm() * opt_.gravity_prior_mps2);
@@ -172,9 +201,10 @@ class LeastSquares {
     }
     if (opt_.gravity_tilt_prior_deg > 0) {
       const double sigma = pb_.gravity_mps2 * std::sin(opt_.gravity_tilt_prior_deg * std::numbers::pi / 180.0);
-      for (int a = 0; a < 2; ++a, ++row) {
-        f.residual[row] = g[a] / sigma;
-        f.jacobian(row, 6 + a) = 1.0 / sigma;
+      for (const Vec3& axis : {across1, across2}) {
+        f.residual[row] = axis.dot(g) / sigma;
+        f.jacobian.block<1, 3>(row, 6) = axis.transpose() / sigma;
+        ++row;
       }
     }
   }
@@ -184,6 +214,9 @@ class LeastSquares {
   const Model& model_;
   std::vector<FixSite> sites_;
   std::vector<std::size_t> indices_;
+  mutable Vector cached_theta_;
+  mutable std::vector<Vec3> cached_s_;
+  mutable std::vector<Jacobian> cached_j_;
 };
 
 // Levenberg-Marquardt with Marquardt's diagonal scaling; returns the iterations taken. Every
@@ -224,23 +257,22 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
   return max_iterations;
 }
 
-Vector initial_guess(const InterpolationProblem& pb) {
-  const int n = pb.free_board ? 9 : 6;
-  Vector theta = Vector::Zero(n);
+// The priors' centres: the datasheet scale, the offset prior's centre and gravity along up.
+Vector initial_guess(const InterpolationProblem& pb, const Vec3& centre) {
+  Vector theta = Vector::Zero(pb.free_board ? 9 : 6);
   theta.segment<3>(0) = pb.nominal_scale;
-  // over a whole recording the mean acceleration is about zero: the mean measurement is gravity
-  Vec3 mean = Vec3::Zero();
-  for (std::size_t i = 0; i < pb.counts.size(); ++i) {
-    const Vec3 f = pb.nominal_scale.cwiseProduct(pb.counts[i] - pb.nominal_offset_counts);
-    mean += pb.q_nb.empty() ? f : Vec3(pb.q_nb[i] * f);
-  }
-  mean /= static_cast<double>(pb.counts.size());
-  if (pb.free_board) {
-    theta.segment<3>(6) = mean;
-  } else {
-    theta.segment<3>(3) = mean;
-  }
+  theta.segment<3>(3) = offset_prior_centre(pb, centre);
+  if (pb.free_board) theta.segment<3>(6) = pb.gravity_mps2 * pb.up_n.normalized();
   return theta;
+}
+
+// The model is centred on the recording's mean counts: a 10-hour double integration
+// multiplies the counts by about 1e17 (m per count), and centring removes the large common
+// part that the offsets and gravity would otherwise cancel to 16 digits.
+Vec3 mean_counts(const InterpolationProblem& pb) {
+  Vec3 sum = Vec3::Zero();
+  for (const auto& c : pb.counts) sum += c;
+  return sum / static_cast<double>(pb.counts.size());
 }
 
 void check_determined(const LeastSquares& ls, const InterpolationProblem& pb, int n) {
@@ -292,12 +324,12 @@ void check_misfit(const LeastSquares& ls, const InterpolationProblem& pb, const 
   }
 }
 
-void fill_calibration(const InterpolationProblem& pb, const Vector& theta, const Matrix& cov, InterpolationSolution& out) {
+void fill_calibration(const Vec3& centre, bool free_board, const Vector& theta, const Matrix& cov, InterpolationSolution& out) {
   for (int a = 0; a < 3; ++a) {
     AxisCalibration& c = out.axes[static_cast<std::size_t>(a)];
     const double p = theta[a], q = theta[3 + a];
     c.scale_mps2_per_count = p;
-    c.offset_counts = pb.nominal_offset_counts[a] + q / p;
+    c.offset_counts = centre[a] + q / p;
     c.scale_sigma = std::sqrt(cov(a, a));
     const Eigen::Vector2d grad(-q / (p * p), 1.0 / p);  // o = c + q / p
     Eigen::Matrix2d c2;
@@ -305,7 +337,7 @@ void fill_calibration(const InterpolationProblem& pb, const Vector& theta, const
     c.offset_sigma_counts = std::sqrt(grad.dot(c2 * grad));
     c.condition = out.condition;
   }
-  if (pb.free_board) {
+  if (free_board) {
     out.gravity_n = theta.segment<3>(6);
     out.gravity_sigma_n = cov.diagonal().segment<3>(6).cwiseSqrt();
   }
@@ -317,7 +349,7 @@ void interpolation_position(const InterpolationProblem& problem, Integration int
                             std::size_t k, Vec3& s_k, Eigen::MatrixXd& ds_dtheta) {
   std::vector<Vec3> s;
   std::vector<Jacobian> J;
-  Model(problem, integration).evaluate(theta, {k}, s, J);
+  Model(problem, integration, problem.nominal_offset_counts).evaluate(theta, {k}, s, J);
   if (s.empty()) throw SolveError(fmt::format("sample {} is beyond the recording ({} samples)", k, problem.counts.size()));
   s_k = s.front();
   ds_dtheta = J.front().leftCols(theta.size());
@@ -334,21 +366,22 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   if (!(pb.dt_s > 0)) throw SolveError("sample interval must be positive");
   if (!pb.q_nb.empty() && pb.q_nb.size() != pb.counts.size()) throw SolveError("one attitude per sample is needed");
   if (pb.free_board && pb.q_nb.empty()) throw SolveError("a free-moving board needs its attitude");
-  Vector theta = initial_guess(pb);
+  const Vec3 centre = mean_counts(pb);
+  Vector theta = initial_guess(pb, centre);
   InterpolationSolution out;
   // double integration first: it is linear, so its solution is unique and starts single integration
-  const Model linear(pb, Integration::kDouble);
+  const Model linear(pb, Integration::kDouble, centre);
   const LeastSquares linear_ls(pb, opt, linear);
   check_determined(linear_ls, pb, linear.unknowns());
   out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations);
-  const Model model(pb, pb.integration);
+  const Model model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
   if (pb.integration == Integration::kSingle) out.iterations += levenberg_marquardt(ls, theta, opt.max_iterations);
   const Fit fit = ls.fit(theta);
   // a model that cannot meet the fixes is the more basic failure: report it first
   check_misfit(ls, pb, opt, theta, out);
   out.condition = checked_condition(fit.jacobian, pb, opt);
-  fill_calibration(pb, theta, (fit.jacobian.transpose() * fit.jacobian).inverse(), out);
+  fill_calibration(centre, pb.free_board, theta, (fit.jacobian.transpose() * fit.jacobian).inverse(), out);
   std::vector<Vec3> s;
   std::vector<Jacobian> J;
   out.path_n.reserve(pb.counts.size() + 1);

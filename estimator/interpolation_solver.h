@@ -19,8 +19,8 @@
 //
 // Priors where the data cannot decide: the datasheet scale, the offset (the datasheet zero
 // on a free board; on a parallel board, where q holds gravity, the reading at rest at the
-// start) and |g_n| from the normal gravity at the place,
-// with g_n near the frame's up. Every prior can be switched off; an underdetermined or
+// start) and g_n: |g_n| the normal gravity at the place, g_n near the frame's up.
+// Every prior can be switched off; an underdetermined or
 // ill-conditioned problem, or fixes the model cannot meet, is a SolveError with the reason.
 // Cost: O(N) per Gauss-Newton step, a few steps.
 #include <array>
@@ -69,6 +69,7 @@ struct InterpolationProblem {
   Vec3 nominal_offset_counts = Vec3::Zero();  // datasheet zero c (counts)
   Vec3 nominal_scale = Vec3::Zero();      // datasheet p per axis, sign included (m/s^2 per count)
   double gravity_mps2 = 9.80665;          // normal gravity at the place (m/s^2)
+  Vec3 up_n = Vec3::UnitZ();              // free board: the frame's up, where g_n points (unit)
   // centre of the offset prior, in q's units (m/s^2): 0 (the datasheet zero) on a free
   // board; on a parallel board, where q carries gravity, the static start's mean reading
   Vec3 offset_prior_q = Vec3::Zero();

@@ -118,7 +118,12 @@ Estimate ThesisInterpolation::finish() {
   for (const auto& row : rows)
     pb.counts.push_back(options_.temperature_correction ? readings.accel_counts(row) : readings.raw_accel_counts(row));
   // a parallel board keeps its attitude (R = I); single integration on it moves along d only
-  if (free_board_) pb.q_nb = attitudes(rows, pb.dt_s);
+  if (free_board_) {
+    pb.q_nb = attitudes(rows, pb.dt_s);
+    // the filter's frame is level; the seed's is the board's at the start, up where it read gravity
+    if (options_.attitude == "seed-angles") pb.up_n = static_mean_q(pb, static_start_samples(rows.size(), session_.duration_s,
+                                                                                        options_.static_start_s, name_.c_str()));
+  }
   else
     pb.offset_prior_q = static_mean_q(pb, static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, name_.c_str()));
   KnownPositions known = known_positions(references_, gnss_, name_);

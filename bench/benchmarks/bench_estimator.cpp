@@ -2,6 +2,8 @@
 // that exhausted the seed's MATLAB. Items are samples.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
+
 #include "common/random_stream.h"
 #include <filesystem>
 
@@ -38,39 +40,47 @@ void BM_ParallelDoubleSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(benchmark::kMillisecond);
 
-// The Levenberg-Marquardt solver of the other three methods on the same counts, with a fix
-// every 10 minutes placed where the model puts the board at known unknowns (so the fit is
-// consistent, as on real data); the free board turns slowly so that gravity and offsets
-// separate. Arg 1: 0 parallel-single, 1 free-double, 2 free-single.
+// The Levenberg-Marquardt solver of the other three methods, on a recording of the same
+// lengths that their models describe: the board moves forward along its x axis at 0.6-1.4
+// m/s, reads gravity and its acceleration in counts with 0.6 counts of noise, and (free
+// board) turns and rolls; a fix every 10 minutes, 2 cm. Arg 1: 0 parallel-single,
+// 1 free-double, 2 free-single.
 void BM_InterpolationSolve(benchmark::State& state) {
   namespace est = navbench::estimator;
-  const auto linear = synthetic_problem(static_cast<std::size_t>(state.range(0)));
+  using navbench::Quat;
+  using navbench::Vec3;
+  const auto samples = static_cast<std::size_t>(state.range(0));
   est::InterpolationProblem pb;
-  pb.dt_s = linear.dt_s;
-  pb.counts = linear.counts;
-  pb.nominal_offset_counts = linear.nominal_offset_counts;
-  pb.nominal_scale = navbench::Vec3::Constant(linear.nominal_scale_mps2_per_count);
+  pb.dt_s = 1.0 / 74.447;
+  pb.nominal_offset_counts = {2040, 2040, 1980};
+  pb.nominal_scale = Vec3::Constant(9.80665 / 140);
   pb.free_board = state.range(1) > 0;
   pb.integration = state.range(1) == 1 ? est::Integration::kDouble : est::Integration::kSingle;
-  Eigen::VectorXd theta(pb.free_board ? 9 : 6);
-  theta.head<3>() = pb.nominal_scale * 1.01;
-  theta.segment<3>(3) = pb.nominal_scale.cwiseProduct(navbench::Vec3(0.2, -0.3, 140.5));
-  if (pb.free_board) {
-    theta.segment<3>(3) = pb.nominal_scale.cwiseProduct(navbench::Vec3(0.2, -0.3, 0.5));
-    theta.tail<3>() = navbench::Vec3(0, 0, 140 * pb.nominal_scale.z());
-    for (std::size_t i = 0; i < pb.counts.size(); ++i)
-      pb.q_nb.emplace_back(Eigen::AngleAxisd(1e-4 * static_cast<double>(i), navbench::Vec3::UnitZ()));
-  }
-  const auto step = static_cast<std::size_t>(600.0 / pb.dt_s);
-  for (std::size_t k = std::min(step, pb.counts.size()); k <= pb.counts.size(); k += std::min(step, pb.counts.size())) {
-    navbench::Vec3 s_k;
-    Eigen::MatrixXd unused;
-    est::interpolation_position(pb, pb.integration, theta, k, s_k, unused);
-    pb.fixes.push_back({navbench::from_seconds(static_cast<double>(k) * pb.dt_s), s_k, 0.02});
+  pb.gravity_mps2 = 9.8071;
+  const Vec3 p(0.0701, 0.0689, 0.0712), o(2041.3, 2037.8, 1983.4), g(0, 0, 9.8071);
+  navbench::RandomStream rng(7, "bench.counts");
+  auto heading = [&](double t) { return pb.free_board ? 0.6 * std::sin(0.15 * t) : 0.0; };
+  auto velocity = [&](double t) {
+    const double speed = 1.0 + 0.4 * std::sin(0.5 * t);
+    return Vec3(speed * std::cos(heading(t)), speed * std::sin(heading(t)), 0.0);
+  };
+  pb.v0_n = velocity(0);
+  Vec3 v = pb.v0_n, position = Vec3::Zero();
+  const auto fix_every = static_cast<std::size_t>(600.0 / pb.dt_s);
+  for (std::size_t j = 1; j <= samples; ++j) {
+    const double t = static_cast<double>(j) * pb.dt_s;
+    const Vec3 v_next = velocity(t), acc = (v_next - v) / pb.dt_s;
+    const Quat q_nb = pb.free_board ? Quat(Eigen::AngleAxisd(heading(t), Vec3::UnitZ()) *
+                                           Eigen::AngleAxisd(0.3 * std::sin(0.7 * t), Vec3::UnitX()))
+                                    : Quat::Identity();
+    if (pb.free_board) pb.q_nb.push_back(q_nb);
+    pb.counts.push_back(o + (q_nb.conjugate() * (acc + g)).cwiseQuotient(p) + 0.6 * Vec3(rng.normal(), rng.normal(), rng.normal()));
+    v = v_next;
+    position += pb.dt_s * v;
+    if (j % fix_every == 0 || j == samples) pb.fixes.push_back({navbench::from_seconds(t), position, 0.02});
   }
   est::InterpolationOptions options;
-  options.max_misfit_m = 1e9;
-  options.max_condition = 1e16;
+  options.max_misfit_m = 1e9;  // noise double-integrated over hours: the fit is poor, the cost is what is measured
   for (auto _ : state) {
     const auto solution = est::solve_interpolation(pb, options);
     benchmark::DoNotOptimize(solution.path_n.data());
