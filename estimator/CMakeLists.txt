@@ -7,6 +7,7 @@ add_library(navbench_estimator
   thesis_interpolation.cpp
   gyro_mag_detector.cpp
   magnetometer_angles.cpp
+  mag_calibration.cpp
   parallel_double_solver.cpp
   recording_driver.cpp
   static_calibration.cpp

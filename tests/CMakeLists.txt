@@ -33,6 +33,7 @@ navbench_test(test_estimator
   estimator/static_calibration_test.cpp
   estimator/magnetometer_angles_test.cpp
   estimator/interpolation_solver_test.cpp
+  estimator/mag_calibration_test.cpp
   estimator/thesis_interpolation_scenario_test.cpp)
 navbench_test(test_bench
   bench/cli_test.cpp

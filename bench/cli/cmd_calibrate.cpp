@@ -1,4 +1,4 @@
-// navbench calibrate gyro|temperature and navbench study gyro-angle: the seed's chapter 4.
+// navbench calibrate gyro|mag|temperature and navbench study gyro-angle: the seed's chapter 4.
 #include <iostream>
 #include <memory>
 
@@ -9,6 +9,7 @@
 #include "bench/pipeline.h"
 #include "bench/svg_plot.h"
 #include "common/atomic_file.h"
+#include "estimator/mag_calibration.h"
 #include "estimator/static_calibration.h"
 #include "sim/scenario.h"
 
@@ -31,11 +32,46 @@ void write_json(const std::string& file, const nlohmann::ordered_json& j) {
   std::cout << "written: " << file << "\n";
 }
 
+int calibrate_mag(const std::string& file, const std::string& board, double field_uT, const std::string& out) {
+  const BoardDatasheet sheet = load_board_datasheet_by_name(board);
+  const BoardLog log = read_log_reporting(file);
+  std::vector<Vec3> counts;
+  for (const auto& slot : log.slots)
+    if (slot.valid)
+      counts.emplace_back(slot.sample[LogColumn::kMagX], slot.sample[LogColumn::kMagY], slot.sample[LogColumn::kMagZ]);
+  const auto seed = estimator::seed_min_max_offsets(counts);
+  const auto fit = estimator::fit_ellipsoid(counts, field_uT);
+  std::cout << fmt::format("{:<5} {:>12} {:>12} {:>9} {:>12}   ({} samples)\n", "axis", "min/max", "ellipsoid", "+-", "datasheet",
+                           counts.size());
+  nlohmann::ordered_json j;
+  for (int a = 0; a < 3; ++a) {
+    std::cout << fmt::format("{:<5} {:>12.3f} {:>12.3f} {:>9.3f} {:>12.3f}\n", kAxes[a], seed.offset_counts[a], fit.offset_counts[a],
+                             fit.offset_sigma_counts[a], sheet.mag.zero_counts[a]);
+    j["min_max_offset_counts"][kAxes[a]] = seed.offset_counts[a];
+    j["hard_iron_offset_counts"][kAxes[a]] = {{"value", fit.offset_counts[a]}, {"sigma", fit.offset_sigma_counts[a]}};
+  }
+  const std::string unit = field_uT > 0 ? "uT" : "counts";
+  std::cout << fmt::format("soft iron W (b = W (m - o), {} per count):\n", unit);
+  for (int r = 0; r < 3; ++r) {
+    std::cout << fmt::format("  {:>12.6f} {:>12.6f} {:>12.6f}\n", fit.soft_iron(r, 0), fit.soft_iron(r, 1), fit.soft_iron(r, 2));
+    j["soft_iron"].push_back({fit.soft_iron(r, 0), fit.soft_iron(r, 1), fit.soft_iron(r, 2)});
+  }
+  std::cout << fmt::format("field {:.4g} {}, ellipsoid axis ratio {:.4f}, |b| residual {:.3f} % RMS\n", fit.field_magnitude, unit,
+                           fit.axis_ratio, 100 * fit.residual_rel);
+  j["field_magnitude"] = fit.field_magnitude;
+  j["field_unit"] = unit;
+  j["axis_ratio"] = fit.axis_ratio;
+  j["residual_rel"] = fit.residual_rel;
+  write_json(out, j);
+  return 0;
+}
+
 }  // namespace
 
 void add_calibrate(CLI::App& app, Action& action) {
   struct Options {
     std::string log, indoor, outdoor, board = "thesis2006", out;
+    double field_uT = 0.0;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("calibrate", "The seed's calibrations on board logs (chapter 4)");
@@ -59,6 +95,12 @@ void add_calibrate(CLI::App& app, Action& action) {
       return 0;
     };
   });
+  CLI::App* mag = sub->add_subcommand("mag", "Magnetometer offsets (eq 4.13, min/max) and hard and soft iron (ellipsoid fit)");
+  mag->add_option("--log", opt->log, "board log of the board turned through all orientations")->required()->check(CLI::ExistingFile);
+  mag->add_option("--board", opt->board, "board preset (its datasheet offsets are shown beside)");
+  mag->add_option("--field-uT", opt->field_uT, "field magnitude to scale the soft-iron matrix to (uT); 0 = counts")->check(CLI::NonNegativeNumber);
+  mag->add_option("--out", opt->out, "write the calibration to this JSON file");
+  mag->callback([opt, &action] { action = [opt] { return calibrate_mag(opt->log, opt->board, opt->field_uT, opt->out); }; });
   CLI::App* temperature = sub->add_subcommand("temperature", "Temperature coefficients from two recordings at rest (eq 4.8-4.11, 4.19-4.20)");
   temperature->add_option("--indoor", opt->indoor, "board log at rest, first temperature")->required()->check(CLI::ExistingFile);
   temperature->add_option("--outdoor", opt->outdoor, "board log at rest, second temperature")->required()->check(CLI::ExistingFile);

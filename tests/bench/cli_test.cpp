@@ -22,7 +22,7 @@ TEST(Cli, MissingValueIsAUsageError) {
 
 TEST(Cli, EverySubcommandHasHelp) {
   for (const char* sub : {"simulate", "estimate", "score", "run", "merge", "list", "interpolate", "convert-wmm", "plot",
-                          "calibrate gyro", "calibrate temperature", "study gyro-angle"}) {
+                          "calibrate gyro", "calibrate mag", "calibrate temperature", "study gyro-angle"}) {
     const auto r = run_navbench(std::string(sub) + " --help");
     EXPECT_EQ(r.exit_code, 0) << sub << r.output;
     EXPECT_NE(r.output.find("Usage:"), std::string::npos) << sub;
