@@ -222,9 +222,8 @@ class LeastSquares {
 // Levenberg-Marquardt with Marquardt's diagonal scaling; returns the iterations taken. Every
 // trial costs a pass over the recording, so it stops as soon as a step no longer changes
 // the cost or the unknowns beyond rounding.
-int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations) {
+int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double lambda) {
   Fit current = ls.fit(theta);
-  double lambda = 1e-12;  // start as Gauss-Newton: the model is linear but for |g| and |v|
   for (int it = 1; it <= max_iterations; ++it) {
     // columns scaled to unit norm, and the damped problem solved by QR on the augmented
     // system [J D^-1; sqrt(lambda) I]: normal equations would square a condition number
@@ -373,10 +372,12 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   const Model linear(pb, Integration::kDouble, centre);
   const LeastSquares linear_ls(pb, opt, linear);
   check_determined(linear_ls, pb, linear.unknowns());
-  out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations);
+  // double integration is linear but for |g|: start as Gauss-Newton; single integration is
+  // curved through |v|: start damped, so that fewer trial steps (passes) are rejected
+  out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
   const Model model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
-  if (pb.integration == Integration::kSingle) out.iterations += levenberg_marquardt(ls, theta, opt.max_iterations);
+  if (pb.integration == Integration::kSingle) out.iterations += levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
   const Fit fit = ls.fit(theta);
   // a model that cannot meet the fixes is the more basic failure: report it first
   check_misfit(ls, pb, opt, theta, out);
