@@ -1,5 +1,6 @@
 # navbench_bench: metrics, pipeline and suite runner; the navbench command; benchmarks.
 add_library(navbench_bench
+  allan.cpp
   detection_metrics.cpp
   metrics.cpp
   pipeline.cpp
@@ -25,6 +26,7 @@ add_executable(navbench
   cli/cmd_interpolate.cpp
   cli/cmd_convert_wmm.cpp
   cli/cmd_plot.cpp
+  cli/cmd_allan.cpp
   cli/cmd_calibrate.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 

@@ -25,10 +25,23 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
+nlohmann::ordered_json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+nlohmann::ordered_json mat_json(const Mat3& m) { return {vec_json(m.row(0)), vec_json(m.row(1)), vec_json(m.row(2))}; }
+
 nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
-  return {{"zero_counts", {t.zero_counts.x(), t.zero_counts.y(), t.zero_counts.z()}},
-          {"counts_per_unit", {t.counts_per_unit.x(), t.counts_per_unit.y(), t.counts_per_unit.z()}},
-          {"noise_sigma_counts", t.noise_sigma_counts}};
+  return {{"zero_counts", vec_json(t.zero_counts)},
+          {"counts_per_unit", vec_json(t.counts_per_unit)},
+          {"noise_sigma_counts", t.noise_sigma_counts},
+          {"input_matrix", mat_json(t.input_matrix)},
+          {"input_offset", vec_json(t.input_offset)},
+          {"g_sensitivity", mat_json(t.g_sensitivity)},
+          {"nonlinearity_per_unit", vec_json(t.nonlinearity)},
+          {"bias_temp_coeff_per_degC", vec_json(t.bias_temp_coeff)},
+          {"scale_temp_coeff_per_degC", vec_json(t.scale_temp_coeff)},
+          {"noise_density", t.noise_density},
+          {"bias_instability", t.bias_instability},
+          {"random_walk", t.random_walk},
+          {"bandwidth_hz", t.bandwidth_hz}};
 }
 
 nlohmann::ordered_json gnss_json(const sim::ScenarioSpec& scenario, const sensormodel::SensorRecording& rec) {

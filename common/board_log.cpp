@@ -26,8 +26,8 @@ int hex_digit(char c) {
   return -1;
 }
 
-// A 12-bit code: 1 to 3 hex digits (Listing 5.1 has no padding).
-std::optional<std::uint16_t> parse_code(std::string_view text, int column, std::string* why) {
+// A code of `bits` bits: hex digits without padding (Listing 5.1 has none).
+std::optional<std::uint16_t> parse_code(std::string_view text, int column, int bits, std::string* why) {
   const std::string_view value = trim(text);
   const char* name = kColumnNames[column];
   if (value.empty()) {
@@ -42,9 +42,8 @@ std::optional<std::uint16_t> parse_code(std::string_view text, int column, std::
       return std::nullopt;
     }
     code = code * 16 + static_cast<unsigned>(digit);
-    if (code > 0xFFF) {
-      *why = fmt::format("field '{}' (column {}): '{}' exceeds the 12-bit range", name, column + 1,
-                         value);
+    if (code > (1u << bits) - 1) {
+      *why = fmt::format("field '{}' (column {}): '{}' exceeds the {}-bit range", name, column + 1, value, bits);
       return std::nullopt;
     }
   }
@@ -66,7 +65,7 @@ std::string format_board_line(const BoardSample& sample) {
   return line;
 }
 
-std::optional<BoardSample> parse_board_line(std::string_view line, std::string* why) {
+std::optional<BoardSample> parse_board_line(std::string_view line, std::string* why, int bits) {
   BoardSample sample;
   int column = 0;
   std::size_t start = 0;
@@ -78,7 +77,7 @@ std::optional<BoardSample> parse_board_line(std::string_view line, std::string* 
       *why = fmt::format("expected {} values, found more", kLogColumns);
       return std::nullopt;
     }
-    const auto code = parse_code(field, column, why);
+    const auto code = parse_code(field, column, bits, why);
     if (!code) return std::nullopt;
     sample.counts[column++] = *code;
     if (comma == std::string_view::npos) break;
@@ -92,8 +91,8 @@ std::optional<BoardSample> parse_board_line(std::string_view line, std::string* 
   return sample;
 }
 
-BoardLogReader::BoardLogReader(const std::filesystem::path& path)
-    : file_(path.string()), in_(path, std::ios::binary) {
+BoardLogReader::BoardLogReader(const std::filesystem::path& path, int bits)
+    : file_(path.string()), in_(path, std::ios::binary), bits_(bits) {
   if (!in_) throw InputError(file_, 0, "", "cannot open board log");
   // The recorder cuts the first line: read it and drop it.
   std::string first;
@@ -117,7 +116,7 @@ std::optional<LogSlot> BoardLogReader::next() {
   LogSlot slot;
   slot.line = pending_line_;
   std::string why;
-  if (auto sample = parse_board_line(pending_, &why)) {
+  if (auto sample = parse_board_line(pending_, &why, bits_)) {
     slot.valid = true;
     slot.sample = *sample;
     ++report_.samples;
@@ -131,8 +130,8 @@ std::optional<LogSlot> BoardLogReader::next() {
   return slot;
 }
 
-BoardLog read_board_log(const std::filesystem::path& path) {
-  BoardLogReader reader(path);
+BoardLog read_board_log(const std::filesystem::path& path, int bits) {
+  BoardLogReader reader(path, bits);
   BoardLog log;
   while (auto slot = reader.next()) log.slots.push_back(*slot);
   log.report = reader.report();

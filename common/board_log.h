@@ -19,8 +19,10 @@ namespace navbench {
 // "933,7F5,...,5D9\r\n"
 std::string format_board_line(const BoardSample& sample);
 
-// Parses one line (without its line ending). On failure returns nullopt and sets `why`.
-std::optional<BoardSample> parse_board_line(std::string_view line, std::string* why);
+// Parses one line (without its line ending) of a board whose ADC has `bits` bits (the
+// seed's: 12; a 16-bit digital board writes the same format with up to four digits).
+// On failure returns nullopt and sets `why`.
+std::optional<BoardSample> parse_board_line(std::string_view line, std::string* why, int bits = 12);
 
 struct LogDamage {
   long line = 0;       // 1-based line number in the file
@@ -45,7 +47,7 @@ struct LogSlot {
 // Streams a board log in bounded memory (one line of look-ahead to drop the last line).
 class BoardLogReader {
  public:
-  explicit BoardLogReader(const std::filesystem::path& path);
+  explicit BoardLogReader(const std::filesystem::path& path, int bits = 12);
 
   std::optional<LogSlot> next();
   const BoardLogReport& report() const { return report_; }
@@ -60,6 +62,7 @@ class BoardLogReader {
   bool has_pending_ = false;
   long pending_line_ = 0;
   BoardLogReport report_;
+  int bits_ = 12;
 };
 
 // Whole-file convenience for tools and tests.
@@ -67,7 +70,7 @@ struct BoardLog {
   std::vector<LogSlot> slots;
   BoardLogReport report;
 };
-BoardLog read_board_log(const std::filesystem::path& path);
+BoardLog read_board_log(const std::filesystem::path& path, int bits = 12);
 
 // One line per damaged slot, e.g. "board.log:17: field 'gyro_z': 'G7' is not hexadecimal".
 std::string describe_damage(const std::string& file, const BoardLogReport& report);

@@ -47,7 +47,7 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
   const std::vector<GnssPosition> gnss = read_gnss(dir / "gnss.nmea", session, result);
 
   estimator.start(sheet, session);
-  BoardLogReader reader(dir / "board.log");
+  BoardLogReader reader(dir / "board.log", sheet.adc.bits);
   // nominal time of slot k, to interleave the reference points in time order
   const double period_s = 1.0 / sheet.sample_rate_hz;
   std::size_t next_reference = 0, next_fix = 0;

@@ -45,11 +45,11 @@ struct Sampled {
 class BoardSampler {
  public:
   BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT,
-               const sim::MagneticSpec& magnetic)
+               const sim::MagneticSpec& magnetic, std::uint64_t seed, double dt_s)
       : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
-        accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale),
-        gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale),
-        mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale),
+        accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale, seed, "accel", dt_s),
+        gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale, seed, "gyro", dt_s),
+        mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale, seed, "mag", dt_s),
         field_n_uT_(field_n_uT), magnetic_(magnetic) {}
 
   Sampled at(TimeNs t_ns) {
@@ -61,9 +61,11 @@ class BoardSampler {
     BoardSample& out = result.sample;
     const int max_code = sheet_.adc.max_code();
     const double temperature_counts = sheet_.degC_to_temperature_counts(s.temperature_degC);
-    const Vec3 accel = accel_.counts(s.f_b / kStandardGravity_mps2, temperature_counts, streams_.accel_noise);
-    const Vec3 gyro = gyro_.counts(s.omega_b * kRadToDeg, temperature_counts, streams_.gyro_noise);
-    const Vec3 mag = mag_.counts(s.q_nb.conjugate() * (field_n_uT_ + disturbance_n), temperature_counts, streams_.mag_noise);
+    const Vec3 f_g = s.f_b / kStandardGravity_mps2;
+    const Vec3 accel = accel_.counts({f_g, f_g, temperature_counts, s.temperature_degC}, streams_.accel_noise);
+    const Vec3 gyro = gyro_.counts({s.omega_b * kRadToDeg, f_g, temperature_counts, s.temperature_degC}, streams_.gyro_noise);
+    const Vec3 mag = mag_.counts({s.q_nb.conjugate() * (field_n_uT_ + disturbance_n), f_g, temperature_counts, s.temperature_degC},
+                                 streams_.mag_noise);
     out[LogColumn::kTemperature] =
         quantise(temperature_counts + errors_.temperature.noise_sigma_counts * streams_.temperature_noise.normal(), max_code);
     out[LogColumn::kAccelX] = quantise(accel.x(), max_code);
@@ -123,9 +125,9 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   Streams streams(seed);
   const auto& o = scenario.origin;
   const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, scenario.date_year);
-  BoardSampler sampler(preset, truth, streams, field_n_uT, scenario.magnetic);
-  SensorRecording out;
   const double rate_hz = preset.datasheet.sample_rate_hz;
+  BoardSampler sampler(preset, truth, streams, field_n_uT, scenario.magnetic, seed, 1.0 / rate_hz);
+  SensorRecording out;
   const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));
   auto sample_time = [&](long k) { return from_seconds((static_cast<double>(k) + 0.5) / rate_hz); };
   // the recorder's cut first line: the end of the line before the first complete one

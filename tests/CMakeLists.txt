@@ -43,5 +43,6 @@ navbench_test(test_bench
   bench/external_test.cpp
   bench/shard_test.cpp
   bench/report_test.cpp
-  bench/detection_metrics_test.cpp)
+  bench/detection_metrics_test.cpp
+  bench/allan_test.cpp)
 add_dependencies(test_bench navbench)

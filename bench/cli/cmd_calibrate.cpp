@@ -20,8 +20,8 @@ constexpr LogColumn kGyro[3] = {LogColumn::kGyroX, LogColumn::kGyroY, LogColumn:
 constexpr LogColumn kAccel[3] = {LogColumn::kAccelX, LogColumn::kAccelY, LogColumn::kAccelZ};
 constexpr const char* kAxes[3] = {"x", "y", "z"};
 
-BoardLog read_log_reporting(const std::string& file) {
-  BoardLog log = read_board_log(file);
+BoardLog read_log_reporting(const std::string& file, int bits = 12) {
+  BoardLog log = read_board_log(file, bits);
   if (log.report.damaged > 0) std::cerr << fmt::format("{}: {} damaged lines skipped:\n{}", file, log.report.damaged, describe_damage(file, log.report));
   return log;
 }
@@ -34,7 +34,7 @@ void write_json(const std::string& file, const nlohmann::ordered_json& j) {
 
 int calibrate_mag(const std::string& file, const std::string& board, double field_uT, const std::string& out) {
   const BoardDatasheet sheet = load_board_datasheet_by_name(board);
-  const BoardLog log = read_log_reporting(file);
+  const BoardLog log = read_log_reporting(file, sheet.adc.bits);
   std::vector<Vec3> counts;
   for (const auto& slot : log.slots)
     if (slot.valid)
@@ -83,7 +83,7 @@ void add_calibrate(CLI::App& app, Action& action) {
   gyro->callback([opt, &action] {
     action = [opt] {
       const BoardDatasheet sheet = load_board_datasheet_by_name(opt->board);
-      const BoardLog log = read_log_reporting(opt->log);
+      const BoardLog log = read_log_reporting(opt->log, sheet.adc.bits);
       nlohmann::ordered_json j;
       std::cout << fmt::format("{:<5} {:>14} {:>10}   ({} samples, temperature-corrected)\n", "axis", "offset", "+-", log.report.samples);
       for (int a = 0; a < 3; ++a) {

@@ -32,6 +32,7 @@ int main(int argc, char** argv) {
   navbench::cli::add_convert_wmm(app, action);
   navbench::cli::add_plot(app, action);
   navbench::cli::add_calibrate(app, action);
+  navbench::cli::add_allan(app, action);
   navbench::cli::add_study(app, action);
   try {
     app.parse(argc, argv);
