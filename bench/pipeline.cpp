@@ -54,6 +54,7 @@ nlohmann::ordered_json gnss_json(const sim::ScenarioSpec& scenario, const sensor
           {"rate_hz", scenario.gnss.rate_hz},
           {"fixes", rec.gnss.fixes.size()},
           {"horizontal_error_rms_m", rec.gnss.fixes.empty() ? 0.0 : std::sqrt(sum_sq / static_cast<double>(rec.gnss.fixes.size()))},
+          {"latency_s", scenario.gnss.latency_s},
           {"outages", outages}};
 }
 
@@ -76,7 +77,9 @@ nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_
               kStandardGravity_mps2 / k.accel.counts_per_unit.z()}},
             {"gravity_mps2", k.gravity_mps2},
             {"earth_field_n_uT", {k.earth_field_n_uT.x(), k.earth_field_n_uT.y(), k.earth_field_n_uT.z()}},
-            {"temperature_counts", k.temperature_counts}}},
+            {"temperature_counts", k.temperature_counts},
+            {"clock_ppm", k.clock_ppm},
+            {"damaged_lines", k.damaged_lines}}},
           {"gnss", gnss_json(scenario, rec)}};
 }
 

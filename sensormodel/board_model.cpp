@@ -54,7 +54,7 @@ class BoardSampler {
 
   Sampled at(TimeNs t_ns) {
     const TruthSample s = interpolate_truth(truth_, t_ns);
-    const Vec3 disturbance_n = disturbance_field_uT(magnetic_, s.p_n);
+    const Vec3 disturbance_n = disturbance_field_uT(magnetic_, s.p_n, to_seconds(t_ns), s.q_nb);
     Sampled result;
     result.disturbance = {to_seconds(t_ns), disturbance_n, heading_error_deg(field_n_uT_, disturbance_n), false};
     result.disturbance.disturbed = std::abs(result.disturbance.heading_error_deg) > magnetic_.label_threshold_deg;
@@ -118,6 +118,51 @@ std::vector<ReferencePoint> reference_points(const sim::ScenarioSpec& scenario, 
   return points;
 }
 
+// The recorder garbles a line now and then: cut short, a digit that is not hexadecimal, or a
+// field lost. Line numbers count the cut first line as line 1.
+void damage_lines(double rate, std::uint64_t seed, SensorRecording& out) {
+  if (rate <= 0) return;
+  RandomStream rng(seed, "recorder.damage");
+  for (std::size_t k = 0; k < out.samples.size(); ++k) {
+    if (rng.uniform() >= rate) continue;
+    std::string line = format_board_line(out.samples[k]);
+    line.resize(line.size() - 2);  // without CR LF
+    const double kind = rng.uniform();
+    if (kind < 1.0 / 3) {
+      line.resize(line.size() / 2);
+    } else if (kind < 2.0 / 3) {
+      line[static_cast<std::size_t>(rng.uniform() * static_cast<double>(line.size()))] = 'G';
+    } else {
+      line.erase(line.rfind(','));
+    }
+    out.damaged[k] = line + "\r\n";
+    out.key.damaged_lines.push_back(static_cast<long>(k) + 2);
+  }
+}
+
+std::string imu_csv(const SensorRecording& rec, const BoardDatasheet& sheet) {
+  // the log through the datasheet, as a driver converts it; time t_k = (k + 0.5) duration / N
+  std::string text = "# navbench imu.csv: the board log in SI units through the datasheet (nominal zero and sensitivity)\n";
+  text += csv_line({"t_s", "f_x_mps2", "f_y_mps2", "f_z_mps2", "omega_x_rads", "omega_y_rads", "omega_z_rads", "b_x_uT", "b_y_uT",
+                    "b_z_uT", "temperature_degC", "valid"});
+  const double dt = rec.session.duration_s / static_cast<double>(rec.samples.size());
+  auto si = [](const BoardSample& s, LogColumn c, int axis, const TriadDatasheet& t, double per_unit) {
+    return (s[c] - t.zero_counts[axis]) * t.axis_sign[axis] / t.counts_per_unit * per_unit;
+  };
+  const double g = kStandardGravity_mps2, rad = std::numbers::pi / 180.0;
+  for (std::size_t k = 0; k < rec.samples.size(); ++k) {
+    const BoardSample& s = rec.samples[k];
+    const bool valid = !rec.damaged.count(k);
+    text += csv_line({csv_number((static_cast<double>(k) + 0.5) * dt), csv_number(si(s, LogColumn::kAccelX, 0, sheet.accel, g)),
+                      csv_number(si(s, LogColumn::kAccelY, 1, sheet.accel, g)), csv_number(si(s, LogColumn::kAccelZ, 2, sheet.accel, g)),
+                      csv_number(si(s, LogColumn::kGyroX, 0, sheet.gyro, rad)), csv_number(si(s, LogColumn::kGyroY, 1, sheet.gyro, rad)),
+                      csv_number(si(s, LogColumn::kGyroZ, 2, sheet.gyro, rad)), csv_number(si(s, LogColumn::kMagX, 0, sheet.mag, 1.0)),
+                      csv_number(si(s, LogColumn::kMagY, 1, sheet.mag, 1.0)), csv_number(si(s, LogColumn::kMagZ, 2, sheet.mag, 1.0)),
+                      csv_number(sheet.temperature_counts_to_degC(s[LogColumn::kTemperature])), valid ? "1" : "0"});
+  }
+  return text;
+}
+
 }  // namespace
 
 SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
@@ -125,11 +170,18 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   Streams streams(seed);
   const auto& o = scenario.origin;
   const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, scenario.date_year);
-  const double rate_hz = preset.datasheet.sample_rate_hz;
+  // the board's clock: off by a drawn ppm error, each instant jittered
+  const ClockErrors& clock = preset.errors.clock;
+  RandomStream clock_rate(seed, "clock.rate"), clock_jitter(seed, "clock.jitter");
+  const double ppm = clock.rate_ppm_sigma > 0 ? clock.rate_ppm_sigma * clock_rate.normal() : 0.0;
+  const double rate_hz = clock.rate_ppm_sigma > 0 ? preset.datasheet.sample_rate_hz * (1.0 + 1e-6 * ppm) : preset.datasheet.sample_rate_hz;
   BoardSampler sampler(preset, truth, streams, field_n_uT, scenario.magnetic, seed, 1.0 / rate_hz);
   SensorRecording out;
   const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));
-  auto sample_time = [&](long k) { return from_seconds((static_cast<double>(k) + 0.5) / rate_hz); };
+  auto sample_time = [&](long k) {
+    const double jitter = clock.jitter_s > 0 ? clock.jitter_s * clock_jitter.normal() : 0.0;
+    return from_seconds((static_cast<double>(k) + 0.5) / rate_hz + jitter);
+  };
   // the recorder's cut first line: the end of the line before the first complete one
   const std::string before = format_board_line(sampler.at(sample_time(-1)).sample);
   out.head_fragment = before.substr(before.size() / 2);
@@ -153,6 +205,9 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   out.session.start_utc_s = scenario.gnss.start_utc_s;
   out.key = sampler.key();
   out.key.sample_rate_hz = rate_hz;
+  out.key.clock_ppm = ppm;
+  damage_lines(scenario.recorder.damaged_line_rate, seed, out);
+  if (scenario.recorder.imu_csv) out.imu_csv_sheet = preset.datasheet;
   return out;
 }
 
@@ -169,11 +224,15 @@ void write_recording(const std::string& dir, const SensorRecording& recording) {
   const std::filesystem::path root(dir);
   std::string log = recording.head_fragment;
   log.reserve(recording.samples.size() * 48);
-  for (const auto& s : recording.samples) log += format_board_line(s);
+  for (std::size_t k = 0; k < recording.samples.size(); ++k) {
+    const auto damaged = recording.damaged.find(k);
+    log += damaged == recording.damaged.end() ? format_board_line(recording.samples[k]) : damaged->second;
+  }
   log += recording.tail_fragment;
   write_file_atomic(root / "board.log", log);
   write_reference_points(root / "reference_points.csv", recording.reference_points);
   write_session_info(root / "recording.json", recording.session);
+  if (recording.imu_csv_sheet) write_file_atomic(root / "imu.csv", imu_csv(recording, *recording.imu_csv_sheet));
   if (!recording.gnss.fixes.empty()) {
     std::string nmea;
     for (const auto& fix : recording.gnss.fixes) nmea += format_gga(fix) + format_rmc(fix);

@@ -1,6 +1,8 @@
 #pragma once
 // Truth -> what the board and its user record: the board log in ADC codes, reference
 // points, session facts, and the answer key (the realised true errors, for scoring only).
+#include <map>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +22,8 @@ struct AnswerKey {
   double gravity_mps2 = 0.0;           // local gravity used by the physics (m/s^2)
   Vec3 earth_field_n_uT = Vec3::Zero();  // undisturbed field, ENU (uT)
   double temperature_counts = 0.0;     // noise-free temperature reading at the start (counts)
+  double clock_ppm = 0.0;              // realised sample-rate error (ppm)
+  std::vector<long> damaged_lines;     // board.log line numbers (1-based) the recorder garbled
 };
 
 struct SensorRecording {
@@ -31,15 +35,17 @@ struct SensorRecording {
   std::vector<DisturbanceSample> disturbance;  // per board sample (all undisturbed without dipoles)
   SessionInfo session;
   AnswerKey key;
+  std::map<std::size_t, std::string> damaged;  // sample index -> the garbled line written instead
+  std::optional<BoardDatasheet> imu_csv_sheet;  // write imu.csv through this datasheet
 };
 
 SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
                        std::uint64_t seed);
 
-// Writes board.log, reference_points.csv, recording.json and (with GNSS) gnss.nmea into `dir`.
+// Writes board.log, reference_points.csv, recording.json, (with GNSS) gnss.nmea and (when
+// asked) imu.csv into `dir`.
 void write_recording(const std::string& dir, const SensorRecording& recording);
 // The disturbance answer key (disturbance.csv), for scoring only.
 void write_disturbance_key(const std::string& dir, const SensorRecording& recording);
-void write_recording(const std::string& dir, const SensorRecording& recording);
 
 }  // namespace navbench::sensormodel

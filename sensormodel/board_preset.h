@@ -63,8 +63,20 @@ struct GasChannels {
   }
 };
 
+// The board's sample clock: its rate is off by a drawn ppm error, and each sample is taken
+// with a little timing jitter.
+struct ClockErrors {
+  double rate_ppm_sigma = 0.0;  // sample-rate error drawn per power-up, 1 sigma (ppm)
+  double jitter_s = 0.0;        // sampling-instant jitter, 1 sigma (s)
+  template <class V> void visit(V& v) {
+    v("rate_ppm_sigma", rate_ppm_sigma, "sample-rate error drawn per power-up, 1 sigma (ppm)", 0.0, 1e5);
+    v("jitter_s", jitter_s, "sampling-instant jitter, 1 sigma (s)", 0.0, 0.1);
+  }
+};
+
 struct BoardErrors {
   TriadErrors accel, gyro, mag;
+  ClockErrors clock;
   TemperatureErrors temperature;
   GasChannels gas;
   template <class V> void visit(V& v) {
@@ -73,6 +85,7 @@ struct BoardErrors {
     v("mag", mag, "magnetometer errors");
     v("temperature", temperature, "temperature channel errors");
     v("gas", gas, "gas sensor channels (not used for navigation)");
+    v("clock", clock, "sample clock");
   }
 };
 

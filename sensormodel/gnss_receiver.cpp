@@ -43,7 +43,8 @@ GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, 
     for (const auto& o : g.outages) out_of_view |= t >= o.start_s && t < o.end_s;
     if (out_of_view) continue;
     const TimeNs t_ns = from_seconds(t);
-    const TruthSample s = interpolate_truth(truth, t_ns);
+    // latency: the receiver tags at t the position it solved for at t - latency
+    const TruthSample s = interpolate_truth(truth, from_seconds(std::max(t - g.latency_s, 0.0)));
     GnssFix fix;
     frame.to_geodetic(s.p_n + error, fix.lat_deg, fix.lon_deg, fix.height_m);
     fix.utc_time_of_day_s = std::fmod(g.start_utc_s + t, 86400.0);
@@ -57,7 +58,8 @@ GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, 
     fix.day = day;
     out.fixes.push_back(fix);
     out.t_ns.push_back(t_ns);
-    out.error_n.push_back(error);
+    // the answer key: what the fix is off by at its tag (latency included)
+    out.error_n.push_back(g.latency_s > 0 ? Vec3(s.p_n + error - interpolate_truth(truth, t_ns).p_n) : error);
   }
   return out;
 }

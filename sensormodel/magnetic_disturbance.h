@@ -1,5 +1,6 @@
 #pragma once
-// Magnetic disturbances in the scenario: static dipoles, closed form
+// Magnetic disturbances in the scenario: static dipoles, extended structures (lines of
+// dipoles), moving sources and magnets carried on the board, each a closed-form dipole
 //   B(r) = mu0 / (4 pi) * (3 (m . u) u - m) / |r|^3,  u = r / |r|,  r = p - p_dipole,
 // which is 0.1 * (3 (m . u) u - m) / |r|^3 uT for m in A m^2 and r in m. The per-sample
 // answer key holds the disturbance field and the heading error it causes for a compass
@@ -11,9 +12,13 @@
 
 namespace navbench::sensormodel {
 
-// Dipole field at p_n (uT, ENU); within 5 cm of a dipole the distance is held at 5 cm.
-Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n);
-Vec3 disturbance_field_uT(const sim::MagneticSpec& spec, const Vec3& p_n);
+// Dipole field at p_n (uT, ENU); closer than min_distance_m (a source's size: a car, a
+// door frame) the distance is held there.
+Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n, double min_distance_m = 0.05);
+// Where a moving source is at time t (ENU, m).
+Vec3 moving_dipole_position(const sim::MovingDipoleSpec& source, double t_s);
+// Every source's field at the board (position p_n, attitude q_nb, time t), ENU (uT).
+Vec3 disturbance_field_uT(const sim::MagneticSpec& spec, const Vec3& p_n, double t_s = 0.0, const Quat& q_nb = Quat::Identity());
 
 // Heading change (deg, wrapped to +-180) that a disturbance adds to the Earth field's.
 double heading_error_deg(const Vec3& earth_n_uT, const Vec3& disturbance_n_uT);

@@ -74,6 +74,9 @@ errors:
     hard_iron_sigma: 5.0           # uT: the board's own steel and currents (class, phone-like)
     soft_iron_sigma: 0.02          # (class)
     misalignment_sigma_rad: 0.005
+  clock:
+    rate_ppm_sigma: 5000           # 0.5 %: on-chip oscillators of this class hold their rate to about +-1 % (class)
+    jitter_s: 0                    # samples on its own clock: no jitter in the data
   temperature:
     noise_sigma_counts: 8          # 0.3 mV at 38 uV per count
   gas:

@@ -56,6 +56,9 @@ errors:
     noise_sigma_counts: 1.0
     turn_on_bias_sigma_counts: 3.0
     scale_error_sigma: 0.03
+  clock:
+    rate_ppm_sigma: 0     # the rate above is measured (2829 samples in 38 s): its error is already in it
+    jitter_s: 0
   temperature:
     noise_sigma_counts: 0.5
   gas:

@@ -1,11 +1,31 @@
 #include "sensormodel/board_model.h"
 
+#include <filesystem>
+#include <fstream>
+#include <sstream>
+
 #include <gtest/gtest.h>
+
+#include "common/board_log.h"
 
 #include "sim/scenario.h"
 
 namespace navbench::sensormodel {
 namespace {
+
+Truth flat_truth(double duration_s, double temperature_degC) {
+  Truth truth;
+  truth.gravity_mps2 = kStandardGravity_mps2;
+  for (int k = 0; k <= static_cast<int>(duration_s * 100); ++k) {
+    TruthSample s;
+    s.t_ns = from_seconds(k * 0.01);
+    s.f_b = {0, 0, kStandardGravity_mps2};
+    s.temperature_degC = temperature_degC;
+    s.stationary = true;
+    truth.samples.push_back(s);
+  }
+  return truth;
+}
 
 // A flat board at rest for 2 s, at a given temperature, with every random error off.
 SensorRecording flat_at(double temperature_degC) {
@@ -66,6 +86,84 @@ TEST(BoardModel, SampleCountAndFragments) {
   EXPECT_FALSE(rec.head_fragment.empty());
   EXPECT_EQ(rec.head_fragment.substr(rec.head_fragment.size() - 2), "\r\n");
   EXPECT_EQ(rec.tail_fragment.find('\n'), std::string::npos);
+}
+
+// The recorder's damage: the reader finds exactly the lines the answer key lists.
+TEST(BoardModel, DamagedLinesAreInjectedAndTheReaderReportsExactlyThem) {
+  sim::ScenarioSpec scenario;
+  scenario.duration_s = 20.0;
+  scenario.recorder.damaged_line_rate = 0.01;
+  const auto rec = record(scenario, flat_truth(20.0, 25.0), load_board_preset_by_name("thesis2006"), 3);
+  ASSERT_GT(rec.key.damaged_lines.size(), 3u);
+  const auto dir = std::filesystem::temp_directory_path() / "navbench_test_damage";
+  std::filesystem::create_directories(dir);
+  write_recording(dir.string(), rec);
+  const BoardLog log = read_board_log(dir / "board.log");
+  EXPECT_EQ(log.report.damaged, static_cast<long>(rec.key.damaged_lines.size()));
+  EXPECT_EQ(log.slots.size(), rec.samples.size());  // every damaged line keeps its time slot
+  for (std::size_t i = 0; i < log.report.first_damages.size(); ++i)
+    EXPECT_EQ(log.report.first_damages[i].line, rec.key.damaged_lines[i]) << i;
+}
+
+// imu.csv is the log through the datasheet: an error-free flat board reads g on z (to half
+// a count) and the temperature it is at.
+TEST(BoardModel, ImuCsvIsTheLogInSiUnits) {
+  const auto rec = flat_at(25.88);
+  const auto dir = std::filesystem::temp_directory_path() / "navbench_test_imu_csv";
+  std::filesystem::create_directories(dir);
+  write_recording(dir.string(), rec);
+  std::ifstream in(dir / "imu.csv");
+  std::string line;
+  std::getline(in, line);  // comment
+  std::getline(in, line);  // header
+  EXPECT_EQ(line.substr(0, 13), "t_s,f_x_mps2,");
+  int rows = 0;
+  while (std::getline(in, line)) {
+    std::stringstream ss(line);
+    std::vector<double> v;
+    for (std::string cell; std::getline(ss, cell, ',');) v.push_back(std::stod(cell));
+    ASSERT_EQ(v.size(), 12u);
+    EXPECT_NEAR(v[3], kStandardGravity_mps2, 0.5 * kStandardGravity_mps2 / 140) << rows;
+    EXPECT_NEAR(v[10], 25.88, 0.2) << rows;
+    ++rows;
+  }
+  EXPECT_EQ(rows, static_cast<int>(rec.samples.size()));
+}
+
+// The clock: a drawn ppm error changes the true rate and so the number of samples.
+TEST(BoardModel, ClockErrorChangesTheRate) {
+  sim::ScenarioSpec scenario;
+  scenario.duration_s = 1000.0;
+  BoardPreset preset = load_board_preset_by_name("thesis2006");
+  preset.errors.clock.rate_ppm_sigma = 500;
+  const auto rec = record(scenario, flat_truth(1000.0, 25.0), preset, 5);
+  EXPECT_NE(rec.key.clock_ppm, 0.0);
+  EXPECT_NEAR(rec.key.sample_rate_hz, 74.447 * (1 + 1e-6 * rec.key.clock_ppm), 1e-9);
+  EXPECT_EQ(rec.samples.size(), static_cast<std::size_t>(std::llround(1000.0 * rec.key.sample_rate_hz)));
+}
+
+// The answer key is what the counts show: misalignment and g-sensitivity alone, noise off,
+// a flat board: accel counts = zero + sensitivity (M f), gyro counts = zero + sensitivity (G f).
+TEST(BoardModel, MisalignmentAndGSensitivityShowAsTheKeySays) {
+  sim::ScenarioSpec scenario;
+  scenario.duration_s = 1.0;
+  scenario.board = "modern-mems";
+  BoardPreset preset = load_board_preset_by_name("modern-mems");
+  const auto keep = preset.errors;
+  preset.errors = {};
+  preset.errors.accel.misalignment_sigma_rad = 0.02;
+  preset.errors.gyro.g_sensitivity = 0.05;
+  preset.errors.gas = keep.gas;
+  const auto rec = record(scenario, flat_truth(1.0, 25.0), preset, 9);
+  const Vec3 f_g(0, 0, 1.0);
+  const Vec3 accel = rec.key.accel.zero_counts + rec.key.accel.counts_per_unit.cwiseProduct(rec.key.accel.input_matrix * f_g);
+  const Vec3 gyro = rec.key.gyro.zero_counts + rec.key.gyro.counts_per_unit.cwiseProduct(rec.key.gyro.g_sensitivity * f_g);
+  const BoardSample& s = rec.samples[10];
+  EXPECT_NEAR(s[LogColumn::kAccelX], accel.x(), 0.5);
+  EXPECT_NEAR(s[LogColumn::kAccelY], accel.y(), 0.5);
+  EXPECT_NEAR(s[LogColumn::kGyroX], gyro.x(), 0.5);
+  EXPECT_NEAR(s[LogColumn::kGyroZ], gyro.z(), 0.5);
+  EXPECT_GT(std::abs(accel.x() - 32768), 50.0);  // 0.02 rad of 8192 counts: visible
 }
 
 TEST(BoardModel, UnknownPresetKeyIsRejected) {

@@ -29,6 +29,23 @@ Truth resting(double duration_s) {
   return t;
 }
 
+// Latency: a receiver 0.4 s late on a board going east at 1.5 m/s reports positions 0.6 m
+// behind, and the answer key says so.
+TEST(GnssReceiver, LatencyPutsTheFixBehindTheBoard) {
+  auto scenario = receiver_scenario(60);
+  scenario.gnss.white_sigma_h_m = scenario.gnss.white_sigma_v_m = 0;
+  scenario.gnss.correlated_sigma_h_m = scenario.gnss.correlated_sigma_v_m = 0;
+  scenario.gnss.outages.clear();
+  scenario.gnss.latency_s = 0.4;
+  Truth moving = resting(60);
+  for (auto& s : moving.samples) {
+    s.v_n = Vec3(1.5, 0, 0);
+    s.p_n = Vec3(1.5 * to_seconds(s.t_ns), 0, 0);
+  }
+  const auto rec = simulate_gnss(scenario, moving, 1);
+  for (std::size_t i = 5; i < rec.error_n.size(); ++i) EXPECT_NEAR((rec.error_n[i] - Vec3(-0.6, 0, 0)).norm(), 0.0, 1e-6) << i;
+}
+
 TEST(GnssReceiver, NoFixesDuringAnOutage) {
   const auto rec = simulate_gnss(receiver_scenario(300), resting(300), 1);
   EXPECT_EQ(rec.fixes.size(), 301u - 30u);
