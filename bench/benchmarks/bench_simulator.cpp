@@ -19,10 +19,11 @@ void BM_WalkerPhysics(benchmark::State& state) {
 }
 BENCHMARK(BM_WalkerPhysics)->Unit(benchmark::kMillisecond);
 
+// Arg 0: the seed's board; 1: modern-mems (every error term on, flicker from seven processes).
 void BM_SensorModel(benchmark::State& state) {
   const auto scenario = navbench::sim::load_scenario("thesis_out_and_back");
   const auto truth = navbench::sim::simulate(scenario, 1);
-  const auto preset = navbench::sensormodel::load_board_preset_by_name(scenario.board);
+  const auto preset = navbench::sensormodel::load_board_preset_by_name(state.range(0) == 0 ? "thesis2006" : "modern-mems");
   std::size_t samples = 0;
   for (auto _ : state) {
     const auto rec = navbench::sensormodel::record(scenario, truth, preset, 1);
@@ -31,7 +32,7 @@ void BM_SensorModel(benchmark::State& state) {
   }
   state.SetItemsProcessed(static_cast<int64_t>(samples));
 }
-BENCHMARK(BM_SensorModel)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_SensorModel)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -19,7 +19,7 @@ TEST(Pipeline, SimulateIsByteIdenticalForTheSameSeed) {
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + a.string()).exit_code, 0);
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + b.string()).exit_code, 0);
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 8 --out " + c.string()).exit_code, 0);
-  for (const char* file : {"board.log", "truth.csv", "truth.tum", "reference_points.csv", "meta.json", "recording.json"}) {
+  for (const char* file : {"board.log", "imu.csv", "gnss.nmea", "truth.csv", "truth.tum", "reference_points.csv", "meta.json", "recording.json"}) {
     EXPECT_FALSE(read_file(a / file).empty()) << file;
     EXPECT_EQ(read_file(a / file), read_file(b / file)) << file;
   }
@@ -29,6 +29,23 @@ TEST(Pipeline, SimulateIsByteIdenticalForTheSameSeed) {
   EXPECT_EQ(meta["seed"], 7);
   EXPECT_EQ(meta["board"], "thesis2006");
   EXPECT_TRUE(meta["answer_key"].contains("accel"));
+}
+
+// The same for the modern board, whose every error term draws from its own stream, and for
+// a scenario with moving and board-carried magnetic sources and damaged lines.
+TEST(Pipeline, ModernBoardAndEveryDisturbanceAreByteIdenticalForTheSameSeed) {
+  const auto dir = fresh_dir("sim_modern");
+  std::string text = read_file(std::filesystem::path(NAVBENCH_SOURCE_DIR) / "scenarios/walk_magnetic_sources.yaml");
+  text.replace(text.find("board: thesis2006"), 17, "board: modern-mems");
+  text += "recorder: {damaged_line_rate: 0.01}\n";
+  std::ofstream(dir / "modern.yaml") << text;
+  for (const char* out : {"a", "b"})
+    ASSERT_EQ(run_navbench("simulate --scenario " + (dir / "modern.yaml").string() + " --seed 4 --out " + (dir / out).string()).exit_code, 0);
+  for (const char* file : {"board.log", "imu.csv", "disturbance.csv", "meta.json"})
+    EXPECT_EQ(read_file(dir / "a" / file), read_file(dir / "b" / file)) << file;
+  const auto meta = nlohmann::json::parse(read_file(dir / "a" / "meta.json"));
+  EXPECT_FALSE(meta["answer_key"]["damaged_lines"].empty());
+  EXPECT_NE(meta["answer_key"]["clock_ppm"].get<double>(), 0.0);
 }
 
 TEST(Pipeline, EstimateAndScoreTheSeedsWalk) {
