@@ -12,6 +12,8 @@
 #include "common/board_log.h"
 #include "common/error.h"
 #include "common/random_stream.h"
+#include "sensormodel/board_model.h"
+#include "sensormodel/board_preset.h"
 #include "tests/bench/test_util.h"
 
 namespace navbench::estimator {
@@ -114,6 +116,48 @@ TEST(MagCalibration, CommandCalibratesABoardLogAndReportsDamage) {
   EXPECT_NEAR(j["hard_iron_offset_counts"]["x"]["value"].get<double>(), kOffset.x(), 0.5);
   EXPECT_NEAR(j["hard_iron_offset_counts"]["z"]["value"].get<double>(), kOffset.z(), 0.5);
   EXPECT_NEAR(j["soft_iron"][1][1].get<double>(), soft_iron_gain().inverse()(1, 1), 0.002);
+}
+
+// Round trip through the sensor model: the modern board (hard iron, soft iron, misalignment,
+// 22 counts of noise) tumbled for two minutes in the undisturbed Zurich field; the ellipsoid
+// fit on its board.log finds the answer key's hard iron and the field magnitude.
+TEST(MagCalibration, RecoversTheSensorModelsHardIronFromATumblingBoard) {
+  const auto preset = sensormodel::load_board_preset_by_name("modern-mems");
+  sim::ScenarioSpec scenario;
+  scenario.name = "tumble";
+  scenario.duration_s = 120.0;
+  scenario.board = "modern-mems";
+  Truth truth;
+  for (int k = 0; k <= 12000; ++k) {
+    const double t = k * 0.01;
+    TruthSample s;
+    s.t_ns = from_seconds(t);
+    // three incommensurate turns: the field's direction sweeps the whole sphere
+    s.q_nb = Quat(Eigen::AngleAxisd(0.9 * t, Vec3::UnitZ()) * Eigen::AngleAxisd(0.53 * t, Vec3::UnitY()) *
+                  Eigen::AngleAxisd(0.31 * t, Vec3::UnitX()));
+    s.f_b = s.q_nb.conjugate() * Vec3(0, 0, 9.807);
+    s.temperature_degC = 25.0;
+    truth.samples.push_back(s);
+  }
+  const auto rec = sensormodel::record(scenario, truth, preset, 17);
+  const auto dir = testing::fresh_dir("mag_tumble");
+  sensormodel::write_recording(dir.string(), rec);
+  const auto r = testing::run_navbench("calibrate mag --log " + (dir / "board.log").string() + " --board modern-mems --field-uT " +
+                                       std::to_string(rec.key.earth_field_n_uT.norm()) + " --out " + (dir / "mag.json").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  std::ifstream in(dir / "mag.json");
+  const auto j = nlohmann::json::parse(in);
+  // the key's hard iron in counts: zero + sensitivity (M o)
+  const auto& key = rec.key.mag;
+  const Vec3 centre = key.zero_counts + key.counts_per_unit.cwiseProduct(key.input_offset);
+  const char* axes[3] = {"x", "y", "z"};
+  for (int a = 0; a < 3; ++a) {
+    const double got = j["hard_iron_offset_counts"][axes[a]]["value"].get<double>();
+    const double sigma = j["hard_iron_offset_counts"][axes[a]]["sigma"].get<double>();
+    EXPECT_NEAR(got, centre[a], 5.0) << axes[a];  // 5 counts = 0.07 uT of a 5 uT hard iron
+    EXPECT_LT(std::abs(got - centre[a]), 5 * sigma + 1.0) << axes[a];
+  }
+  EXPECT_LT(j["residual_rel"].get<double>(), 0.01);
 }
 
 }  // namespace
