@@ -241,7 +241,9 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
       if (step.cwiseProduct(scale).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
       Fit trial = ls.fit(theta + step);
       if (trial.cost() <= current.cost()) {
-        // a change far below one unit of chi^2 per residual is rounding, not progress
+        // a change far below one unit of chi^2 per residual is rounding, not progress (a
+        // looser test stops single integration early in its long flat valleys, far from the
+        // minimum: measured on walk_magnetic_sources, seed 8)
         const bool converged = current.cost() - trial.cost() <= 1e-9 * (current.cost() + static_cast<double>(ls.rows()));
         theta += step;
         current = std::move(trial);
@@ -375,9 +377,14 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   // double integration is linear but for |g|: start as Gauss-Newton; single integration is
   // curved through |v|: start damped, so that fewer trial steps (passes) are rejected
   out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
+  out.converged = out.iterations < opt.max_iterations;
   const Model model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
-  if (pb.integration == Integration::kSingle) out.iterations += levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
+  if (pb.integration == Integration::kSingle) {
+    const int steps = levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
+    out.iterations += steps;
+    out.converged = out.converged && steps < opt.max_iterations;
+  }
   const Fit fit = ls.fit(theta);
   // a model that cannot meet the fixes is the more basic failure: report it first
   check_misfit(ls, pb, opt, theta, out);

@@ -80,7 +80,8 @@ struct InterpolationSolution {
   Vec3 gravity_n = Vec3::Zero();          // free board: specific force of gravity (m/s^2)
   Vec3 gravity_sigma_n = Vec3::Zero();    // its 1-sigma uncertainty (m/s^2)
   double condition = 0.0;                 // of the column-scaled Jacobian at the solution (1)
-  int iterations = 0;
+  int iterations = 0;                     // Levenberg-Marquardt steps, both stages
+  bool converged = true;                  // false: a stage stopped at max_iterations
   double worst_misfit_m = 0.0;            // largest coordinate miss at a fix (m)
   std::vector<Vec3> path_n;               // s_k for k = 0..N at t = k dt (m)
 };

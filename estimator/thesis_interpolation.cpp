@@ -60,7 +60,7 @@ nlohmann::ordered_json calibration_json(const InterpolationSolution& solution, b
     j["gravity_n_mps2"] = {solution.gravity_n.x(), solution.gravity_n.y(), solution.gravity_n.z()};
     j["gravity_sigma_n_mps2"] = {solution.gravity_sigma_n.x(), solution.gravity_sigma_n.y(), solution.gravity_sigma_n.z()};
   }
-  j["solver"] = {{"condition", solution.condition}, {"iterations", solution.iterations}, {"worst_misfit_m", solution.worst_misfit_m}};
+  j["solver"] = {{"condition", solution.condition}, {"iterations", solution.iterations}, {"converged", solution.converged}, {"worst_misfit_m", solution.worst_misfit_m}};
   return j;
 }
 

@@ -85,6 +85,7 @@ void BM_InterpolationSolve(benchmark::State& state) {
     const auto solution = est::solve_interpolation(pb, options);
     benchmark::DoNotOptimize(solution.path_n.data());
     state.counters["iterations"] = solution.iterations;
+    state.counters["converged"] = solution.converged;
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
