@@ -5,17 +5,9 @@
 #include <numbers>
 
 namespace navbench::sim {
-namespace {
-
-// smoothstep S(u) = 10u^3 - 15u^4 + 6u^5, its derivatives, and its integral
-double smooth(double u) { return u * u * u * (10 + u * (-15 + 6 * u)); }
-double smooth_d1(double u) { return 30 * u * u * (1 - u) * (1 - u); }
-double smooth_d2(double u) { return 60 * u * (1 - u) * (1 - 2 * u); }
-double smooth_int(double u) { return u * u * u * u * (2.5 + u * (-3 + u)); }
-
-}  // namespace
 
 LegPath::LegPath(const PathSpec& spec) : start_(spec.start) {
+  if (!spec.route.shape.empty()) route_.emplace(spec.route, spec.start, spec.yaw_deg * std::numbers::pi / 180.0, spec.ramp_s);
   Vec3 from = spec.start;
   double previous_arrival = 0.0;
   for (const Leg& leg : spec.legs) {
@@ -37,7 +29,25 @@ LegPath::LegPath(const PathSpec& spec) : start_(spec.start) {
   }
 }
 
+PathState LegPath::route_at(double t) const {
+  PathState out;
+  Kin g;
+  const Kin d = route_->distance(t, &g);
+  const RoutePoint r = route_->at_distance(d.p);
+  const Vec3 forward(std::cos(r.heading_rad), std::sin(r.heading_rad), 0.0), left(-forward.y(), forward.x(), 0.0);
+  out.p_n = r.p_n;
+  out.v_n = d.v * forward;
+  out.a_n = d.a * forward + d.v * d.v * r.curvature * left;  // along and centripetal
+  out.intensity = g;
+  out.forward_n = forward;
+  out.cruise_speed_mps = route_->cruise_speed_mps();
+  out.leg = 0;
+  out.stationary = d.v <= 0.0;
+  return out;
+}
+
 PathState LegPath::at(double t) const {
+  if (route_) return route_at(t);
   PathState out;
   out.p_n = start_;
   for (std::size_t i = 0; i < legs_.size(); ++i) {
@@ -55,27 +65,9 @@ PathState LegPath::at(double t) const {
       continue;
     }
     // along-track distance, speed and acceleration
-    const double vc = s.cruise_mps, tr = s.ramp_s;
-    double dist, speed, accel;
     Kin g;
-    if (t < s.t0 + tr) {
-      const double u = (t - s.t0) / tr;
-      dist = vc * tr * smooth_int(u);
-      speed = vc * smooth(u);
-      accel = vc * smooth_d1(u) / tr;
-      g = {smooth(u), smooth_d1(u) / tr, smooth_d2(u) / (tr * tr)};
-    } else if (t > s.t1 - tr) {
-      const double u = (s.t1 - t) / tr;
-      dist = s.length_m - vc * tr * smooth_int(u);
-      speed = vc * smooth(u);
-      accel = -vc * smooth_d1(u) / tr;
-      g = {smooth(u), -smooth_d1(u) / tr, smooth_d2(u) / (tr * tr)};
-    } else {
-      dist = vc * tr * 0.5 + vc * (t - s.t0 - tr);
-      speed = vc;
-      accel = 0.0;
-      g = {1.0, 0.0, 0.0};
-    }
+    const Kin d = ramped_distance(t, s.t0, s.t1, s.ramp_s, s.cruise_mps, s.length_m, &g);
+    const double dist = d.p, speed = d.v, accel = d.a;
     out.p_n = s.from + s.dir_n * dist;
     out.v_n = s.dir_n * speed;
     out.a_n = s.dir_n * accel;
@@ -86,6 +78,7 @@ PathState LegPath::at(double t) const {
 }
 
 HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * std::numbers::pi / 180.0) {
+  if (!spec.route.shape.empty()) route_.emplace(spec.route, spec.start, initial_, spec.ramp_s);
   double current = initial_, previous_arrival = 0.0;
   for (const Leg& leg : spec.legs) {
     if (!std::isnan(leg.yaw_deg)) {
@@ -101,6 +94,12 @@ HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * s
 }
 
 Kin HeadingProfile::at(double t) const {
+  if (route_) {
+    // psi(d(t)): psi' = kappa d', psi'' = kappa' d'^2 + kappa d''
+    const Kin d = route_->distance(t);
+    const RoutePoint r = route_->at_distance(d.p);
+    return {r.heading_rad, r.curvature * d.v, r.curvature_rate * d.v * d.v + r.curvature * d.a};
+  }
   double yaw = initial_;
   for (const Turn& turn : turns_) {
     if (t <= turn.t0) break;

@@ -1,10 +1,12 @@
 #pragma once
 // The board's nominal path: legs between rest points, each with smooth speed ramps
 // (quintic smoothstep in speed, so acceleration is continuous and jerk finite).
+#include <optional>
 #include <vector>
 
 #include "common/frames.h"
 #include "sim/kinematics.h"
+#include "sim/route.h"
 #include "sim/scenario.h"
 
 namespace navbench::sim {
@@ -24,27 +26,33 @@ class LegPath {
  public:
   explicit LegPath(const PathSpec& spec);
   PathState at(double t_s) const;
-  int leg_count() const { return static_cast<int>(legs_.size()); }
-  double cruise_speed(int leg) const { return legs_[static_cast<std::size_t>(leg)].cruise_mps; }
+  // A route counts as one leg from t = 0.
+  int leg_count() const { return route_ ? 1 : static_cast<int>(legs_.size()); }
+  double cruise_speed(int leg) const { return route_ ? route_->cruise_speed_mps() : legs_[static_cast<std::size_t>(leg)].cruise_mps; }
   // Start of the interval that belongs to the leg (the previous arrival, or 0).
-  double interval_start(int leg) const { return legs_[static_cast<std::size_t>(leg)].interval_start_s; }
+  double interval_start(int leg) const { return route_ ? 0.0 : legs_[static_cast<std::size_t>(leg)].interval_start_s; }
+  const std::optional<Route>& route() const { return route_; }
 
  private:
   struct Segment {
     Vec3 from, dir_n, forward_n;
     double length_m, t0, t1, ramp_s, cruise_mps, interval_start_s;
   };
+  PathState route_at(double t_s) const;
   std::vector<Segment> legs_;
   Vec3 start_;
+  std::optional<Route> route_;
 };
 
-// The board heading over time (rad): constant while moving, smooth turns while standing.
+// The board heading over time (rad): on legs constant while moving, smooth turns while
+// standing; on a route, along the route.
 class HeadingProfile {
  public:
   explicit HeadingProfile(const PathSpec& spec);
   Kin at(double t_s) const;
 
  private:
+  std::optional<Route> route_;
   struct Turn {
     double t0, t1, from, to;  // (s, s, rad, rad)
   };

@@ -3,7 +3,10 @@
 #include <algorithm>
 #include <cmath>
 
+#include <fmt/format.h>
+
 #include "common/data_paths.h"
+#include "common/error.h"
 #include "common/yaml_options.h"
 
 namespace navbench::sim {
@@ -43,6 +46,18 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
     if (!std::isnan(leg.yaw_deg) && leg.depart_s - previous < 0.5)
       fail("path.legs", node, "a leg that turns (yaw_deg) needs at least 0.5 s standing before it departs");
     previous = leg.arrive_s;
+  }
+  if (!s.path.route.shape.empty()) {
+    const YAML::Node node = root["path"]["route"];
+    if (!s.path.legs.empty()) fail("path.route", node, "give either legs or a route, not both");
+    double arrive_s = 0.0;
+    try {
+      arrive_s = Route(s.path.route, s.path.start, 0.0, s.path.ramp_s).arrive_s();
+    } catch (const InputError& e) {
+      fail("path.route", node, e.what());
+    }
+    if (arrive_s > s.duration_s)
+      fail("path.route", node, fmt::format("the route takes until {:.1f} s, after the end of the recording ({} s)", arrive_s, s.duration_s));
   }
   for (std::size_t i = 0; i < s.gnss.outages.size(); ++i)
     if (s.gnss.outages[i].end_s <= s.gnss.outages[i].start_s)

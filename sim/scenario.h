@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "common/frames.h"
+#include "sim/route.h"
 
 namespace navbench::sim {
 
@@ -45,11 +46,13 @@ struct PathSpec {
   double yaw_deg = 0.0;       // board heading, ENU yaw from east, counter-clockwise (deg)
   double ramp_s = 1.5;        // duration of each speed ramp (s)
   std::vector<Leg> legs;      // in time order
+  RouteSpec route;            // instead of legs: a closed route walked without stopping
   template <class V> void visit(V& v) {
     v("start", start, "board position at t = 0, ENU (m)");
-    v("yaw_deg", yaw_deg, "board heading: yaw from east, counter-clockwise (deg); kept on every leg", -360.0, 360.0);
+    v("yaw_deg", yaw_deg, "board heading: yaw from east, counter-clockwise (deg); kept on every leg; a route's initial direction", -360.0, 360.0);
     v("ramp_s", ramp_s, "duration of each speed ramp (s)", 0.05, 60.0);
     v("legs", legs, "legs in time order");
+    v("route", route, "a closed route (rectangle, circle, figure-eight) instead of legs; the board faces along it");
   }
 };
 

@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "sim/path.h"
 #include "sim/simulate.h"
 
 namespace navbench::sim {
@@ -153,6 +154,21 @@ TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
   const double worst = double_integration_error_m(decimate(dense, 100.0));
   RecordProperty("max_position_error_m", std::to_string(worst));
   EXPECT_LT(worst, 0.05);
+}
+
+// Turning while walking: 60 s of the circle (a steady 4.6 deg/s turn) and of the
+// rectangle's first corner keep the truth consistent, and the board faces along the route.
+TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
+  for (const char* name : {"walk_circle", "walk_rectangle"}) {
+    ScenarioSpec spec = load_scenario(name);
+    spec.duration_s = std::string(name) == "walk_circle" ? 60.0 : 90.0;  // the rectangle's first corner is at 77 s
+    const Truth dense = simulate(spec, 2);
+    const double worst = double_integration_error_m(decimate(dense, 100.0));
+    EXPECT_LT(worst, 0.05) << name;
+    const Vec3 x_n = interpolate_truth(dense, from_seconds(spec.duration_s - 1.0)).q_nb * Vec3::UnitX();
+    const PathState s = LegPath(spec.path).at(spec.duration_s - 1.0);
+    EXPECT_GT(x_n.head<2>().normalized().dot(s.forward_n.head<2>()), std::cos(5.0 / kRadToDeg)) << name;
+  }
 }
 
 TEST(Stairs, TurningNeedsAPause) {

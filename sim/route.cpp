@@ -1,0 +1,115 @@
+#include "sim/route.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+
+namespace navbench::sim {
+namespace {
+
+constexpr double kStep_m = 0.01;  // tabulation step along the route (m)
+constexpr double kPi = std::numbers::pi;
+
+// A stretch of the route whose curvature changes linearly with arc length.
+struct Piece {
+  double length_m, kappa0, kappa1;
+};
+
+std::vector<RoutePoint> tabulate(const std::vector<Piece>& pieces, double yaw, const Vec3& start) {
+  std::vector<RoutePoint> table;
+  RoutePoint p{start, yaw, pieces.empty() ? 0.0 : pieces.front().kappa0, 0.0};
+  for (const Piece& piece : pieces) {
+    const int steps = std::max(1, static_cast<int>(std::llround(piece.length_m / kStep_m)));
+    const double h = piece.length_m / steps, rate = (piece.kappa1 - piece.kappa0) / piece.length_m;
+    for (int i = 0; i < steps; ++i) {
+      p.curvature = piece.kappa0 + rate * i * h;
+      p.curvature_rate = rate;
+      table.push_back(p);
+      // exact heading (curvature is linear); position by the midpoint heading (second order)
+      const double mid = p.heading_rad + p.curvature * h / 2 + rate * h * h / 8;
+      p.p_n += h * Vec3(std::cos(mid), std::sin(mid), 0.0);
+      p.heading_rad += p.curvature * h + rate * h * h / 2;
+    }
+  }
+  p.curvature = pieces.empty() ? 0.0 : pieces.back().kappa1;
+  table.push_back(p);  // the lap's end
+  return table;
+}
+
+// A corner turning by `angle` (rad, signed): clothoid, arc, clothoid; the clothoids shrink
+// when the corner is too tight for them.
+std::vector<Piece> corner(double angle, double radius, double transition) {
+  const double k = (angle > 0 ? 1.0 : -1.0) / radius;
+  const double lt = std::min(transition, 0.9 * std::abs(angle) * radius);
+  const double arc = (std::abs(angle) - lt / radius) * radius;
+  return {{lt, 0.0, k}, {arc, k, k}, {lt, k, 0.0}};
+}
+
+// Distance from a corner's start to where its entry and exit lines meet (symmetric corner).
+double tangent_length(double angle, double radius, double transition) {
+  const auto table = tabulate(corner(angle, radius, transition), 0.0, Vec3::Zero());
+  const Vec3 end = table.back().p_n;
+  // entry line y = 0; exit line through `end` along heading `angle`: meets y = 0 at x
+  return end.x() - end.y() / std::tan(angle);
+}
+
+std::vector<Piece> lap_pieces(const RouteSpec& spec) {
+  std::vector<Piece> pieces;
+  if (spec.shape == "circle") return {{2 * kPi * spec.radius_m, 1.0 / spec.radius_m, 1.0 / spec.radius_m}};
+  if (spec.shape == "figure_eight") {
+    const double r = spec.radius_m, lt = std::min(spec.transition_m, kPi * r);
+    return {{lt / 2, 0.0, 1.0 / r}, {2 * kPi * r - lt / 2, 1.0 / r, 1.0 / r}, {lt, 1.0 / r, -1.0 / r},
+            {2 * kPi * r - lt / 2, -1.0 / r, -1.0 / r}, {lt / 2, -1.0 / r, 0.0}};
+  }
+  if (spec.shape == "rectangle") {
+    const double t = tangent_length(kPi / 2, spec.corner_radius_m, spec.transition_m);
+    if (2 * t >= std::min(spec.length_m, spec.width_m))
+      throw InputError(fmt::format("route: corners of radius {} m need sides longer than {:.2f} m", spec.corner_radius_m, 2 * t));
+    for (const double side : {spec.length_m, spec.width_m, spec.length_m, spec.width_m}) {
+      pieces.push_back({side - 2 * t, 0.0, 0.0});
+      for (const Piece& p : corner(kPi / 2, spec.corner_radius_m, spec.transition_m)) pieces.push_back(p);
+    }
+    return pieces;
+  }
+  throw InputError(fmt::format("route: unknown shape '{}' (rectangle, circle, figure_eight)", spec.shape));
+}
+
+}  // namespace
+
+Route::Route(const RouteSpec& spec, const Vec3& start_n, double start_yaw_rad, double ramp_s)
+    : speed_mps_(spec.speed_mps), depart_s_(spec.depart_s), ramp_s_(ramp_s), laps_(spec.laps) {
+  table_ = tabulate(lap_pieces(spec), start_yaw_rad, start_n);
+  lap_length_m_ = static_cast<double>(table_.size() - 1) * kStep_m;
+  // the tabulation step is the piece's own (within 1e-4 of 1 cm): take the true length
+  double length = 0;
+  for (const Piece& p : lap_pieces(spec)) length += p.length_m;
+  lap_length_m_ = length;
+  lap_shift_ = table_.back().p_n - table_.front().p_n;
+  arrive_s_ = depart_s_ + length_m() / speed_mps_ + ramp_s_;
+}
+
+RoutePoint Route::at_distance(double d) const {
+  d = std::clamp(d, 0.0, length_m());
+  const double lap = std::min(std::floor(d / lap_length_m_), static_cast<double>(laps_ - 1));
+  const double local = d - lap * lap_length_m_;
+  const double scale = static_cast<double>(table_.size() - 1) / lap_length_m_;  // table points per metre
+  const auto i = std::min(static_cast<std::size_t>(local * scale), table_.size() - 2);
+  const RoutePoint& a = table_[i];
+  const double u = local - static_cast<double>(i) / scale;
+  RoutePoint out = a;
+  out.curvature = a.curvature + a.curvature_rate * u;
+  out.heading_rad = a.heading_rad + a.curvature * u + a.curvature_rate * u * u / 2;
+  const double mid = a.heading_rad + a.curvature * u / 2 + a.curvature_rate * u * u / 8;
+  out.p_n = a.p_n + u * Vec3(std::cos(mid), std::sin(mid), 0.0) + lap * lap_shift_;
+  return out;
+}
+
+Kin Route::distance(double t, Kin* intensity) const {
+  return ramped_distance(t, depart_s_, arrive_s_, ramp_s_, speed_mps_, length_m(), intensity);
+}
+
+}  // namespace navbench::sim
