@@ -320,7 +320,8 @@ void check_misfit(const LeastSquares& ls, const InterpolationProblem& pb, const 
           to_seconds(pb.fixes[i].t_ns), miss,
           pb.integration == Integration::kSingle
               ? " (single integration moves the board only forward along its travel axis: it cannot follow "
-                "motion backwards or sideways, such as walking back without turning)"
+                "motion backwards or sideways, such as walking back without turning; or one calibration "
+                "cannot hold over the whole run)"
               : ""));
   }
 }

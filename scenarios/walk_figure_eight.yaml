@@ -1,5 +1,6 @@
 # The seed's "free patterns" (BOARD.md sec 8): a figure-eight of two 10 m lobes, left
-# then right, joined by a 3 m clothoid, at 1.2 m/s; board held flat, facing along the route.
+# then right, joined by a 3 m clothoid, at 1.2 m/s, the board held freely (tilted and turned by
+# tens of degrees). The clothoids make a lap end 3 m ahead of its start (noted in docs/scenarios.md).
 name: walk_figure_eight
 description: One figure-eight of two 10 m lobes, hand-held, 1.2 m/s, GNSS.
 seed: 1
@@ -14,8 +15,9 @@ path:
   ramp_s: 2.0
   route: {shape: figure_eight, radius_m: 10, transition_m: 3.0, laps: 1, speed_mps: 1.2, depart_s: 3.0}
 walker:
-  tilt_wander_deg: 1.0
-  yaw_wander_deg: 0.5
+  hold: free                     # the hand turns and tilts the board as a person looking at a phone does
+  free_tilt_deg: 20.0
+  free_yaw_deg: 25.0
   still_until_s: 2.0
 gnss:
   enabled: true

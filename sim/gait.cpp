@@ -16,18 +16,35 @@ double walking_cadence_hz(double speed_mps, double leg_length_m) {
   return std::clamp(speed_mps / step_length_m, 1.2, 2.4);
 }
 
+// Running: 2.6-3.2 Hz at 2.5-5 m/s (DESIGN.md); the step length follows the walking law
+// (1.1 m at 3 m/s for a 0.9 m leg: 2.7 Hz, 163 steps per minute).
+double running_cadence_hz(double speed_mps, double leg_length_m) {
+  if (speed_mps <= 0.5) return 2.8;
+  const double step_length_m = 0.666 * std::sqrt(leg_length_m * speed_mps);
+  return std::clamp(speed_mps / step_length_m, 2.5, 3.4);
+}
+
 }  // namespace
 
 Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng) : spec_(spec) {
   double phase = rng.uniform(0.0, kTwoPi);
   for (int leg = 0; leg < path.leg_count(); ++leg) {
-    const double f = walking_cadence_hz(path.cruise_speed(leg), spec.leg_length_m) *
+    const double f = (spec.running ? running_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)
+                                   : walking_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)) *
                      (1.0 + spec.cadence_jitter * rng.normal());
     cadence_hz_.push_back(f);
     leg_phase_.push_back(phase);
     leg_start_s_.push_back(path.interval_start(leg));
     if (leg + 1 < path.leg_count()) phase += kTwoPi * f * (path.interval_start(leg + 1) - path.interval_start(leg));
   }
+}
+
+Kin Gait::stride(double t, const PathState& state) const {
+  if (state.leg < 0 || state.stationary) return {};
+  const auto leg = static_cast<std::size_t>(state.leg);
+  const double omega = kTwoPi * cadence_hz_[leg];
+  const double phase = leg_phase_[leg] + omega * (t - leg_start_s_[leg]);
+  return state.intensity * sin_kin(0.5 * phase, 0.5 * omega);
 }
 
 GaitOffset Gait::at(double t, const PathState& state) const {

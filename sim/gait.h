@@ -21,6 +21,8 @@ class Gait {
  public:
   Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng);
   GaitOffset at(double t_s, const PathState& state) const;
+  // sin of the stride phase (once per two steps), faded with the speed: the arm swing (1)
+  Kin stride(double t_s, const PathState& state) const;
   double cadence_hz(int leg) const { return cadence_hz_[static_cast<std::size_t>(leg)]; }
 
  private:

@@ -105,6 +105,8 @@ RoutePoint Route::at_distance(double d) const {
   out.heading_rad = a.heading_rad + a.curvature * u + a.curvature_rate * u * u / 2;
   const double mid = a.heading_rad + a.curvature * u / 2 + a.curvature_rate * u * u / 8;
   out.p_n = a.p_n + u * Vec3(std::cos(mid), std::sin(mid), 0.0) + lap * lap_shift_;
+  // the heading keeps counting over the laps (2 pi per lap round a rectangle): no jump
+  out.heading_rad += lap * (table_.back().heading_rad - table_.front().heading_rad);
   return out;
 }
 

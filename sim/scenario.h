@@ -72,7 +72,19 @@ struct WalkerSpec {
   double board_lever_m = 0.04;        // wrist-to-board-centre distance (m)
   double vibration_rms_mps2 = 0.0;    // vertical vibration of the carrier while moving, 8-20 Hz (m/s^2 RMS)
   double still_until_s = 0.0;         // the board rests until then; the hand's wander fades in over 2 s (s)
+  std::string hold = "flat";          // flat (held level), free (turned and tilted), swing (arm swinging)
+  double free_tilt_deg = 20.0;        // free hold: roll/pitch wander, RMS per axis (deg)
+  double free_yaw_deg = 25.0;         // free hold: yaw wander, RMS (deg)
+  double swing_deg = 30.0;            // swing hold: pitch amplitude of the arm swing, once per stride (deg)
+  double swing_m = 0.25;              // swing hold: forward-backward amplitude of the hand (m)
+  bool running = false;               // running cadence (2.6-3.2 Hz) instead of walking (set by platform: runner)
+  double body_tilt_deg_per_g = 0.0;   // a vehicle's body roll/pitch per g of lateral/longitudinal acceleration (deg/g)
   template <class V> void visit(V& v) {
+    v("hold", hold, "how the board is held: flat | free | swing");
+    v("free_tilt_deg", free_tilt_deg, "free hold: roll/pitch wander, RMS per axis (deg)", 0.0, 80.0);
+    v("free_yaw_deg", free_yaw_deg, "free hold: yaw wander, RMS (deg)", 0.0, 90.0);
+    v("swing_deg", swing_deg, "swing hold: pitch amplitude of the arm swing (deg)", 0.0, 90.0);
+    v("swing_m", swing_m, "swing hold: forward-backward amplitude of the hand (m)", 0.0, 0.6);
     v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
     v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
     v("bob_m", bob_m, "vertical bob amplitude at 1.3 m/s, once per step (m)", 0.0, 0.2);
@@ -86,6 +98,22 @@ struct WalkerSpec {
     v("board_lever_m", board_lever_m, "wrist-to-board-centre distance (m)", 0.0, 0.3);
     v("vibration_rms_mps2", vibration_rms_mps2, "vertical vibration while moving, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
     v("still_until_s", still_until_s, "board at rest until then (a static start); the hand's wander fades in over 2 s (s)", 0.0, 1e6);
+  }
+};
+
+// A car: the board in a holder on the dashboard (the trolley's stiff mount), the body rolling
+// and pitching on its suspension with the lateral and longitudinal acceleration, and the
+// road shaking it.
+struct CarSpec {
+  double body_tilt_deg_per_g = 4.0;   // roll per g lateral, pitch per g longitudinal (deg/g)
+  double road_tilt_deg = 0.3;         // slow pitch/roll of the road surface, RMS per axis (deg)
+  double vibration_rms_mps2 = 0.8;    // vertical road vibration while moving, 8-20 Hz (m/s^2 RMS)
+  double mount_natural_hz = 15.0;     // natural frequency of the holder (Hz)
+  template <class V> void visit(V& v) {
+    v("body_tilt_deg_per_g", body_tilt_deg_per_g, "body roll/pitch per g of lateral/longitudinal acceleration (deg/g)", 0.0, 20.0);
+    v("road_tilt_deg", road_tilt_deg, "slow roll/pitch of the road, RMS per axis (deg)", 0.0, 10.0);
+    v("vibration_rms_mps2", vibration_rms_mps2, "vertical road vibration while moving, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
+    v("mount_natural_hz", mount_natural_hz, "natural frequency of the holder (Hz)", 1.0, 100.0);
   }
 };
 
@@ -253,6 +281,7 @@ struct ScenarioSpec {
   PathSpec path;
   WalkerSpec walker;
   TrolleySpec trolley;
+  CarSpec car;
   GnssSpec gnss;
   MagneticSpec magnetic;
   RecorderSpec recorder;
@@ -269,7 +298,7 @@ struct ScenarioSpec {
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
-    v("platform", platform, "what carries the board: walker | trolley");
+    v("platform", platform, "what carries the board: walker | runner | trolley | car");
     v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
     v("temperature_degC", temperature_degC, "board temperature (degC)", -40.0, 85.0);
     v("date_year", date_year, "decimal year of the recording, for WMM2025 (valid 2025-2030)", 2025.0, 2030.0);
@@ -277,6 +306,7 @@ struct ScenarioSpec {
     v("path", path, "where the board goes");
     v("walker", walker, "walker platform parameters");
     v("trolley", trolley, "trolley platform parameters");
+    v("car", car, "car platform parameters");
     v("gnss", gnss, "GNSS receiver");
     v("magnetic", magnetic, "magnetic disturbances");
     v("recorder", recorder, "the recorder: damaged lines, SI CSV");

@@ -37,13 +37,15 @@ class WalkerReference {
         gait_rng_(seed, "walker.gait"),
         wander_rng_(seed, "walker.hand_wander"),
         gait_(spec.walker, path_, gait_rng_),
-        roll_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
-        pitch_(spec.walker.tilt_wander_deg * kDegToRad, 0.03, 0.3, wander_rng_),
-        yaw_(spec.walker.yaw_wander_deg * kDegToRad, 0.02, 0.2, wander_rng_),
+        // a free hold turns and tilts the board by tens of degrees, as a person looking at a
+        // phone does; the same streams, larger amplitudes
+        roll_(tilt_rms_deg(spec.walker) * kDegToRad, 0.03, 0.3, wander_rng_),
+        pitch_(tilt_rms_deg(spec.walker) * kDegToRad, 0.03, 0.3, wander_rng_),
+        yaw_((spec.walker.hold == "free" ? spec.walker.free_yaw_deg : spec.walker.yaw_wander_deg) * kDegToRad, 0.02, 0.2, wander_rng_),
         vibration_rng_(seed, "platform.vibration"),
         // position RMS of a vibration whose acceleration RMS is given, at the band's centre
         vibration_(spec.walker.vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
-        heading_(spec.path), still_until_s_(spec.walker.still_until_s) {
+        heading_(spec.path), still_until_s_(spec.walker.still_until_s), walker_(spec.walker) {
     board_offset_b_ = kHandOffset_m + Vec3(spec.walker.board_lever_m, 0, 0);
   }
 
@@ -58,12 +60,29 @@ class WalkerReference {
       const Kin along = Kin{s.p_n[i], s.v_n[i], s.a_n[i]} - offset[i];
       r.torso[i] = along + g.forward * forward[i] + g.lateral * lateral[i] + g.up * up[i];
     }
+    Kin swing_pitch;
+    if (walker_.hold == "swing") {
+      // the arm swings the board forward and back once per stride, pitching it
+      const Kin stride = gait_.stride(t, s);
+      for (int i = 0; i < 2; ++i) r.torso[i] = r.torso[i] + stride * (walker_.swing_m * forward[i]);
+      swing_pitch = stride * (walker_.swing_deg * kDegToRad);
+    }
     r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t);
     r.torso[3] = yaw;
     const Kin hand = hand_gate(t);
     r.wrist[0] = hand * yaw_.at(t);
-    r.wrist[1] = hand * pitch_.at(t);
+    r.wrist[1] = hand * pitch_.at(t) + swing_pitch;
     r.wrist[2] = hand * roll_.at(t);
+    if (walker_.body_tilt_deg_per_g > 0) {
+      // a vehicle body on its springs: the nose dives braking and squats accelerating (pitch
+      // about +y, y to the left, is nose-down), the body rolls out of the turn (roll about +x
+      // lifts the left side); the holder's spring follows the quasi-static angle
+      constexpr double kStandardGravity = 9.80665;  // (m/s^2)
+      const double k = walker_.body_tilt_deg_per_g * kDegToRad / kStandardGravity;
+      const double a_long = s.a_n.dot(forward), a_lat = s.a_n.dot(lateral);
+      r.wrist[1] = r.wrist[1] + Kin{-k * a_long, 0.0, 0.0};
+      r.wrist[2] = r.wrist[2] + Kin{k * a_lat, 0.0, 0.0};
+    }
     r.stationary = s.stationary;
     return r;
   }
@@ -77,7 +96,10 @@ class WalkerReference {
   Wander vibration_;
   HeadingProfile heading_;
   double still_until_s_;
-  Vec3 board_offset_b_;  // board relative to the torso at zero joint angles, torso frame (m)
+  WalkerSpec walker_;
+  Vec3 board_offset_b_;
+
+  static double tilt_rms_deg(const WalkerSpec& w) { return w.hold == "free" ? w.free_tilt_deg : w.tilt_wander_deg; }  // board relative to the torso at zero joint angles, torso frame (m)
 
   // component i (x or y) of Rz(yaw) * board_offset_b with its derivatives: the hand swings
   // round the torso when the walker turns

@@ -74,6 +74,14 @@ TEST(Route, DistanceRampsUpCruisesAndStops) {
   EXPECT_EQ(route.distance(route.arrive_s() + 1).v, 0.0);
 }
 
+// Lap after lap the heading keeps counting (no 2 pi jump for the walker to spin through).
+TEST(Route, HeadingIsContinuousAcrossLaps) {
+  const Route route(rectangle(), Vec3::Zero(), 0.0, 2.0);
+  const double lap = route.length_m() / 3;
+  for (int k = 1; k < 3; ++k)
+    EXPECT_NEAR(route.at_distance(k * lap + 1e-4).heading_rad - route.at_distance(k * lap - 1e-4).heading_rad, 0.0, 1e-3) << k;
+}
+
 TEST(Route, CornersTooBigForTheSidesAreAnError) {
   RouteSpec spec = rectangle();
   spec.width_m = 5;

@@ -171,6 +171,72 @@ TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
   }
 }
 
+double max_tilt_deg(const Truth& truth, double from_s = 0.0) {
+  double worst = 0;
+  for (const auto& s : truth.samples)
+    if (to_seconds(s.t_ns) >= from_s) worst = std::max(worst, tilt_deg(s.q_nb));
+  return worst;
+}
+
+// Issue 3's platforms, each over 60 s: consistent truth (strapdown of the 100 Hz truth
+// within 5 cm), and what makes each one what it is.
+TEST(Platforms, FreeHoldTiltsTheBoardByTensOfDegreesAndStaysConsistent) {
+  ScenarioSpec spec = load_scenario("walk_figure_eight");
+  spec.duration_s = 60.0;
+  const Truth truth = simulate(spec, 3);
+  EXPECT_GT(max_tilt_deg(truth), 20.0);
+  EXPECT_LT(double_integration_error_m(decimate(truth, 100.0)), 0.05);
+}
+
+TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
+  ScenarioSpec spec = thesis();
+  spec.walker.hold = "swing";
+  spec.duration_s = 14.0;
+  const Truth truth = simulate(spec, 1);
+  EXPECT_GT(max_tilt_deg(truth, 5.0), 20.0);
+  EXPECT_LT(double_integration_error_m(decimate(truth, 100.0)), 0.05);
+}
+
+TEST(Platforms, RunnerStepsAtRunningCadenceAndStaysConsistent) {
+  ScenarioSpec spec = load_scenario("run_rectangle");
+  spec.duration_s = 60.0;
+  const Truth truth = simulate(spec, 1);
+  // running's harmonics need the scenario's 500 Hz truth to integrate back within 5 cm
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate_hz)), 0.05);
+  // cadence: count the upward crossings of the vertical specific force through g while cruising
+  int crossings = 0;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const double t = to_seconds(truth.samples[i].t_ns);
+    if (t < 20.0 || t > 30.0) continue;
+    const double a = (truth.samples[i - 1].q_nb * truth.samples[i - 1].f_b).z() - truth.gravity_mps2;
+    const double b = (truth.samples[i].q_nb * truth.samples[i].f_b).z() - truth.gravity_mps2;
+    crossings += a < 0 && b >= 0;
+  }
+  EXPECT_GE(crossings, 26) << "steps per 10 s";
+  EXPECT_LE(crossings, 32) << "steps per 10 s";
+}
+
+TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
+  ScenarioSpec spec = load_scenario("car_tunnel");
+  spec.duration_s = 80.0;  // the first corner is at about 55-65 s
+  spec.car.road_tilt_deg = 0.0;
+  const Truth truth = simulate(spec, 1);
+  EXPECT_LT(double_integration_error_m(decimate(truth, 100.0)), 0.05);
+  // 4 deg per g at 15^2 / 60 = 3.75 m/s^2: about 1.5 deg of roll
+  EXPECT_NEAR(max_tilt_deg(truth, 40.0), 4.0 * 3.75 / 9.807, 0.4);
+}
+
+TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
+  const ScenarioSpec spec = load_scenario("trolley_rectangle");
+  const Truth truth = simulate(spec, 1);
+  EXPECT_LT(max_tilt_deg(truth), 0.3);
+  // after the first corner (20 m at 0.8 m/s, from 3 s) the board faces north
+  const Vec3 x_n = interpolate_truth(truth, from_seconds(32.0)).q_nb * Vec3::UnitX();
+  EXPECT_GT(x_n.y(), 0.99);
+  const TruthSample end = truth.samples.back();
+  EXPECT_LT((end.p_n - truth.samples.front().p_n).head<2>().norm(), 0.05);
+}
+
 TEST(Stairs, TurningNeedsAPause) {
   const auto path = std::filesystem::temp_directory_path() / "navbench_turn_no_pause.yaml";
   std::ofstream(path) << "duration_s: 30\npath:\n  ramp_s: 1\n  legs:\n    - {to: [5, 0, 0], depart_s: 1, arrive_s: 8}\n"
