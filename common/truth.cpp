@@ -27,6 +27,7 @@ TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns) {
   out.temperature_degC = (1 - u) * a.temperature_degC + u * b.temperature_degC;
   out.stationary = a.stationary && b.stationary;
   out.floor = u < 0.5 ? a.floor : b.floor;
+  out.distance_m = (1 - u) * a.distance_m + u * b.distance_m;
   return out;
 }
 

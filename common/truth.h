@@ -18,6 +18,7 @@ struct TruthSample {
   double temperature_degC = 0.0;  // board temperature (degC)
   bool stationary = false;        // the platform stands still (reference speed zero)
   int floor = 0;                  // storey: round((z - z_start) / floor height)
+  double distance_m = 0.0;        // distance the carrier has travelled along its path (m)
 };
 
 struct Truth {

@@ -13,7 +13,7 @@ const std::vector<std::string> kTruthHeader = {
     "t_s",          "p_e_m",        "p_n_m",        "p_u_m",           "v_e_mps",   "v_n_mps",
     "v_u_mps",      "qw",           "qx",           "qy",              "qz",        "f_x_mps2",
     "f_y_mps2",     "f_z_mps2",     "omega_x_rads", "omega_y_rads",    "omega_z_rads",
-    "temperature_degC", "stationary", "floor"};
+    "temperature_degC", "stationary", "floor", "distance_m"};
 
 }  // namespace
 
@@ -28,7 +28,8 @@ void write_truth_csv(const std::filesystem::path& path, const Truth& truth) {
                       csv_number(s.q_nb.y()), csv_number(s.q_nb.z()), csv_number(s.f_b.x()),
                       csv_number(s.f_b.y()), csv_number(s.f_b.z()), csv_number(s.omega_b.x()),
                       csv_number(s.omega_b.y()), csv_number(s.omega_b.z()),
-                      csv_number(s.temperature_degC), s.stationary ? "1" : "0", std::to_string(s.floor)});
+                      csv_number(s.temperature_degC), s.stationary ? "1" : "0", std::to_string(s.floor),
+                      csv_number(s.distance_m)});
   }
   write_file_atomic(path, text);
 }
@@ -47,7 +48,8 @@ void write_truth_tum(const std::filesystem::path& path, const Truth& truth) {
 Truth read_truth_csv(const std::filesystem::path& path) {
   const CsvTable table = read_csv(path);
   std::vector<int> col;
-  for (const auto& name : kTruthHeader) col.push_back(table.column(name));
+  // distance_m came later: files without it read as 0
+  for (const auto& name : kTruthHeader) col.push_back(name == "distance_m" && !table.has_column(name) ? -1 : table.column(name));
   Truth truth;
   truth.samples.reserve(table.rows.size());
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
@@ -63,6 +65,7 @@ Truth read_truth_csv(const std::filesystem::path& path) {
     s.temperature_degC = at(17);
     s.stationary = at(18) != 0.0;
     s.floor = static_cast<int>(std::lround(at(19)));
+    s.distance_m = col[20] < 0 ? 0.0 : at(20);
     if (!truth.samples.empty() && s.t_ns <= truth.samples.back().t_ns)
       throw InputError(table.file, table.row_lines[r], "t_s", "time does not increase");
     truth.samples.push_back(s);

@@ -8,7 +8,9 @@ seed: 1
 duration_s: 745
 platform: walker
 board: thesis2006
-temperature_degC: 18.0
+temperature_degC: 22.0           # carried out of a 22 degC building onto the field on a cold day:
+ambient: [{t_s: 0, degC: 8.0}]   # the board cools towards 8 degC with its 5-minute time constant
+thermal_time_constant_s: 300
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
 path:
   start: [0, 0, 0]

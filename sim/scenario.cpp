@@ -61,6 +61,8 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
     if (arrive_s > s.duration_s)
       fail("path.route", node, fmt::format("the route takes until {:.1f} s, after the end of the recording ({} s)", arrive_s, s.duration_s));
   }
+  for (std::size_t i = 1; i < s.ambient.size(); ++i)
+    if (s.ambient[i].t_s <= s.ambient[i - 1].t_s) fail("ambient", root["ambient"][i], "times must increase");
   for (std::size_t i = 0; i < s.gnss.outages.size(); ++i)
     if (s.gnss.outages[i].end_s <= s.gnss.outages[i].start_s)
       fail("gnss.outages", root["gnss"]["outages"][i], "end_s must be after start_s");

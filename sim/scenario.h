@@ -265,6 +265,16 @@ struct RecorderSpec {
   }
 };
 
+// One point of the ambient temperature profile (linear in between, held at the ends).
+struct AmbientPoint {
+  double t_s = 0.0;      // (s)
+  double degC = 20.0;    // ambient temperature (degC)
+  template <class V> void visit(V& v) {
+    v("t_s", t_s, "time (s)", 0.0, 1e7);
+    v("degC", degC, "ambient temperature (degC)", -60.0, 100.0);
+  }
+};
+
 struct ScenarioSpec {
   std::string name;
   std::string description;
@@ -275,7 +285,9 @@ struct ScenarioSpec {
   double truth_rate_hz = 100.0;   // rate of truth.csv (s^-1)
   std::string platform = "walker";
   std::string board = "thesis2006";
-  double temperature_degC = 25.88;  // board temperature (degC)
+  double temperature_degC = 25.88;  // board temperature at the start (degC)
+  std::vector<AmbientPoint> ambient;  // ambient profile the board follows with a first-order lag; empty: constant
+  double thermal_time_constant_s = 300.0;  // the board's thermal time constant (s)
   double date_year = 2026.0;        // decimal year of the recording, for the magnetic model (yr)
   GeodeticOrigin origin;
   PathSpec path;
@@ -300,7 +312,9 @@ struct ScenarioSpec {
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
     v("platform", platform, "what carries the board: walker | runner | trolley | car");
     v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
-    v("temperature_degC", temperature_degC, "board temperature (degC)", -40.0, 85.0);
+    v("temperature_degC", temperature_degC, "board temperature at the start (degC)", -40.0, 85.0);
+    v("ambient", ambient, "ambient temperature profile [{t_s, degC}]: the board follows it with a first-order lag");
+    v("thermal_time_constant_s", thermal_time_constant_s, "the board's thermal time constant (s)", 1.0, 1e6);
     v("date_year", date_year, "decimal year of the recording, for WMM2025 (valid 2025-2030)", 2025.0, 2030.0);
     v("origin", origin, "geodetic origin of the ENU frame");
     v("path", path, "where the board goes");

@@ -28,6 +28,7 @@ struct JointReference {
   Kin torso[kTorsoDofs];
   Kin wrist[kWristDofs];
   bool stationary = true;
+  double path_speed_mps = 0.0;  // speed of the carrier along its path (m/s)
 };
 
 class WalkerReference {
@@ -84,6 +85,7 @@ class WalkerReference {
       r.wrist[2] = r.wrist[2] + Kin{k * a_lat, 0.0, 0.0};
     }
     r.stationary = s.stationary;
+    r.path_speed_mps = s.v_n.norm();
     return r;
   }
 
@@ -238,6 +240,37 @@ std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double grav
                      fmt::arg("mass", spec.board_mass_kg));
 }
 
+namespace {
+
+// The board's temperature: a first-order lag (time constant tau) behind the ambient
+// profile, integrated exactly over each step; without a profile it stays at its start value.
+class BoardThermal {
+ public:
+  explicit BoardThermal(const ScenarioSpec& spec)
+      : ambient_(spec.ambient), tau_s_(spec.thermal_time_constant_s), temperature_degC_(spec.temperature_degC) {}
+  double at(double t_s) {
+    if (ambient_.empty()) return temperature_degC_;
+    temperature_degC_ += (ambient(t_s) - temperature_degC_) * (1.0 - std::exp(-(t_s - last_s_) / tau_s_));
+    last_s_ = t_s;
+    return temperature_degC_;
+  }
+
+ private:
+  double ambient(double t_s) const {
+    if (t_s <= ambient_.front().t_s) return ambient_.front().degC;
+    for (std::size_t i = 1; i < ambient_.size(); ++i)
+      if (t_s <= ambient_[i].t_s) {
+        const double u = (t_s - ambient_[i - 1].t_s) / (ambient_[i].t_s - ambient_[i - 1].t_s);
+        return ambient_[i - 1].degC + u * (ambient_[i].degC - ambient_[i - 1].degC);
+      }
+    return ambient_.back().degC;
+  }
+  std::vector<AmbientPoint> ambient_;
+  double tau_s_, temperature_degC_, last_s_ = 0.0;
+};
+
+}  // namespace
+
 Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravity_mps2) {
   const TimeNs dt_ns = from_seconds(spec.physics_dt_s);
   const ModelPtr model = load_mjcf_string(walker_mjcf(spec.walker, to_seconds(dt_ns), gravity_mps2), "walker.xml");
@@ -257,6 +290,8 @@ Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravi
   const TimeNs end_ns = from_seconds(spec.duration_s);
   const auto steps = static_cast<std::size_t>((end_ns + dt_ns - 1) / dt_ns);
   truth.samples.reserve(steps + 1);
+  BoardThermal thermal(spec);
+  double distance_m = 0.0;
   for (std::size_t n = 0; n <= steps; ++n) {
     const TimeNs t_ns = static_cast<TimeNs>(n) * dt_ns;
     d->time = to_seconds(t_ns);
@@ -273,8 +308,10 @@ Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravi
     out.q_nb = Quat(s[quat], s[quat + 1], s[quat + 2], s[quat + 3]).normalized();
     out.f_b = {s[acc], s[acc + 1], s[acc + 2]};
     out.omega_b = {s[gyro], s[gyro + 1], s[gyro + 2]};
-    out.temperature_degC = spec.temperature_degC;
+    out.temperature_degC = thermal.at(to_seconds(t_ns));
     out.stationary = r.stationary;
+    out.distance_m = distance_m;
+    distance_m += r.path_speed_mps * to_seconds(dt_ns);
     out.floor = static_cast<int>(std::lround((out.p_n.z() - spec.path.start.z()) / spec.floor_height_m));
     truth.samples.push_back(out);
   }

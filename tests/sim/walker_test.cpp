@@ -237,6 +237,29 @@ TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
   EXPECT_LT((end.p_n - truth.samples.front().p_n).head<2>().norm(), 0.05);
 }
 
+// The truth's distance travelled: the seed's 10 m out and back is 20 m, and it does not grow
+// while the walker stands.
+TEST(Truth, DistanceTravelledIsThePathLength) {
+  const Truth truth = simulate(thesis(), 1);
+  EXPECT_NEAR(truth.samples.back().distance_m, 20.0, 0.02);
+  const double at_turn = interpolate_truth(truth, from_seconds(16.5)).distance_m;
+  EXPECT_NEAR(at_turn, 10.0, 0.02);
+  EXPECT_NEAR(interpolate_truth(truth, from_seconds(17.5)).distance_m, at_turn, 1e-9);  // standing at the reference point
+}
+
+// Thermal lag, closed form: ambient steps from 25 to 5 degC at 10 s; with a 60 s time
+// constant the board is at 5 + 20 / e one time constant later.
+TEST(Truth, BoardTemperatureLagsTheAmbientByItsTimeConstant) {
+  ScenarioSpec spec = thesis();
+  spec.temperature_degC = 25.0;
+  spec.thermal_time_constant_s = 60.0;
+  spec.ambient = {{0.0, 25.0}, {10.0, 25.0}, {10.001, 5.0}};
+  spec.duration_s = 38.0;
+  const Truth truth = simulate(spec, 1);
+  EXPECT_NEAR(interpolate_truth(truth, from_seconds(5.0)).temperature_degC, 25.0, 1e-9);
+  EXPECT_NEAR(interpolate_truth(truth, from_seconds(38.0)).temperature_degC, 5.0 + 20.0 * std::exp(-28.0 / 60.0), 0.01);
+}
+
 TEST(Stairs, TurningNeedsAPause) {
   const auto path = std::filesystem::temp_directory_path() / "navbench_turn_no_pause.yaml";
   std::ofstream(path) << "duration_s: 30\npath:\n  ramp_s: 1\n  legs:\n    - {to: [5, 0, 0], depart_s: 1, arrive_s: 8}\n"
