@@ -12,7 +12,9 @@ using testing::run_navbench;
 
 TEST(Shards, FourShardsMergedEqualTheUnshardedResultsByteForByte) {
   const auto dir = fresh_dir("shards");
-  const std::string common = "run --suite standard --seeds 3 --quiet --threads 1";
+  // scenarios with reference points, GNSS and a detector: every kind of result a shard holds
+  const std::string common =
+      "run --scenarios thesis_out_and_back,walk_straight_100m,walk_magnetic_sources --seeds 3 --quiet --threads 1";
   ASSERT_EQ(run_navbench(common + " --out " + (dir / "whole").string()).exit_code, 0);
   std::string shard_dirs;
   for (int k = 1; k <= 4; ++k) {
