@@ -1,6 +1,6 @@
 # The seed's "free patterns" (BOARD.md sec 8): a figure-eight of two 10 m lobes, left
 # then right, joined by a 3 m clothoid, at 1.2 m/s, the board held freely (tilted and turned by
-# tens of degrees). The clothoids make a lap end 3 m ahead of its start (noted in docs/scenarios.md).
+# tens of degrees). The lobes cross at a small angle so that the lap closes.
 name: walk_figure_eight
 description: One figure-eight of two 10 m lobes, hand-held, 1.2 m/s, GNSS.
 seed: 1

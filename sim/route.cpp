@@ -61,9 +61,25 @@ std::vector<Piece> lap_pieces(const RouteSpec& spec) {
   std::vector<Piece> pieces;
   if (spec.shape == "circle") return {{2 * kPi * spec.radius_m, 1.0 / spec.radius_m, 1.0 / spec.radius_m}};
   if (spec.shape == "figure_eight") {
+    // two lobes, left then right, joined by clothoids through the crossing. The heading
+    // returns for any arc length A (the lap is point-symmetric); the position returns only
+    // for one A, a little under 2 pi r - lt (the lobes then cross at a small angle): found
+    // by the secant method on the lap's displacement along the start heading.
     const double r = spec.radius_m, lt = std::min(spec.transition_m, kPi * r);
-    return {{lt / 2, 0.0, 1.0 / r}, {2 * kPi * r - lt / 2, 1.0 / r, 1.0 / r}, {lt, 1.0 / r, -1.0 / r},
-            {2 * kPi * r - lt / 2, -1.0 / r, -1.0 / r}, {lt / 2, -1.0 / r, 0.0}};
+    auto lap = [&](double arc) {
+      return std::vector<Piece>{{lt / 2, 0.0, 1.0 / r}, {arc, 1.0 / r, 1.0 / r}, {lt, 1.0 / r, -1.0 / r},
+                                {arc, -1.0 / r, -1.0 / r}, {lt / 2, -1.0 / r, 0.0}};
+    };
+    auto advance = [&](double arc) { return tabulate(lap(arc), 0.0, Vec3::Zero()).back().p_n.x(); };
+    double a0 = 2 * kPi * r - lt, a1 = a0 + 0.01 * r, f0 = advance(a0), f1 = advance(a1);
+    for (int i = 0; i < 8 && std::abs(f1) > 1e-6 && f1 != f0; ++i) {
+      const double a2 = a1 - f1 * (a1 - a0) / (f1 - f0);
+      a0 = a1;
+      f0 = f1;
+      a1 = a2;
+      f1 = advance(a1);
+    }
+    return lap(a1);
   }
   if (spec.shape == "rectangle") {
     const double t = tangent_length(kPi / 2, spec.corner_radius_m, spec.transition_m);

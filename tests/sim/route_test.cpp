@@ -64,6 +64,24 @@ TEST(Route, CircleIsACircleAndHeadingIsTheTangent) {
   }
 }
 
+// A figure-eight: back where it started after every lap, heading included, with a lobe to
+// each side of the start.
+TEST(Route, FigureEightClosesWithALobeOnEachSide) {
+  RouteSpec spec;
+  spec.shape = "figure_eight";
+  spec.radius_m = 10;
+  spec.transition_m = 3;
+  spec.laps = 2;
+  const Route route(spec, Vec3(1, 2, 0), 0.0, 2.0);
+  const double lap = route.length_m() / 2;
+  for (int k = 1; k <= 2; ++k) {
+    EXPECT_LT((route.at_distance(k * lap).p_n - Vec3(1, 2, 0)).norm(), 0.01) << k;
+    EXPECT_NEAR(std::remainder(route.at_distance(k * lap).heading_rad, 2 * kPi), 0.0, 1e-6) << k;
+  }
+  EXPECT_NEAR(route.at_distance(lap / 4).p_n.y() - 2, 20.0, 0.5);   // top of the left lobe
+  EXPECT_NEAR(route.at_distance(3 * lap / 4).p_n.y() - 2, -20.0, 0.5);  // bottom of the right lobe
+}
+
 // Time: departs at rest, cruises at the given speed, stops at the end of the last lap.
 TEST(Route, DistanceRampsUpCruisesAndStops) {
   const Route route(rectangle(), Vec3::Zero(), 0.0, 2.0);
