@@ -42,6 +42,21 @@ double double_integration_error_m(const Truth& truth) {
   return worst;
 }
 
+// Physics identity: the truth's angular rate, integrated (trapezoid), reproduces the truth
+// attitude; the largest angle between them (deg).
+double rate_integration_error_deg(const Truth& truth) {
+  Quat q = truth.samples.front().q_nb;
+  double worst = 0;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const auto& a = truth.samples[i - 1];
+    const auto& b = truth.samples[i];
+    const Vec3 rot = 0.5 * to_seconds(b.t_ns - a.t_ns) * (a.omega_b + b.omega_b);
+    if (rot.norm() > 0) q = (q * Quat(Eigen::AngleAxisd(rot.norm(), rot.normalized()))).normalized();
+    worst = std::max(worst, q.angularDistance(b.q_nb));
+  }
+  return worst * kRadToDeg;
+}
+
 // Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
 // with gravity added back, integrated twice (trapezoid) reproduces the truth position.
 TEST(Walker, SpecificForceIntegratesToThePositionAt100Hz) {
@@ -224,6 +239,16 @@ TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
   EXPECT_LT(double_integration_error_m(decimate(truth, 100.0)), 0.05);
   // 4 deg per g at 15^2 / 60 = 3.75 m/s^2: about 1.5 deg of roll
   EXPECT_NEAR(max_tilt_deg(truth, 40.0), 4.0 * 3.75 / 9.807, 0.4);
+}
+
+// Issue 3: over 60 s of every new platform, hold and route the dense truth's angular rate
+// integrates back to its attitude within 0.1 deg.
+TEST(Platforms, AngularRateIntegratesToTheAttitudeOnEveryPlatform) {
+  for (const char* name : {"walk_circle", "walk_figure_eight", "run_rectangle", "car_tunnel", "trolley_rectangle"}) {
+    ScenarioSpec spec = load_scenario(name);
+    spec.duration_s = std::min(spec.duration_s, 60.0);
+    EXPECT_LT(rate_integration_error_deg(simulate(spec, 1)), 0.1) << name;
+  }
 }
 
 TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
