@@ -3,6 +3,9 @@
 #include <array>
 #include <cstdio>
 #include <filesystem>
+
+#include <gtest/gtest.h>
+#include <unistd.h>
 #include <fstream>
 #include <sstream>
 #include <string>
@@ -34,8 +37,14 @@ inline std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
+// A new empty directory for this test. The running test's name and the process id are part
+// of the path: ctest runs tests side by side, and several tests (or two checkouts' runs on
+// one machine) would otherwise share a directory and delete each other's files.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const auto dir = std::filesystem::temp_directory_path() / ("navbench_test_" + name);
+  const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
+  const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "none";
+  const auto dir = std::filesystem::temp_directory_path() /
+                   ("navbench_test_" + std::to_string(::getpid()) + "_" + test + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
   return dir;
