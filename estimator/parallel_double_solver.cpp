@@ -86,6 +86,15 @@ AxisCalibration solve_axis(const ParallelDoubleProblem& pb, const ParallelDouble
 
 }  // namespace
 
+nlohmann::ordered_json axis_calibration_json(const AxisCalibration& c, bool with_condition) {
+  nlohmann::ordered_json j = {{"scale_mps2_per_count", c.scale_mps2_per_count},
+                              {"offset_counts", c.offset_counts},
+                              {"scale_sigma_mps2_per_count", c.scale_sigma},
+                              {"offset_sigma_counts", c.offset_sigma_counts}};
+  if (with_condition) j["condition"] = c.condition;
+  return j;
+}
+
 ParallelDoubleSolution solve_parallel_double(const ParallelDoubleProblem& pb, const ParallelDoubleOptions& opt) {
   if (pb.counts.empty()) throw SolveError("no samples");
   if (!(pb.dt_s > 0)) throw SolveError("sample interval must be positive");

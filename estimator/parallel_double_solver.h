@@ -13,6 +13,8 @@
 #include <array>
 #include <vector>
 
+#include <nlohmann/json.hpp>
+
 #include "common/frames.h"
 #include "common/recording.h"
 
@@ -34,6 +36,10 @@ struct AxisCalibration {
   double offset_sigma_counts = 0.0;   // 1-sigma uncertainty of o (counts)
   double condition = 0.0;             // condition number of the weighted problem (1)
 };
+
+// One axis's calibration as calibration.json writes it ("accel": {"x": {...}}); with or
+// without the condition number.
+nlohmann::ordered_json axis_calibration_json(const AxisCalibration& c, bool with_condition);
 
 struct ParallelDoubleProblem {
   double dt_s = 0.0;                  // sample interval (s)

@@ -51,10 +51,7 @@ nlohmann::ordered_json calibration_json(const InterpolationSolution& solution, b
   const char* names[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     const auto& c = solution.axes[static_cast<std::size_t>(a)];
-    j["accel"][names[a]] = {{"scale_mps2_per_count", c.scale_mps2_per_count},
-                            {"offset_counts", c.offset_counts},
-                            {"scale_sigma_mps2_per_count", c.scale_sigma},
-                            {"offset_sigma_counts", c.offset_sigma_counts}};
+    j["accel"][names[a]] = axis_calibration_json(c, false);
   }
   if (free_board) {
     j["gravity_n_mps2"] = {solution.gravity_n.x(), solution.gravity_n.y(), solution.gravity_n.z()};
@@ -91,9 +88,7 @@ void ThesisInterpolation::feed_gnss(const GnssPosition& fix) {
   if (options_.gnss_fixes) gnss_.push_back({fix.t_ns, fix.p_n, options_.gnss_sigma_m});
 }
 
-std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& rows, double dt_s) const {
-  const std::size_t static_n = static_start_samples(rows.size(), dt_s * static_cast<double>(rows.size()),
-                                                    options_.static_start_s, name_.c_str());
+std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const {
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
   if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
   return filter_attitudes(readings, rows, static_n, dt_s, {options_.tilt_time_s, 1.0, options_.field_time_s});
@@ -118,14 +113,14 @@ Estimate ThesisInterpolation::finish() {
   for (const auto& row : rows)
     pb.counts.push_back(options_.temperature_correction ? readings.accel_counts(row) : readings.raw_accel_counts(row));
   // a parallel board keeps its attitude (R = I); single integration on it moves along d only
+  const std::size_t static_n = static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, name_.c_str());
   if (free_board_) {
-    pb.q_nb = attitudes(rows, pb.dt_s);
+    pb.q_nb = attitudes(rows, pb.dt_s, static_n);
     // the filter's frame is level; the seed's is the board's at the start, up where it read gravity
-    if (options_.attitude == "seed-angles") pb.up_n = static_mean_q(pb, static_start_samples(rows.size(), session_.duration_s,
-                                                                                        options_.static_start_s, name_.c_str()));
+    if (options_.attitude == "seed-angles") pb.up_n = static_mean_q(pb, static_n);
+  } else {
+    pb.offset_prior_q = static_mean_q(pb, static_n);
   }
-  else
-    pb.offset_prior_q = static_mean_q(pb, static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, name_.c_str()));
   KnownPositions known = known_positions(references_, gnss_, name_);
   pb.start_n = known.start_n;
   pb.fixes = std::move(known.fixes);

@@ -58,7 +58,7 @@ class ThesisInterpolation final : public Estimator {
   Estimate finish() override;
 
  private:
-  std::vector<Quat> attitudes(const std::vector<CountRow>& rows, double dt_s) const;
+  std::vector<Quat> attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const;
   std::string name_;
   bool free_board_;
   Integration integration_;

@@ -18,11 +18,7 @@ nlohmann::ordered_json calibration_json(const ParallelDoubleSolution& solution) 
   const char* names[3] = {"x", "y", "z"};
   for (int a = 0; a < 3; ++a) {
     const auto& c = solution.axes[static_cast<std::size_t>(a)];
-    j["accel"][names[a]] = {{"scale_mps2_per_count", c.scale_mps2_per_count},
-                            {"offset_counts", c.offset_counts},
-                            {"scale_sigma_mps2_per_count", c.scale_sigma},
-                            {"offset_sigma_counts", c.offset_sigma_counts},
-                            {"condition", c.condition}};
+    j["accel"][names[a]] = axis_calibration_json(c, true);
   }
   return j;
 }
