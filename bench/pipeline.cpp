@@ -1,6 +1,7 @@
 #include "bench/pipeline.h"
 
 #include <chrono>
+#include <utility>
 #include <cmath>
 #include <fstream>
 #include <mutex>
@@ -88,7 +89,7 @@ nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_
 SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir) {
   SimulateResult result;
   auto start = std::chrono::steady_clock::now();
-  const Truth truth = sim::simulate(scenario, seed);
+  Truth truth = sim::simulate(scenario, seed);
   result.physics_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
@@ -101,9 +102,8 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
   std::filesystem::create_directories(dir);
   sensormodel::write_recording(dir.string(), recording);
   sensormodel::write_disturbance_key(dir.string(), recording);
-  const Truth truth_out = sim::decimate(truth, scenario.truth_rate_hz);
-  write_truth_csv(dir / "truth.csv", truth_out);
-  write_truth_tum(dir / "truth.tum", truth_out);
+  const Truth truth_out = sim::decimate(std::move(truth), scenario.truth_rate_hz);  // the recording is made
+  write_truth_files(dir / "truth.csv", dir / "truth.tum", truth_out);
   write_file_atomic(dir / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
   result.write_s = seconds_since(start);
   return result;

@@ -1,7 +1,6 @@
 #include "common/atomic_file.h"
 
 #include <cstdio>
-#include <fstream>
 #include <system_error>
 
 #include <fmt/format.h>
@@ -10,23 +9,53 @@
 #include "common/error.h"
 
 namespace navbench {
+namespace {
+
+constexpr std::size_t kFlushBytes = 1 << 20;
+
+std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
+  return path.string() + fmt::format(".tmp{}", ::getpid());
+}
+
+}  // namespace
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
-  namespace fs = std::filesystem;
-  if (path.has_parent_path()) fs::create_directories(path.parent_path());
-  const fs::path tmp = path.string() + fmt::format(".tmp{}", ::getpid());
-  {
-    std::ofstream out(tmp, std::ios::binary | std::ios::trunc);
-    if (!out) throw InputError(path.string(), 0, "", "cannot open for writing");
-    out.write(content.data(), static_cast<std::streamsize>(content.size()));
-    out.flush();
-    if (!out) {
-      std::error_code ignored;
-      fs::remove(tmp, ignored);
-      throw InputError(path.string(), 0, "", "write failed (disk full?)");
-    }
-  }
-  fs::rename(tmp, path);
+  AtomicFileWriter writer(path);
+  writer.buffer().assign(content);
+  writer.commit();
+}
+
+AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path)
+    : path_(path), tmp_(temporary_beside(path)), out_(tmp_, std::ios::binary | std::ios::trunc) {
+  if (!out_) throw InputError(path.string(), 0, "", "cannot open for writing");
+  buffer_.reserve(kFlushBytes + 4096);
+}
+
+AtomicFileWriter::~AtomicFileWriter() {
+  if (committed_) return;
+  out_.close();
+  std::error_code ignored;
+  std::filesystem::remove(tmp_, ignored);
+}
+
+void AtomicFileWriter::flush_if_full() {
+  if (buffer_.size() >= kFlushBytes) write_buffer();
+}
+
+void AtomicFileWriter::write_buffer() {
+  out_.write(buffer_.data(), static_cast<std::streamsize>(buffer_.size()));
+  buffer_.clear();
+  if (!out_) throw InputError(path_.string(), 0, "", "write failed (disk full?)");
+}
+
+void AtomicFileWriter::commit() {
+  write_buffer();
+  out_.flush();
+  out_.close();
+  if (!out_) throw InputError(path_.string(), 0, "", "write failed (disk full?)");
+  std::filesystem::rename(tmp_, path_);
+  committed_ = true;
 }
 
 }  // namespace navbench

@@ -86,6 +86,15 @@ std::string csv_number(double value) {
   return ec == std::errc() ? std::string(buffer, end) : std::string("nan");
 }
 
+void append_csv_number(std::string& out, double value) {
+  char buffer[32];
+  const auto [end, ec] = std::to_chars(buffer, buffer + sizeof buffer, value);
+  if (ec == std::errc())
+    out.append(buffer, end);
+  else
+    out += "nan";
+}
+
 std::string csv_line(const std::vector<std::string>& cells) {
   std::string line;
   for (std::size_t i = 0; i < cells.size(); ++i) {

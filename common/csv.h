@@ -30,6 +30,8 @@ void for_each_data_line(std::istream& in, const std::function<void(long, const s
 double parse_number(const std::string& text, const std::string& file, long line, const std::string& field);
 
 // Shortest text that reads back to the same double ("%.17g" trimmed), so files round-trip.
+// Appends csv_number(value) to out without a temporary string (for large files).
+void append_csv_number(std::string& out, double value);
 std::string csv_number(double value);
 
 // Joins already formatted cells with commas and ends the line with '\n'.

@@ -10,8 +10,11 @@ TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns) {
   if (t_ns >= s.back().t_ns) return s.back();
   const auto upper = std::upper_bound(s.begin(), s.end(), t_ns,
                                       [](TimeNs t, const TruthSample& x) { return t < x.t_ns; });
-  const TruthSample& b = *upper;
-  const TruthSample& a = *(upper - 1);
+  return interpolate_between(*(upper - 1), *upper, t_ns);
+}
+
+TruthSample interpolate_between(const TruthSample& a, const TruthSample& b, TimeNs t_ns) {
+  if (t_ns == a.t_ns) return a;
   const double h = to_seconds(b.t_ns - a.t_ns);
   const double u = to_seconds(t_ns - a.t_ns) / h;
   // cubic Hermite basis: position from both ends' positions and velocities

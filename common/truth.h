@@ -30,4 +30,7 @@ struct Truth {
 // position (using velocity), linear for the rest, slerp for attitude. t is clamped.
 TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns);
 
+// The same between two neighbouring samples, a.t_ns <= t_ns <= b.t_ns; exactly a at a.t_ns.
+TruthSample interpolate_between(const TruthSample& a, const TruthSample& b, TimeNs t_ns);
+
 }  // namespace navbench

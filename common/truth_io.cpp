@@ -1,6 +1,9 @@
 #include "common/truth_io.h"
 
 #include <cmath>
+#include <iterator>
+#include <optional>
+#include <string>
 
 #include "common/atomic_file.h"
 #include "common/csv.h"
@@ -17,32 +20,70 @@ const std::vector<std::string> kTruthHeader = {
 
 }  // namespace
 
-void write_truth_csv(const std::filesystem::path& path, const Truth& truth) {
-  std::string text = "# navbench truth: ENU position/velocity, board-to-ENU quaternion (w first),"
+namespace {
+
+// truth.csv and truth.tum share eight columns: each number is formatted once (formatting is
+// most of the cost of writing ten minutes of truth) and copied to the files that want it.
+void write_truth(const std::filesystem::path* csv_path, const std::filesystem::path* tum_path, const Truth& truth) {
+  std::optional<AtomicFileWriter> csv, tum;
+  if (csv_path) {
+    csv.emplace(*csv_path);
+    csv->buffer() += "# navbench truth: ENU position/velocity, board-to-ENU quaternion (w first),"
                      " specific force and angular rate in the board frame\n";
-  text += csv_line(kTruthHeader);
-  for (const auto& s : truth.samples) {
-    text += csv_line({csv_number(to_seconds(s.t_ns)), csv_number(s.p_n.x()), csv_number(s.p_n.y()),
-                      csv_number(s.p_n.z()), csv_number(s.v_n.x()), csv_number(s.v_n.y()),
-                      csv_number(s.v_n.z()), csv_number(s.q_nb.w()), csv_number(s.q_nb.x()),
-                      csv_number(s.q_nb.y()), csv_number(s.q_nb.z()), csv_number(s.f_b.x()),
-                      csv_number(s.f_b.y()), csv_number(s.f_b.z()), csv_number(s.omega_b.x()),
-                      csv_number(s.omega_b.y()), csv_number(s.omega_b.z()),
-                      csv_number(s.temperature_degC), s.stationary ? "1" : "0", std::to_string(s.floor),
-                      csv_number(s.distance_m)});
+    csv->buffer() += csv_line(kTruthHeader);
   }
-  write_file_atomic(path, text);
+  if (tum_path) {
+    tum.emplace(*tum_path);
+    tum->buffer() += "# t x y z qx qy qz qw (ENU, board to ENU)\n";
+  }
+  // csv order; tum takes t, x, y, z, qx, qy, qz, qw: fields 0-3, 8-10, 7
+  constexpr int kTumOrder[8] = {0, 1, 2, 3, 8, 9, 10, 7};
+  std::string number[18];
+  for (const auto& s : truth.samples) {
+    const double fields[18] = {to_seconds(s.t_ns), s.p_n.x(),     s.p_n.y(),     s.p_n.z(),     s.v_n.x(),
+                               s.v_n.y(),          s.v_n.z(),     s.q_nb.w(),    s.q_nb.x(),    s.q_nb.y(),
+                               s.q_nb.z(),         s.f_b.x(),     s.f_b.y(),     s.f_b.z(),     s.omega_b.x(),
+                               s.omega_b.y(),      s.omega_b.z(), s.temperature_degC};
+    for (int i = 0; i < 18; ++i) {
+      if (!csv && i > 10) break;
+      number[i].clear();
+      append_csv_number(number[i], fields[i]);
+    }
+    if (csv) {
+      std::string& text = csv->buffer();
+      for (const std::string& n : number) {
+        text += n;
+        text += ',';
+      }
+      text += s.stationary ? "1," : "0,";
+      text += std::to_string(s.floor);
+      text += ',';
+      append_csv_number(text, s.distance_m);
+      text += '\n';
+      csv->flush_if_full();
+    }
+    if (tum) {
+      std::string& text = tum->buffer();
+      for (int i = 0; i < 8; ++i) {
+        if (i) text += ' ';
+        text += number[kTumOrder[i]];
+      }
+      text += '\n';
+      tum->flush_if_full();
+    }
+  }
+  if (csv) csv->commit();
+  if (tum) tum->commit();
 }
 
-void write_truth_tum(const std::filesystem::path& path, const Truth& truth) {
-  std::string text = "# t x y z qx qy qz qw (ENU, board to ENU)\n";
-  for (const auto& s : truth.samples) {
-    text += fmt::format("{} {} {} {} {} {} {} {}\n", csv_number(to_seconds(s.t_ns)),
-                        csv_number(s.p_n.x()), csv_number(s.p_n.y()), csv_number(s.p_n.z()),
-                        csv_number(s.q_nb.x()), csv_number(s.q_nb.y()), csv_number(s.q_nb.z()),
-                        csv_number(s.q_nb.w()));
-  }
-  write_file_atomic(path, text);
+}  // namespace
+
+void write_truth_csv(const std::filesystem::path& path, const Truth& truth) { write_truth(&path, nullptr, truth); }
+
+void write_truth_tum(const std::filesystem::path& path, const Truth& truth) { write_truth(nullptr, &path, truth); }
+
+void write_truth_files(const std::filesystem::path& csv_path, const std::filesystem::path& tum_path, const Truth& truth) {
+  write_truth(&csv_path, &tum_path, truth);
 }
 
 Truth read_truth_csv(const std::filesystem::path& path) {

@@ -6,6 +6,7 @@ name: car_tunnel
 description: A car at 15 m/s round an 800 m x 300 m block, the board in a dashboard holder, through a 60 s tunnel.
 seed: 1
 duration_s: 160
+physics_dt_s: 0.002             # the 15 Hz holder and the road vibration: 10 ms leaves 18 cm over 60 s
 platform: car
 board: thesis2006
 temperature_degC: 18.0

@@ -5,7 +5,7 @@ name: run_rectangle
 description: Two laps of the 100 m x 60 m rectangle running at 3 m/s, board in the hand, GNSS.
 seed: 1
 duration_s: 225
-physics_dt_s: 0.0005           # running: the 1 ms Euler step leaves more than 5 cm over 60 s
+physics_dt_s: 0.002            # running: the foot strikes need a finer step than walking (RK4)
 truth_rate_hz: 500             # running: 100 Hz truth does not integrate back within 5 cm (11 cm over 60 s)
 platform: runner
 board: thesis2006

@@ -9,7 +9,6 @@ seed: 1
 duration_s: 115
 # Half turns at up to 170 deg/s: semi-implicit Euler's error is first order in the step
 # (1 ms: 17 cm truth inconsistency over the run, 0.5 ms: 8.7 cm, 0.25 ms: 4.6 cm).
-physics_dt_s: 0.00025
 platform: walker
 board: thesis2006
 temperature_degC: 22.0

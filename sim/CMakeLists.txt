@@ -3,6 +3,7 @@ add_library(navbench_sim
   gait.cpp
   mujoco_model.cpp
   path.cpp
+  rk4_stepper.cpp
   route.cpp
   scenario.cpp
   simulate.cpp

@@ -55,8 +55,10 @@ GaitOffset Gait::at(double t, const PathState& state) const {
   const double scale = std::min(state.cruise_speed_mps / kReferenceSpeed_mps, 1.5);
   const Kin& g = state.intensity;
   GaitOffset out;
-  out.up = g * cos_kin(phase, omega) * (-spec_.bob_m * scale);
-  out.forward = g * sin_kin(phase, omega) * (spec_.surge_m * scale);
+  const Kin sine = sin_kin(phase, omega);
+  const Kin cosine{sine.v / omega, -omega * sine.p, -omega * sine.v};  // the same phase's cosine: no second sin/cos
+  out.up = g * cosine * (-spec_.bob_m * scale);
+  out.forward = g * sine * (spec_.surge_m * scale);
   out.lateral = g * sin_kin(0.5 * phase, 0.5 * omega) * spec_.sway_m;
   return out;
 }

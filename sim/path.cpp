@@ -43,6 +43,8 @@ PathState LegPath::route_at(double t) const {
   out.cruise_speed_mps = route_->cruise_speed_mps();
   out.leg = 0;
   out.stationary = d.v <= 0.0;
+  // psi(d(t)): psi' = kappa d', psi'' = kappa' d'^2 + kappa d''
+  out.route_yaw = Kin{r.heading_rad, r.curvature * d.v, r.curvature_rate * d.v * d.v + r.curvature * d.a};
   return out;
 }
 
@@ -78,7 +80,6 @@ PathState LegPath::at(double t) const {
 }
 
 HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * std::numbers::pi / 180.0) {
-  if (!spec.route.shape.empty()) route_.emplace(spec.route, spec.start, initial_, spec.ramp_s);
   double current = initial_, previous_arrival = 0.0;
   for (const Leg& leg : spec.legs) {
     if (!std::isnan(leg.yaw_deg)) {
@@ -94,12 +95,6 @@ HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * s
 }
 
 Kin HeadingProfile::at(double t) const {
-  if (route_) {
-    // psi(d(t)): psi' = kappa d', psi'' = kappa' d'^2 + kappa d''
-    const Kin d = route_->distance(t);
-    const RoutePoint r = route_->at_distance(d.p);
-    return {r.heading_rad, r.curvature * d.v, r.curvature_rate * d.v * d.v + r.curvature * d.a};
-  }
   double yaw = initial_;
   for (const Turn& turn : turns_) {
     if (t <= turn.t0) break;

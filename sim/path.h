@@ -20,6 +20,7 @@ struct PathState {
   double cruise_speed_mps = 0.0;   // cruise speed of the current leg (m/s)
   int leg = -1;                // index of the leg whose interval holds t (-1: before any)
   bool stationary = true;      // at rest
+  std::optional<Kin> route_yaw;  // on a route: the heading along it with its rates (rad, rad/s, rad/s^2)
 };
 
 class LegPath {
@@ -44,15 +45,14 @@ class LegPath {
   std::optional<Route> route_;
 };
 
-// The board heading over time (rad): on legs constant while moving, smooth turns while
-// standing; on a route, along the route.
+// The board heading over time on legs (rad): constant while moving, smooth turns while
+// standing. (On a route the heading comes with the path: PathState::route_yaw.)
 class HeadingProfile {
  public:
   explicit HeadingProfile(const PathSpec& spec);
   Kin at(double t_s) const;
 
  private:
-  std::optional<Route> route_;
   struct Turn {
     double t0, t1, from, to;  // (s, s, rad, rad)
   };

@@ -21,14 +21,23 @@ struct Piece {
 
 std::vector<RoutePoint> tabulate(const std::vector<Piece>& pieces, double yaw, const Vec3& start) {
   std::vector<RoutePoint> table;
+  double total_m = 0.0;
+  for (const Piece& piece : pieces) total_m += piece.length_m;
+  table.reserve(static_cast<std::size_t>(total_m / kStep_m) + pieces.size() + 1);
   RoutePoint p{start, yaw, pieces.empty() ? 0.0 : pieces.front().kappa0, 0.0};
   for (const Piece& piece : pieces) {
     const int steps = std::max(1, static_cast<int>(std::llround(piece.length_m / kStep_m)));
     const double h = piece.length_m / steps, rate = (piece.kappa1 - piece.kappa0) / piece.length_m;
+    const bool straight = piece.kappa0 == 0.0 && piece.kappa1 == 0.0;
+    const Vec3 along = h * Vec3(std::cos(p.heading_rad), std::sin(p.heading_rad), 0.0);  // a straight's step
     for (int i = 0; i < steps; ++i) {
       p.curvature = piece.kappa0 + rate * i * h;
       p.curvature_rate = rate;
       table.push_back(p);
+      if (straight) {  // most of a sports field: no trigonometry per centimetre
+        p.p_n += along;
+        continue;
+      }
       // exact heading (curvature is linear); position by the midpoint heading (second order)
       const double mid = p.heading_rad + p.curvature * h / 2 + rate * h * h / 8;
       p.p_n += h * Vec3(std::cos(mid), std::sin(mid), 0.0);
@@ -55,6 +64,51 @@ double tangent_length(double angle, double radius, double transition) {
   const Vec3 end = table.back().p_n;
   // entry line y = 0; exit line through `end` along heading `angle`: meets y = 0 at x
   return end.x() - end.y() / std::tan(angle);
+}
+
+double wrap_pi(double a) { return std::remainder(a, 2 * kPi); }
+
+// The polygon start -> waypoints (-> start): straight sides shortened at both ends by their
+// corners' tangent lengths. The whole route is laid out, lap after lap: the first lap leaves
+// the start along its first side and the last one comes back to it along the last side
+// (an open polygon ends at its last waypoint), with corners at the start in between.
+std::vector<Piece> polygon_pieces(const RouteSpec& spec, const Vec3& start) {
+  std::vector<Vec3> corners{start};
+  for (const Vec3& w : spec.waypoints) corners.push_back(w);
+  const std::size_t n = corners.size();
+  if (n < (spec.closed ? 3u : 2u))
+    throw InputError(fmt::format("route: a {} polygon needs at least {} waypoints", spec.closed ? "closed" : "open", spec.closed ? 2 : 1));
+  const std::size_t sides = spec.closed ? n : n - 1;
+  std::vector<double> length(sides), heading(sides);
+  for (std::size_t i = 0; i < sides; ++i) {
+    const Vec3 d = corners[(i + 1) % n] - corners[i];
+    if (std::abs(d.z()) > 1e-9) throw InputError(fmt::format("route: waypoint {} is not at the start's height (polygons are level)", i + 1));
+    length[i] = d.norm();
+    if (length[i] < 1e-6) throw InputError(fmt::format("route: waypoint {} repeats the corner before it", i + 1));
+    heading[i] = std::atan2(d.y(), d.x());
+  }
+  // turn at the corner where side i begins (0 at the very start and at an open end)
+  auto turn = [&](std::size_t i) { return wrap_pi(heading[i % sides] - heading[(i + sides - 1) % sides]); };
+  auto tangent = [&](double angle, std::size_t corner) {
+    if (std::abs(angle) < 1e-9) return 0.0;
+    if (std::abs(angle) > 170.0 * kPi / 180.0)
+      throw InputError(fmt::format("route: the turn at corner {} ({:.0f} deg) is too sharp to walk without stopping; use legs", corner, angle * 180.0 / kPi));
+    return tangent_length(angle, spec.corner_radius_m, spec.transition_m);
+  };
+  std::vector<Piece> pieces;
+  const int laps = spec.closed ? spec.laps : 1;
+  for (int lap = 0; lap < laps; ++lap)
+    for (std::size_t i = 0; i < sides; ++i) {
+      const bool first = lap == 0 && i == 0, last = lap == laps - 1 && i == sides - 1;
+      const double in = first ? 0.0 : turn(i), out = last ? 0.0 : turn(i + 1);
+      const double straight = length[i] - tangent(in, i) - tangent(out, (i + 1) % n);
+      if (straight < 0.0)
+        throw InputError(fmt::format("route: side {} ({:.2f} m) is too short for its corners of radius {} m", i + 1, length[i], spec.corner_radius_m));
+      pieces.push_back({straight, 0.0, 0.0});
+      if (!last && std::abs(out) > 1e-9)
+        for (const Piece& p : corner(out, spec.corner_radius_m, spec.transition_m)) pieces.push_back(p);
+    }
+  return pieces;
 }
 
 std::vector<Piece> lap_pieces(const RouteSpec& spec) {
@@ -91,18 +145,25 @@ std::vector<Piece> lap_pieces(const RouteSpec& spec) {
     }
     return pieces;
   }
-  throw InputError(fmt::format("route: unknown shape '{}' (rectangle, circle, figure_eight)", spec.shape));
+  throw InputError(fmt::format("route: unknown shape '{}' (rectangle, circle, figure_eight, polygon)", spec.shape));
 }
 
 }  // namespace
 
 Route::Route(const RouteSpec& spec, const Vec3& start_n, double start_yaw_rad, double ramp_s)
     : speed_mps_(spec.speed_mps), depart_s_(spec.depart_s), ramp_s_(ramp_s), laps_(spec.laps) {
-  table_ = tabulate(lap_pieces(spec), start_yaw_rad, start_n);
-  lap_length_m_ = static_cast<double>(table_.size() - 1) * kStep_m;
+  const bool polygon = spec.shape == "polygon";
+  const std::vector<Piece> pieces = polygon ? polygon_pieces(spec, start_n) : lap_pieces(spec);
+  if (polygon) {
+    laps_ = 1;  // laid out whole
+    const Vec3 first_side = spec.waypoints.front() - start_n;
+    start_yaw_rad = std::atan2(first_side.y(), first_side.x());
+  }
   // the tabulation step is the piece's own (within 1e-4 of 1 cm): take the true length
   double length = 0;
-  for (const Piece& p : lap_pieces(spec)) length += p.length_m;
+  for (const Piece& p : pieces) length += p.length_m;
+  if (length * laps_ > 1e5) throw InputError(fmt::format("route: {:.0f} km is longer than the 100 km the bench tabulates", length * laps_ / 1e3));
+  table_ = tabulate(pieces, start_yaw_rad, start_n);
   lap_length_m_ = length;
   lap_shift_ = table_.back().p_n - table_.front().p_n;
   arrive_s_ = depart_s_ + length_m() / speed_mps_ + ramp_s_;

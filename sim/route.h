@@ -1,6 +1,6 @@
 #pragma once
-// A closed route walked (or driven) without stopping: a rectangle with rounded corners, a
-// circle, a figure-eight, or a polygon through waypoints. Curvature is continuous along it
+// A route walked (or driven) without stopping: a rectangle with rounded corners, a circle, a
+// figure-eight, or a polygon through waypoints (closed back to the start, or open). Curvature is continuous along it
 // (straight -> clothoid -> arc -> clothoid -> straight at every corner): with plain
 // line-plus-arc corners the yaw rate jumps and the board is jolted (DESIGN.md). The route
 // is tabulated by arc length (1 cm) from its curvature profile; the board departs at rest,
@@ -19,7 +19,8 @@ struct RouteSpec {
   double length_m = 100.0;        // rectangle: side along the start heading (m)
   double width_m = 60.0;          // rectangle: the other side, to the left (m)
   double radius_m = 15.0;         // circle and figure-eight lobes (m)
-  std::vector<Vec3> waypoints;    // polygon: corners after the start, ENU (m); closed back to the start
+  std::vector<Vec3> waypoints;    // polygon: corners after the start, ENU (m); the first side sets the start heading
+  bool closed = true;             // polygon: back to the start after the last waypoint (laps), or end there
   double corner_radius_m = 3.0;   // rectangle and polygon: radius of the corner arcs (m)
   double transition_m = 2.0;      // length of each clothoid (curvature ramp) (m)
   int laps = 1;                   // times round (1)
@@ -30,7 +31,8 @@ struct RouteSpec {
     v("length_m", length_m, "rectangle: side along the start heading (m)", 1.0, 1e5);
     v("width_m", width_m, "rectangle: side to the left (m)", 1.0, 1e5);
     v("radius_m", radius_m, "circle and figure-eight lobe radius (m)", 0.5, 1e5);
-    v("waypoints", waypoints, "polygon: corners after the start, ENU (m)");
+    v("waypoints", waypoints, "polygon: corners after the start, ENU (m); the first side sets the start heading");
+    v("closed", closed, "polygon: back to the start after the last waypoint (true), or stop at the last one");
     v("corner_radius_m", corner_radius_m, "radius of the corner arcs (m)", 0.2, 1e4);
     v("transition_m", transition_m, "length of each clothoid (m)", 0.0, 1e3);
     v("laps", laps, "times round", 1, 10000);
@@ -48,7 +50,8 @@ struct RoutePoint {
 
 class Route {
  public:
-  // start and yaw: where the route begins and its initial direction (ENU, rad).
+  // start and yaw: where the route begins and its initial direction (ENU, rad); a polygon
+  // takes its initial direction from its first side.
   Route(const RouteSpec& spec, const Vec3& start_n, double start_yaw_rad, double ramp_s);
   double length_m() const { return lap_length_m_ * laps_; }
   double arrive_s() const { return arrive_s_; }
@@ -58,7 +61,7 @@ class Route {
   double cruise_speed_mps() const { return speed_mps_; }
 
  private:
-  std::vector<RoutePoint> table_;  // one lap, every kStep_m
+  std::vector<RoutePoint> table_;  // one lap (a polygon: the whole route), every kStep_m
   double lap_length_m_ = 0.0, speed_mps_, depart_s_, ramp_s_, arrive_s_;
   int laps_;
   Vec3 lap_shift_ = Vec3::Zero();  // where one lap ends relative to where it began (0 when it closes)

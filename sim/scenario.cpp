@@ -34,6 +34,8 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
   };
   if (s.platform != "walker" && s.platform != "runner" && s.platform != "trolley" && s.platform != "car")
     fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker, runner, trolley, car)");
+  if (s.integrator != "rk4" && s.integrator != "euler")
+    fail("integrator", root["integrator"], "unknown integrator '" + s.integrator + "' (known: rk4, euler)");
   if (s.walker.hold != "flat" && s.walker.hold != "free" && s.walker.hold != "swing")
     fail("walker.hold", root["walker"]["hold"], "unknown hold '" + s.walker.hold + "' (known: flat, free, swing)");
   double previous = 0.0;
@@ -52,6 +54,8 @@ void validate(const ScenarioSpec& s, const YAML::Node& root) {
   if (!s.path.route.shape.empty()) {
     const YAML::Node node = root["path"]["route"];
     if (!s.path.legs.empty()) fail("path.route", node, "give either legs or a route, not both");
+    if (s.path.route.shape == "polygon" && root["path"]["yaw_deg"])
+      fail("path.yaw_deg", root["path"]["yaw_deg"], "a polygon route starts along its first side: remove yaw_deg");
     double arrive_s = 0.0;
     try {
       arrive_s = Route(s.path.route, s.path.start, 0.0, s.path.ramp_s).arrive_s();

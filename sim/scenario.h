@@ -281,7 +281,8 @@ struct ScenarioSpec {
   std::string file;               // where it was loaded from (for messages)
   std::uint64_t seed = 1;         // default seed (--seed overrides)
   double duration_s = 60.0;       // length of the recording (s)
-  double physics_dt_s = 0.001;    // physics step (s)
+  double physics_dt_s = 0.005;    // physics step (s)
+  std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
   double truth_rate_hz = 100.0;   // rate of truth.csv (s^-1)
   std::string platform = "walker";
   std::string board = "thesis2006";
@@ -309,6 +310,7 @@ struct ScenarioSpec {
     v("seed", seed, "default seed of every random stream");
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
+    v("integrator", integrator, "rk4 (fourth order, controller at every stage) | euler (MuJoCo's mj_step)");
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
     v("platform", platform, "what carries the board: walker | runner | trolley | car");
     v("board", board, "board preset (sensormodel/boards/NAME.yaml)");

@@ -15,5 +15,8 @@ Truth simulate(const ScenarioSpec& spec, std::uint64_t seed);
 
 // Every `1 / rate_hz` seconds from 0 to the end (for truth.csv).
 Truth decimate(const Truth& truth, double rate_hz);
+// The same, handing the samples on without a copy when they are already on that grid
+// (the physics step is the truth period).
+Truth decimate(Truth&& truth, double rate_hz);
 
 }  // namespace navbench::sim

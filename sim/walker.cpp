@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
@@ -10,6 +11,7 @@
 #include "sim/gait.h"
 #include "sim/mujoco_model.h"
 #include "sim/path.h"
+#include "sim/rk4_stepper.h"
 #include "sim/wander.h"
 
 namespace navbench::sim {
@@ -21,7 +23,8 @@ constexpr int kWristDofs = 3;  // hinge yaw, pitch, roll
 constexpr double kTorsoTrackingHz = 4.0;  // bandwidth of the torso's tracking loop (Hz)
 const Vec3 kHandOffset_m(0.35, -0.15, -0.25);  // hand relative to the torso centre (m)
 
-using MatX = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+constexpr int kDofs = kTorsoDofs + kWristDofs;
+using MassMatrix = Eigen::Matrix<double, kDofs, kDofs, Eigen::RowMajor>;
 
 // Reference for every joint: position, velocity, acceleration.
 struct JointReference {
@@ -55,8 +58,10 @@ class WalkerReference {
     const GaitOffset g = gait_.at(t, s);
     const Vec3 forward = s.forward_n, lateral = Vec3::UnitZ().cross(forward), up = Vec3::UnitZ();
     JointReference r;
-    const Kin yaw = heading_.at(t);
-    const Kin offset[3] = {rotated_offset(yaw, 0), rotated_offset(yaw, 1), {board_offset_b_.z(), 0.0, 0.0}};
+    const Kin yaw = s.route_yaw ? *s.route_yaw : heading_.at(t);
+    Kin offset[3];
+    rotated_offset(yaw, offset[0], offset[1]);
+    offset[2] = {board_offset_b_.z(), 0.0, 0.0};
     for (int i = 0; i < 3; ++i) {
       const Kin along = Kin{s.p_n[i], s.v_n[i], s.a_n[i]} - offset[i];
       r.torso[i] = along + g.forward * forward[i] + g.lateral * lateral[i] + g.up * up[i];
@@ -103,13 +108,14 @@ class WalkerReference {
 
   static double tilt_rms_deg(const WalkerSpec& w) { return w.hold == "free" ? w.free_tilt_deg : w.tilt_wander_deg; }  // board relative to the torso at zero joint angles, torso frame (m)
 
-  // component i (x or y) of Rz(yaw) * board_offset_b with its derivatives: the hand swings
-  // round the torso when the walker turns
-  Kin rotated_offset(const Kin& yaw, int i) const {
+  // the x and y components of Rz(yaw) * board_offset_b with their derivatives: the hand
+  // swings round the torso when the walker turns
+  void rotated_offset(const Kin& yaw, Kin& x, Kin& y) const {
     const double c = std::cos(yaw.p), s = std::sin(yaw.p), ox = board_offset_b_.x(), oy = board_offset_b_.y();
-    const double p = i == 0 ? c * ox - s * oy : s * ox + c * oy;
-    const double d1 = i == 0 ? -s * ox - c * oy : c * ox - s * oy;  // d/dyaw
-    return {p, yaw.v * d1, yaw.a * d1 - yaw.v * yaw.v * p};
+    const double px = c * ox - s * oy, py = s * ox + c * oy;
+    const double dx = -py, dy = px;  // d/dyaw
+    x = {px, yaw.v * dx, yaw.a * dx - yaw.v * yaw.v * px};
+    y = {py, yaw.v * dy, yaw.a * dy - yaw.v * yaw.v * py};
   }
 
   // 0 while the board rests, then a quintic smoothstep to 1 over 2 s (continuous acceleration)
@@ -130,10 +136,11 @@ class WalkerReference {
 // while the board responds to the torso's accelerations.
 class WalkerController {
  public:
-  WalkerController(const mjModel* m, const WalkerSpec& spec, const mjData* d) : nv_(m->nv) {
+  WalkerController(const mjModel* m, const WalkerSpec& spec, const mjData* d) {
+    if (m->nv != kDofs) throw std::logic_error("walker model: expected 7 degrees of freedom");
     for (int i = 0; i < kTorsoDofs; ++i) torso_dof_[i] = joint_dof(m, kTorsoJoints[i]);
     for (int i = 0; i < kWristDofs; ++i) wrist_dof_[i] = joint_dof(m, kWristJoints[i]);
-    MatX mass(nv_, nv_);
+    MassMatrix mass;
     mj_fullM(m, mass.data(), d->qM);
     const double omega = 2.0 * std::numbers::pi * spec.wrist_natural_hz;
     for (int i = 0; i < kWristDofs; ++i) {
@@ -143,9 +150,11 @@ class WalkerController {
     }
   }
 
-  // Writes qfrc_applied; call after mj_step1 (mass matrix and bias forces are current).
+  // Writes qfrc_applied, and into d->qacc the accelerations it produces (the torso's
+  // commanded ones and the wrist's response: the solution of M qacc = applied - bias); call
+  // after the position and velocity stages (mass matrix and bias forces are current).
   void apply(const mjModel* m, mjData* d, const JointReference& r) const {
-    MatX mass(nv_, nv_);
+    MassMatrix mass;
     mj_fullM(m, mass.data(), d->qM);
     const double w = 2.0 * std::numbers::pi * kTorsoTrackingHz;
     Eigen::Vector4d qacc_t;
@@ -165,7 +174,7 @@ class WalkerController {
       qacc_ref_w[i] = r.wrist[i].a;
     }
     const Eigen::Vector3d tau_w_net = spring + m_ww * qacc_ref_w;  // torque beyond bias forces
-    const Eigen::Vector3d qacc_w = m_ww.ldlt().solve(tau_w_net - m_wt * qacc_t);
+    const Eigen::Vector3d qacc_w = m_ww.llt().solve(tau_w_net - m_wt * qacc_t);  // the wrist block of M is positive definite
     for (int i = 0; i < kWristDofs; ++i) d->qfrc_applied[wrist_dof_[i]] = d->qfrc_bias[wrist_dof_[i]] + tau_w_net[i];
     for (int i = 0; i < kTorsoDofs; ++i) {
       const int k = torso_dof_[i];
@@ -173,14 +182,15 @@ class WalkerController {
       for (int j = 0; j < kTorsoDofs; ++j) tau += mass(k, torso_dof_[j]) * qacc_t[j];
       for (int j = 0; j < kWristDofs; ++j) tau += mass(k, wrist_dof_[j]) * qacc_w[j];
       d->qfrc_applied[k] = tau;
+      d->qacc[k] = qacc_t[i];
     }
+    for (int i = 0; i < kWristDofs; ++i) d->qacc[wrist_dof_[i]] = qacc_w[i];
   }
 
   static constexpr const char* kTorsoJoints[kTorsoDofs] = {"torso_x", "torso_y", "torso_z", "torso_yaw"};
   static constexpr const char* kWristJoints[kWristDofs] = {"wrist_yaw", "wrist_pitch", "wrist_roll"};
 
  private:
-  int nv_;
   int torso_dof_[kTorsoDofs]{};
   int wrist_dof_[kWristDofs]{};
   double stiffness_[kWristDofs]{};
@@ -203,12 +213,26 @@ void set_initial_state(const mjModel* m, mjData* d, const JointReference& r) {
 
 }  // namespace
 
+namespace {
+
+// Principal inertia of a solid box of the given half sizes (kg m^2).
+Vec3 box_inertia(double mass_kg, const Vec3& half_m) {
+  const Vec3 h2 = half_m.cwiseProduct(half_m);
+  return mass_kg / 3.0 * Vec3(h2.y() + h2.z(), h2.x() + h2.z(), h2.x() + h2.y());
+}
+
+}  // namespace
+
 std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double gravity_mps2) {
   const double lever = spec.board_lever_m;
+  // bodies without geoms: nothing collides, and kinematics then has no geom frames to place
+  // (a tenth of the physics' cost); the inertias are those of a 70 kg torso box and the board
+  const Vec3 box = box_inertia(70.0, Vec3(0.15, 0.2, 0.3)), board = box_inertia(spec.board_mass_kg, Vec3(0.05, 0.03, 0.01));
   return fmt::format(R"(<mujoco model="walker">
-  <compiler angle="radian" inertiafromgeom="true"/>
+  <compiler angle="radian" inertiafromgeom="false"/>
+  <size nstack="20000"/>
   <option timestep="{dt}" integrator="Euler" gravity="0 0 {gz}">
-    <flag contact="disable"/>
+    <flag contact="disable" constraint="disable" passive="disable" actuation="disable"/>
   </option>
   <worldbody>
     <body name="torso" pos="0 0 0">
@@ -216,12 +240,12 @@ std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double grav
       <joint name="torso_y" type="slide" axis="0 1 0"/>
       <joint name="torso_z" type="slide" axis="0 0 1"/>
       <joint name="torso_yaw" type="hinge" axis="0 0 1"/>
-      <geom type="box" size="0.15 0.2 0.3" mass="70"/>
+      <inertial pos="0 0 0" mass="70" diaginertia="{ti_x} {ti_y} {ti_z}"/>
       <body name="hand" pos="{hx} {hy} {hz}">
         <joint name="wrist_yaw" type="hinge" axis="0 0 1"/>
         <joint name="wrist_pitch" type="hinge" axis="0 1 0"/>
         <joint name="wrist_roll" type="hinge" axis="1 0 0"/>
-        <geom type="box" size="0.05 0.03 0.01" pos="{lever} 0 0" mass="{mass}"/>
+        <inertial pos="{lever} 0 0" mass="{mass}" diaginertia="{bi_x} {bi_y} {bi_z}"/>
         <site name="imu" pos="{lever} 0 0"/>
       </body>
     </body>
@@ -237,7 +261,8 @@ std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double grav
 )",
                      fmt::arg("dt", physics_dt_s), fmt::arg("gz", -gravity_mps2), fmt::arg("hx", kHandOffset_m.x()),
                      fmt::arg("hy", kHandOffset_m.y()), fmt::arg("hz", kHandOffset_m.z()), fmt::arg("lever", lever),
-                     fmt::arg("mass", spec.board_mass_kg));
+                     fmt::arg("mass", spec.board_mass_kg), fmt::arg("ti_x", box.x()), fmt::arg("ti_y", box.y()),
+                     fmt::arg("ti_z", box.z()), fmt::arg("bi_x", board.x()), fmt::arg("bi_y", board.y()), fmt::arg("bi_z", board.z()));
 }
 
 namespace {
@@ -269,6 +294,67 @@ class BoardThermal {
   double tau_s_, temperature_degC_, last_s_ = 0.0;
 };
 
+// The reference at the last two times asked for: RK4 asks at t, t + h/2 twice and t + h,
+// which is the next step's t, so half of the evaluations are repeats.
+class CachedReference {
+ public:
+  explicit CachedReference(const WalkerReference& reference) : reference_(reference) {}
+  const JointReference& at(double t_s) {
+    for (Entry& e : entries_)
+      if (e.valid && e.t_s == t_s) return e.value;
+    Entry& e = entries_[next_];
+    next_ = 1 - next_;
+    e = {t_s, reference_.at(t_s), true};
+    return e.value;
+  }
+
+ private:
+  struct Entry {
+    double t_s = 0.0;
+    JointReference value;
+    bool valid = false;
+  };
+  const WalkerReference& reference_;
+  Entry entries_[2];
+  int next_ = 0;
+};
+
+// Reads the board's truth from MuJoCo's sensors (which describe d->time).
+class TruthReader {
+ public:
+  TruthReader(const mjModel* m, const ScenarioSpec& spec)
+      : acc_(sensor_address(m, "imu_acc")), gyro_(sensor_address(m, "imu_gyro")), pos_(sensor_address(m, "imu_pos")),
+        quat_(sensor_address(m, "imu_quat")), vel_(sensor_address(m, "imu_vel")), thermal_(spec),
+        z0_m_(spec.path.start.z()), floor_height_m_(spec.floor_height_m) {}
+
+  TruthSample read(const mjData* d, TimeNs t_ns, const JointReference& r) {
+    const mjtNum* s = d->sensordata;
+    TruthSample out;
+    out.t_ns = t_ns;
+    out.p_n = {s[pos_], s[pos_ + 1], s[pos_ + 2]};
+    out.v_n = {s[vel_], s[vel_ + 1], s[vel_ + 2]};
+    out.q_nb = Quat(s[quat_], s[quat_ + 1], s[quat_ + 2], s[quat_ + 3]).normalized();
+    out.f_b = {s[acc_], s[acc_ + 1], s[acc_ + 2]};
+    out.omega_b = {s[gyro_], s[gyro_ + 1], s[gyro_ + 2]};
+    const double t_s = to_seconds(t_ns);
+    out.temperature_degC = thermal_.at(t_s);
+    out.stationary = r.stationary;
+    // the path's speed integrated with the trapezoid rule
+    if (t_ns > 0) distance_m_ += 0.5 * (speed_mps_ + r.path_speed_mps) * (t_s - last_s_);
+    speed_mps_ = r.path_speed_mps;
+    last_s_ = t_s;
+    out.distance_m = distance_m_;
+    out.floor = static_cast<int>(std::lround((out.p_n.z() - z0_m_) / floor_height_m_));
+    return out;
+  }
+
+ private:
+  int acc_, gyro_, pos_, quat_, vel_;
+  BoardThermal thermal_;
+  double z0_m_, floor_height_m_;
+  double distance_m_ = 0.0, speed_mps_ = 0.0, last_s_ = 0.0;
+};
+
 }  // namespace
 
 Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravity_mps2) {
@@ -281,39 +367,37 @@ Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravi
   const WalkerReference reference(spec, seed);
   set_initial_state(m, d, reference.at(0.0));
   const WalkerController controller(m, spec.walker, d);
-  const int acc = sensor_address(m, "imu_acc"), gyro = sensor_address(m, "imu_gyro"),
-            pos = sensor_address(m, "imu_pos"), quat = sensor_address(m, "imu_quat"),
-            vel = sensor_address(m, "imu_vel");
+  CachedReference cached(reference);
+  TruthReader reader(m, spec);
 
   Truth truth;
   truth.gravity_mps2 = gravity_mps2;
   const TimeNs end_ns = from_seconds(spec.duration_s);
   const auto steps = static_cast<std::size_t>((end_ns + dt_ns - 1) / dt_ns);
   truth.samples.reserve(steps + 1);
-  BoardThermal thermal(spec);
-  double distance_m = 0.0;
+  if (spec.integrator == "euler") {
+    for (std::size_t n = 0; n <= steps; ++n) {
+      const TimeNs t_ns = static_cast<TimeNs>(n) * dt_ns;
+      d->time = to_seconds(t_ns);
+      mj_step1(m, d);
+      const JointReference& r = cached.at(d->time);
+      controller.apply(m, d, r);
+      mj_step2(m, d);
+      // after mj_step2 every sensor describes the state at t_ns (before the integration)
+      truth.samples.push_back(reader.read(d, t_ns, r));
+    }
+    return truth;
+  }
+  Rk4Stepper stepper(m, d, [&](const mjModel* mm, mjData* dd) {
+    controller.apply(mm, dd, cached.at(dd->time));
+    return true;  // computed torque: the controller knows the accelerations it commands
+  });
+  d->time = 0.0;
   for (std::size_t n = 0; n <= steps; ++n) {
     const TimeNs t_ns = static_cast<TimeNs>(n) * dt_ns;
-    d->time = to_seconds(t_ns);
-    mj_step1(m, d);
-    const JointReference r = reference.at(d->time);
-    controller.apply(m, d, r);
-    mj_step2(m, d);
-    // after mj_step2 every sensor describes the state at t_ns (before the integration)
-    const mjtNum* s = d->sensordata;
-    TruthSample out;
-    out.t_ns = t_ns;
-    out.p_n = {s[pos], s[pos + 1], s[pos + 2]};
-    out.v_n = {s[vel], s[vel + 1], s[vel + 2]};
-    out.q_nb = Quat(s[quat], s[quat + 1], s[quat + 2], s[quat + 3]).normalized();
-    out.f_b = {s[acc], s[acc + 1], s[acc + 2]};
-    out.omega_b = {s[gyro], s[gyro + 1], s[gyro + 2]};
-    out.temperature_degC = thermal.at(to_seconds(t_ns));
-    out.stationary = r.stationary;
-    out.distance_m = distance_m;
-    distance_m += r.path_speed_mps * to_seconds(dt_ns);
-    out.floor = static_cast<int>(std::lround((out.p_n.z() - spec.path.start.z()) / spec.floor_height_m));
-    truth.samples.push_back(out);
+    stepper.evaluate();
+    truth.samples.push_back(reader.read(d, t_ns, cached.at(d->time)));
+    if (n < steps) stepper.step(to_seconds(dt_ns), to_seconds(t_ns + dt_ns));
   }
   return truth;
 }

@@ -17,6 +17,7 @@ Wander::Wander(double rms, double f_min_hz, double f_max_hz, RandomStream& rng) 
 
 Kin Wander::at(double t) const {
   Kin sum;
+  if (terms_.front().amplitude == 0.0) return sum;  // switched off (a walker has no floor vibration)
   for (const auto& term : terms_) sum = sum + sin_kin(term.omega * t + term.phase, term.omega) * term.amplitude;
   return sum;
 }

@@ -18,6 +18,7 @@ navbench_test(test_common
   common/yaml_options_test.cpp)
 navbench_test(test_sim
   sim/path_test.cpp
+  sim/rk4_stepper_test.cpp
   sim/route_test.cpp
   sim/scenario_test.cpp
   sim/walker_test.cpp)

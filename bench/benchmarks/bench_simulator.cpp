@@ -1,6 +1,12 @@
-// Simulated seconds per wall second for the walker, and the sensor model's samples per second.
+// Simulated seconds per wall second for every platform, the 10-minute walk_rectangle
+// with its truth files, and the sensor model's samples per second.
 #include <benchmark/benchmark.h>
 
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include "common/truth_io.h"
 #include "sensormodel/board_model.h"
 #include "sensormodel/board_preset.h"
 #include "sim/scenario.h"
@@ -8,16 +14,46 @@
 
 namespace {
 
-void BM_WalkerPhysics(benchmark::State& state) {
-  const auto scenario = navbench::sim::load_scenario("thesis_out_and_back");
+// One scenario per platform and hold, physics only, with the scenario's own integrator and
+// step. Items are simulated seconds: items_per_second is "times real time".
+const std::vector<std::string> kPlatformScenarios = {
+    "thesis_out_and_back",  // walker, flat hold
+    "walk_figure_eight",    // walker, free hold
+    "trolley_out_and_back", "run_rectangle", "stairs_3_floors", "car_tunnel"};
+
+void BM_PlatformPhysics(benchmark::State& state) {
+  const auto& name = kPlatformScenarios[static_cast<std::size_t>(state.range(0))];
+  state.SetLabel(name);
+  const auto scenario = navbench::sim::load_scenario(name);
   for (auto _ : state) {
     const auto truth = navbench::sim::simulate(scenario, 1);
     benchmark::DoNotOptimize(truth.samples.data());
   }
-  // items = simulated seconds: items_per_second is "times real time"
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * scenario.duration_s));
 }
-BENCHMARK(BM_WalkerPhysics)->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_PlatformPhysics)->DenseRange(0, static_cast<int>(kPlatformScenarios.size()) - 1)->Unit(benchmark::kMillisecond);
+
+// The target: ten minutes of walk_rectangle (physics, truth at 100 Hz, truth.csv and
+// truth.tum written) in 0.4 s on one core. Arg 0: the scenario's RK4 at 10 ms; 1: MuJoCo's
+// Euler at 1 ms, the step Euler needs for the same consistency (DESIGN.md), for the ratio.
+void BM_WalkRectangleTenMinutes(benchmark::State& state) {
+  auto scenario = navbench::sim::load_scenario("walk_rectangle");
+  scenario.duration_s = 600.0;  // the route goes on past the end: the recording stops mid-lap
+  if (state.range(0) == 1) {
+    scenario.integrator = "euler";
+    scenario.physics_dt_s = 0.001;
+  }
+  state.SetLabel(scenario.integrator + " " + std::to_string(scenario.physics_dt_s * 1e3).substr(0, 4) + " ms");
+  const auto dir = std::filesystem::temp_directory_path() / "navbench_bench_walk_rectangle";
+  std::filesystem::create_directories(dir);
+  for (auto _ : state) {
+    const auto truth = navbench::sim::decimate(navbench::sim::simulate(scenario, 1), scenario.truth_rate_hz);
+    navbench::write_truth_files(dir / "truth.csv", dir / "truth.tum", truth);
+  }
+  std::filesystem::remove_all(dir);
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * scenario.duration_s));
+}
+BENCHMARK(BM_WalkRectangleTenMinutes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
 
 // Arg 0: the seed's board; 1: modern-mems (every error term on, flicker from seven processes).
 void BM_SensorModel(benchmark::State& state) {

@@ -39,10 +39,10 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   const std::string dom = render_dom(dir / "report.html", dir / "chromium-profile");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-plots=\"(\\d+)\" data-plots-ok=\"(\\d+)\""))) << dom.substr(0, 500);
-  // 12 scenarios x (top view, east, height, error), the outage error growth of the GNSS
+  // 13 scenarios x (top view, east, height, error), the outage error growth of the GNSS
   // walk and of the car's tunnel, and the disturbance timeline and study of each of the two
   // disturbance walks
-  EXPECT_EQ(m[1].str(), "54");
+  EXPECT_EQ(m[1].str(), "58");
   EXPECT_EQ(m[2].str(), m[1].str());
   EXPECT_NE(dom.find("Scoreboard"), std::string::npos);
   EXPECT_NE(dom.find("Calibration against the answer key"), std::string::npos);

@@ -72,10 +72,12 @@ double metric(const bench::Metrics& m, const std::string& name) {
   return std::nan("");
 }
 
-// On seeds it was not tuned on (the gate was chosen on seed 1).
+// On seeds it was not tuned on (the gate was chosen on seed 1). Eight of them: false alarms
+// vary widely from seed to seed (0 to 34 per minute on seeds 101-108, as the hand's wander
+// happens to line up with the field), so the test holds the median, not single seeds.
 TEST(GyroMagDetector, FindsTheWalksDisturbancesOnUnseenSeeds) {
   std::vector<double> f1, found, false_alarms;
-  for (std::uint64_t seed = 101; seed <= 104; ++seed) {
+  for (std::uint64_t seed = 101; seed <= 108; ++seed) {
     const auto dir = testing::fresh_dir("detector_" + std::to_string(seed));
     bench::simulate_to_dir(sim::load_scenario("walk_magnetic_disturbances"), seed, dir / "rec");
     bench::estimate_dir("gyro-mag-consistency", dir / "rec", dir / "est");
@@ -87,8 +89,9 @@ TEST(GyroMagDetector, FindsTheWalksDisturbancesOnUnseenSeeds) {
   std::sort(f1.begin(), f1.end());
   std::sort(false_alarms.begin(), false_alarms.end());
   EXPECT_GT(f1[1], 0.6) << "second-worst F1";
+  EXPECT_GT(0.5 * (f1[3] + f1[4]), 0.7) << "median F1";
   EXPECT_GE(*std::min_element(found.begin(), found.end()), 0.6);
-  EXPECT_LT(false_alarms[2], 10.0);
+  EXPECT_LT(0.5 * (false_alarms[3] + false_alarms[4]), 10.0) << "median false alarms per minute";
 }
 
 }  // namespace

@@ -2,6 +2,9 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
+#include <vector>
+#include <algorithm>
 
 #include <gtest/gtest.h>
 
@@ -107,6 +110,83 @@ TEST(Route, CornersTooBigForTheSidesAreAnError) {
   EXPECT_THROW(Route(spec, Vec3::Zero(), 0.0, 2.0), InputError);
   spec.shape = "hexagon";
   EXPECT_THROW(Route(spec, Vec3::Zero(), 0.0, 2.0), InputError);
+}
+
+
+RouteSpec polygon(std::vector<Vec3> waypoints, bool closed, int laps) {
+  RouteSpec r;
+  r.shape = "polygon";
+  r.waypoints = std::move(waypoints);
+  r.closed = closed;
+  r.laps = laps;
+  r.corner_radius_m = 3;
+  r.transition_m = 2;
+  return r;
+}
+
+// Distance from p to the segment a-b (m).
+double segment_distance(const Vec3& p, const Vec3& a, const Vec3& b) {
+  const double u = std::clamp((p - a).dot(b - a) / (b - a).squaredNorm(), 0.0, 1.0);
+  return (p - (a + u * (b - a))).norm();
+}
+
+// A closed polygon through waypoints, twice round: it leaves the start towards the first
+// waypoint, every straight stretch lies on one of the polygon's sides and runs along it,
+// the curvature never jumps, the heading turns by 2 pi per lap (a convex polygon walked
+// counter-clockwise), and it ends where it started.
+TEST(Route, PolygonRunsAlongItsSidesRoundsItsCornersAndCloses) {
+  const std::vector<Vec3> corners{{10, 5, 0}, {90, 5, 0}, {110, 60, 0}, {30, 45, 0}};
+  const Route route(polygon({corners[1], corners[2], corners[3]}, true, 2), corners[0], 123.0, 2.0);
+  EXPECT_LT((route.at_distance(0).p_n - corners[0]).norm(), 1e-9);
+  EXPECT_NEAR(route.at_distance(0).heading_rad, 0.0, 1e-12);  // along the first side (east)
+  EXPECT_LT((route.at_distance(route.length_m()).p_n - corners[0]).norm(), 0.01);
+  EXPECT_NEAR(route.at_distance(route.length_m()).heading_rad, 4 * kPi - (kPi - std::atan2(40.0, 20.0)), 1e-4);
+  double worst_off_side = 0, worst_heading = 0, worst_jump = 0, previous_kappa = 0;
+  for (double d = 0; d < route.length_m(); d += 0.05) {
+    const RoutePoint p = route.at_distance(d);
+    worst_jump = std::max(worst_jump, std::abs(p.curvature - previous_kappa));
+    previous_kappa = p.curvature;
+    if (p.curvature != 0.0) continue;
+    double nearest = 1e9;
+    std::size_t side = 0;
+    for (std::size_t i = 0; i < corners.size(); ++i) {
+      const double e = segment_distance(p.p_n, corners[i], corners[(i + 1) % corners.size()]);
+      if (e < nearest) nearest = e, side = i;
+    }
+    worst_off_side = std::max(worst_off_side, nearest);
+    const Vec3 along = corners[(side + 1) % corners.size()] - corners[side];
+    worst_heading = std::max(worst_heading, std::abs(std::remainder(p.heading_rad - std::atan2(along.y(), along.x()), 2 * kPi)));
+  }
+  EXPECT_LT(worst_off_side, 0.01);
+  EXPECT_LT(worst_heading, 1e-6);
+  EXPECT_LT(worst_jump, 1.01 * (1.0 / 3) / 2.0 * 0.05);
+}
+
+// An open polygon ends at its last waypoint, heading along its last side, after turning
+// right then left.
+TEST(Route, OpenPolygonEndsAtItsLastWaypoint) {
+  const Route route(polygon({{50, 0, 0}, {50, -30, 0}, {80, -30, 0}}, false, 1), Vec3::Zero(), 0.0, 2.0);
+  const RoutePoint end = route.at_distance(route.length_m());
+  EXPECT_LT((end.p_n - Vec3(80, -30, 0)).norm(), 0.01);
+  EXPECT_NEAR(end.heading_rad, 0.0, 1e-6);
+  EXPECT_NEAR(route.at_distance(60.0).heading_rad, -kPi / 2, 1e-6);  // on the southward side (53-75 m)
+}
+
+// What cannot be walked without stopping is refused with the reason.
+TEST(Route, PolygonsThatCannotBeWalkedAreAnError) {
+  auto message = [](const RouteSpec& spec) {
+    try {
+      Route(spec, Vec3::Zero(), 0.0, 2.0);
+    } catch (const InputError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no error");
+  };
+  EXPECT_NE(message(polygon({{50, 0, 0}, {0, 1, 0}}, true, 1)).find("too sharp"), std::string::npos);  // a U-turn
+  EXPECT_NE(message(polygon({{50, 0, 0}, {50, 3, 0}, {0, 3, 0}}, true, 1)).find("too short"), std::string::npos);
+  EXPECT_NE(message(polygon({{50, 0, 0}}, true, 1)).find("at least 2 waypoints"), std::string::npos);
+  EXPECT_NE(message(polygon({{50, 0, 0}, {50, 0, 0}}, false, 1)).find("repeats"), std::string::npos);
+  EXPECT_NE(message(polygon({{50, 0, 0}, {50, 40, 2}}, false, 1)).find("height"), std::string::npos);
 }
 
 }  // namespace

@@ -5,11 +5,14 @@
 
 #include <gtest/gtest.h>
 
+#include "tests/bench/test_util.h"
+
 namespace navbench::sim {
 namespace {
 
 std::string load_error(const std::string& yaml) {
-  const auto path = std::filesystem::temp_directory_path() / "navbench_bad_scenario.yaml";
+  // a directory per test: ctest runs this file's tests side by side
+  const auto path = testing::fresh_dir("scenario") / "navbench_bad_scenario.yaml";
   std::ofstream(path) << yaml;
   try {
     load_scenario_file(path);
@@ -37,6 +40,16 @@ TEST(Scenario, InconsistentLegsAreRejected) {
   EXPECT_NE(late.find("after the end of the recording"), std::string::npos) << late;
   EXPECT_NE(load_error("platform: hovercraft\n").find("unknown platform 'hovercraft'"), std::string::npos);
   EXPECT_NE(load_error("duration_s: [1\n").find("navbench_bad_scenario.yaml:"), std::string::npos);
+}
+
+TEST(Scenario, PolygonRoutesAndIntegratorsAreChecked) {
+  const std::string polygon =
+      "duration_s: 200\npath:\n  yaw_deg: 30\n  route: {shape: polygon, waypoints: [[50, 0, 0], [50, 40, 0]]}\n";
+  EXPECT_NE(load_error(polygon).find(":3: field 'path.yaw_deg': a polygon route starts along its first side"), std::string::npos)
+      << load_error(polygon);
+  const std::string sharp = "duration_s: 200\npath:\n  route: {shape: polygon, waypoints: [[50, 0, 0], [0, 1, 0]]}\n";
+  EXPECT_NE(load_error(sharp).find("too sharp to walk without stopping"), std::string::npos) << load_error(sharp);
+  EXPECT_NE(load_error("integrator: leapfrog\n").find("unknown integrator 'leapfrog' (known: rk4, euler)"), std::string::npos);
 }
 
 }  // namespace

@@ -106,7 +106,8 @@ TEST(Walker, PassesTheSeedsPointsAndStandsStillWhenFlaggedStationary) {
       ++stationary;
       EXPECT_LT(s.v_n.norm(), 0.01) << to_seconds(s.t_ns);
     }
-  EXPECT_GT(stationary, 3000);  // 1 s + 2 s + 1 s of standing at 1 kHz
+  // 1 s + 2 s + 1 s of standing, whatever the physics step (truth comes at every step)
+  EXPECT_GT(stationary * thesis().physics_dt_s, 3.5);
 }
 
 TEST(Walker, SameSeedSameTruthOtherSeedOtherGaitSamePath) {
@@ -184,6 +185,53 @@ TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
     const PathState s = LegPath(spec.path).at(spec.duration_s - 1.0);
     EXPECT_GT(x_n.head<2>().normalized().dot(s.forward_n.head<2>()), std::cos(5.0 / kRadToDeg)) << name;
   }
+}
+
+// A waypoint polygon walked without stopping: consistent truth over the first 60 s (two
+// corners), and over the whole walk it passes every side and comes back to the start; it
+// stands only before departing and after arriving.
+TEST(Route, WalkingAWaypointPolygonStaysConsistentAndComesBack) {
+  const ScenarioSpec spec = load_scenario("walk_waypoints");
+  const Truth truth = simulate(spec, 3);
+  Truth first_minute = truth;
+  std::erase_if(first_minute.samples, [](const TruthSample& s) { return s.t_ns > from_seconds(60.0); });
+  EXPECT_LT(double_integration_error_m(decimate(first_minute, 100.0)), 0.05);
+  EXPECT_LT(rate_integration_error_deg(first_minute), 0.1);
+  // the board is in the hand, 0.4 m from the walker's centre line, which is on the route
+  EXPECT_LT((truth.samples.back().p_n - truth.samples.front().p_n).head<2>().norm(), 0.05);
+  const LegPath path(spec.path);
+  const Route& route = *path.route();
+  double moving_from = 1e9, moving_to = 0;
+  for (const auto& s : truth.samples)
+    if (!s.stationary) {
+      moving_from = std::min(moving_from, to_seconds(s.t_ns));
+      moving_to = std::max(moving_to, to_seconds(s.t_ns));
+    }
+  EXPECT_NEAR(moving_from, spec.path.route.depart_s, 0.01);
+  EXPECT_NEAR(moving_to, route.arrive_s(), 0.01);
+  EXPECT_NEAR(truth.samples.back().distance_m, route.length_m(), 0.05);
+}
+
+// Two integrators, one physics: the scenario's RK4 at 10 ms and MuJoCo's Euler at a
+// fortieth of that step give the same board motion.
+TEST(Walker, RungeKuttaAtTenMillisecondsAgreesWithFineEuler) {
+  ScenarioSpec rk4 = thesis(), euler = thesis();
+  rk4.integrator = "rk4";
+  rk4.physics_dt_s = 0.01;
+  euler.integrator = "euler";
+  euler.physics_dt_s = 0.00025;
+  const Truth a = simulate(rk4, 1), b = simulate(euler, 1);
+  double worst_m = 0, worst_deg = 0, worst_f = 0;
+  for (const auto& s : a.samples) {
+    const TruthSample e = interpolate_truth(b, s.t_ns);
+    worst_m = std::max(worst_m, (s.p_n - e.p_n).norm());
+    worst_deg = std::max(worst_deg, s.q_nb.angularDistance(e.q_nb) * kRadToDeg);
+    worst_f = std::max(worst_f, (s.f_b - e.f_b).norm());
+  }
+  EXPECT_LT(worst_m, 0.002);
+  EXPECT_LT(worst_deg, 0.05);
+  EXPECT_LT(worst_f, 0.05);  // m/s^2, against about 1 m/s^2 of gait
+  RecordProperty("max_position_difference_m", std::to_string(worst_m));
 }
 
 double max_tilt_deg(const Truth& truth, double from_s = 0.0) {
