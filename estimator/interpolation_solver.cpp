@@ -2,7 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <numbers>
+#include <optional>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
@@ -34,8 +36,11 @@ class Model {
   int unknowns() const { return n_; }
 
   // s and d s / d theta at the sample indices `at` (ascending); path_out gets every s_k.
+  // keep_going, if given, is asked after each new site with the number of sites done; when it
+  // says no, the pass stops there (s_at is then shorter than at).
   void evaluate(const Vector& theta, const std::vector<std::size_t>& at, std::vector<Vec3>& s_at,
-                std::vector<Jacobian>& j_at, std::vector<Vec3>* path_out = nullptr) const {
+                std::vector<Jacobian>& j_at, std::vector<Vec3>* path_out = nullptr,
+                const std::function<bool(std::size_t)>* keep_going = nullptr) const {
     const Vec3 p = theta.segment<3>(0), q = theta.segment<3>(3);
     const Vec3 g = pb_.free_board ? Vec3(theta.segment<3>(6)) : Vec3(Vec3::Zero());
     Jacobian dv = Jacobian::Zero(), ds = Jacobian::Zero(), dacc = Jacobian::Zero();
@@ -43,17 +48,46 @@ class Model {
     Vec3 v = pb_.v0_n, s = pb_.start_n;
     s_at.clear();
     j_at.clear();
+    s_at.reserve(at.size());
+    j_at.reserve(at.size());
+    if (path_out) path_out->reserve(pb_.counts.size() + 1);
     std::size_t next = 0;
     auto record = [&](std::size_t k) {
+      const std::size_t before = next;
       while (next < at.size() && at[next] == k) {
         s_at.push_back(s);
         j_at.push_back(ds);
         ++next;
       }
       if (path_out) path_out->push_back(s);
+      return !keep_going || next == before || (*keep_going)(next);
     };
-    record(0);
+    if (!record(0)) return;
     const double dt = pb_.dt_s;
+    if (pb_.q_nb.empty() && integration_ == Integration::kSingle) {
+      // a parallel board (R = I): dv / dtheta = [dt sum a~ (diagonal), -t I], six numbers
+      // instead of a 3 x 9 product per sample (most of the pass's cost)
+      Vec3 sum_a = Vec3::Zero();
+      double t = 0.0;
+      const Vec3& d = pb_.travel_axis_b;
+      for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
+        const Vec3 a = pb_.counts[j - 1] - centre_;
+        v += dt * (p.cwiseProduct(a) - q);
+        sum_a += dt * a;
+        t += dt;
+        const double speed = v.norm();
+        s += dt * speed * d;
+        if (speed > 0) {
+          // v^T dv = [v . sum_a (per axis), -t v]; the products grouped as the general pass
+          // groups them, so that both give the same numbers to the last bit
+          const Vec3 k = (dt / speed) * d;
+          ds.leftCols<3>() += k * v.cwiseProduct(sum_a).transpose();
+          ds.middleCols<3>(3) += k * (v * -t).transpose();
+        }
+        if (!record(j)) return;
+      }
+      return;
+    }
     for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
       const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
       const Vec3 a = pb_.counts[j - 1] - centre_;
@@ -70,7 +104,7 @@ class Model {
         s += dt * speed * direction;
         if (speed > 0) ds += (dt / speed) * direction * (v.transpose() * dv);
       }
-      record(j);
+      if (!record(j)) return;
     }
   }
 
@@ -90,6 +124,7 @@ Vec3 offset_prior_centre(const InterpolationProblem& pb, const Vec3& centre) {
 struct Fit {
   Vector residual;
   Matrix jacobian;
+  std::vector<Vec3> positions;  // the model's position at each fix (m)
   double cost() const { return residual.squaredNorm(); }
 };
 
@@ -107,6 +142,12 @@ class LeastSquares {
     }
     std::sort(indices_.begin(), indices_.end());
     indices_.erase(std::unique(indices_.begin(), indices_.end()), indices_.end());
+    // fix i is complete once the site after its sample (position index_of(k) + 1) is done
+    for (std::size_t i = 0; i < sites_.size(); ++i) completion_order_.push_back(i);
+    auto last_site = [&](std::size_t i) { return index_of(sites_[i].k) + 1; };
+    std::stable_sort(completion_order_.begin(), completion_order_.end(),
+                     [&](std::size_t a, std::size_t b) { return last_site(a) < last_site(b); });
+    for (const std::size_t i : completion_order_) completion_site_.push_back(last_site(i));
   }
 
   int prior_rows() const {
@@ -120,32 +161,62 @@ class LeastSquares {
   }
   int rows() const { return 3 * static_cast<int>(pb_.fixes.size()) + prior_rows(); }
 
-  // positions at the fixes (m), for the misfit
-  std::vector<Vec3> at_fixes(const Vector& theta) const {
-    std::vector<Vec3> s;
-    std::vector<Jacobian> J;
-    evaluate(theta, s, J);
-    std::vector<Vec3> out;
-    for (const auto& site : sites_) {
-      const std::size_t a = index_of(site.k), b = index_of(site.k + 1);
-      out.push_back((1 - site.u) * s[a] + site.u * s[b]);
-    }
-    return out;
+  // path_out: also every s_k, from a real pass (the final evaluation: fit, misfit and path
+  // from one pass over the recording)
+  Fit fit(const Vector& theta, std::vector<Vec3>* path_out = nullptr) const {
+    if (path_out)
+      model_.evaluate(theta, indices_, s_buffer_, j_buffer_, path_out);
+    else
+      evaluate(theta, s_buffer_, j_buffer_);
+    return fit_from_buffers(theta);
   }
 
-  Fit fit(const Vector& theta) const {
-    std::vector<Vec3> s;
-    std::vector<Jacobian> J;
-    evaluate(theta, s, J);
+  // The fit at theta, or nothing as soon as the priors and the fixes passed so far already
+  // cost more than `bound`: a trial step Levenberg-Marquardt will reject then costs part of a
+  // pass, often a small part (a bad step misses the first fix by kilometres), not a whole one.
+  // The margin keeps every trial that could be accepted to the end, so the steps taken are
+  // those of the full evaluation.
+  std::optional<Fit> fit_below(const Vector& theta, double bound) const {
+    if (model_.linear()) return fit(theta);  // no pass to save
+    Fit priors{Vector::Zero(prior_rows()), Matrix::Zero(prior_rows(), model_.unknowns()), {}};
+    add_priors(theta, priors, 0);
+    const double limit = bound * (1.0 + 1e-9) + 1e-300;
+    double partial = priors.cost();
+    std::size_t done = 0;  // fixes (in the order they complete) already summed
+    const std::function<bool(std::size_t)> keep_going = [&](std::size_t sites_done) {
+      for (; done < completion_order_.size() && completion_site_[done] < sites_done; ++done) {
+        const std::size_t i = completion_order_[done];
+        partial += residual_of(i, s_buffer_).squaredNorm();
+      }
+      return partial <= limit;
+    };
+    model_.evaluate(theta, indices_, s_buffer_, j_buffer_, nullptr, &keep_going);
+    if (s_buffer_.size() < indices_.size()) return std::nullopt;
+    return fit_from_buffers(theta);
+  }
+
+ private:
+  Vec3 residual_of(std::size_t i, const std::vector<Vec3>& s) const {
+    const auto& site = sites_[i];
+    const std::size_t a = index_of(site.k), b = a + 1;
+    return weight(i) * ((1 - site.u) * s[a] + site.u * s[b] - pb_.fixes[i].p_n);
+  }
+  double weight(std::size_t i) const { return 1.0 / (pb_.fixes[i].sigma_m > 0 ? pb_.fixes[i].sigma_m : kExactPointSigma_m); }
+
+  Fit fit_from_buffers(const Vector& theta) const {
+    const std::vector<Vec3>& s = s_buffer_;
+    const std::vector<Jacobian>& J = j_buffer_;
     const int n = model_.unknowns();
-    Fit f{Vector::Zero(rows()), Matrix::Zero(rows(), n)};
+    Fit f{Vector::Zero(rows()), Matrix::Zero(rows(), n), {}};
+    f.positions.reserve(sites_.size());
     int row = 0;
     for (std::size_t i = 0; i < sites_.size(); ++i) {
       const auto& site = sites_[i];
-      const std::size_t a = index_of(site.k), b = index_of(site.k + 1);
-      const double w = 1.0 / (pb_.fixes[i].sigma_m > 0 ? pb_.fixes[i].sigma_m : kExactPointSigma_m);
+      const std::size_t a = index_of(site.k), b = a + 1;  // indices_ holds k and k + 1
+      const double w = weight(i);
       const Vec3 position = (1 - site.u) * s[a] + site.u * s[b];
       const Jacobian jac = (1 - site.u) * J[a] + site.u * J[b];
+      f.positions.push_back(position);
       f.residual.segment<3>(row) = w * (position - pb_.fixes[i].p_n);
       f.jacobian.middleRows(row, 3) = w * jac.leftCols(n);
       row += 3;
@@ -154,7 +225,6 @@ class LeastSquares {
     return f;
   }
 
- private:
   // Double integration is linear in theta: one pass over the recording gives s and J at the
   // fixes, and every later theta is s0 + J (theta - theta0), so Levenberg-Marquardt does not
   // go over the recording again. Single integration needs a pass per evaluation.
@@ -214,6 +284,11 @@ class LeastSquares {
   const Model& model_;
   std::vector<FixSite> sites_;
   std::vector<std::size_t> indices_;
+  std::vector<std::size_t> completion_order_, completion_site_;  // fixes by the site that completes them
+  // buffers kept between passes: with a fix every second, a fresh 16 MB per pass costs
+  // more in page faults than the pass itself
+  mutable std::vector<Vec3> s_buffer_;
+  mutable std::vector<Jacobian> j_buffer_;
   mutable Vector cached_theta_;
   mutable std::vector<Vec3> cached_s_;
   mutable std::vector<Jacobian> cached_j_;
@@ -239,8 +314,9 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
       const Vector step = scale.cwiseInverse().asDiagonal() * augmented.colPivHouseholderQr().solve(rhs);
       // the step in units of the residuals it moves: below rounding, nothing is left to do
       if (step.cwiseProduct(scale).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
-      Fit trial = ls.fit(theta + step);
-      if (trial.cost() <= current.cost()) {
+      std::optional<Fit> maybe = ls.fit_below(theta + step, current.cost());
+      if (maybe && maybe->cost() <= current.cost()) {
+        Fit& trial = *maybe;
         // a change far below one unit of chi^2 per residual is rounding, not progress (a
         // looser test stops single integration early in its long flat valleys, far from the
         // minimum: measured on walk_magnetic_sources, seed 8)
@@ -308,9 +384,8 @@ double checked_condition(const Matrix& jacobian, const InterpolationProblem& pb,
       condition, names[static_cast<std::size_t>(order[0])], names[static_cast<std::size_t>(order[1])]));
 }
 
-void check_misfit(const LeastSquares& ls, const InterpolationProblem& pb, const InterpolationOptions& opt,
-                  const Vector& theta, InterpolationSolution& out) {
-  const std::vector<Vec3> at = ls.at_fixes(theta);
+void check_misfit(const Fit& fit, const InterpolationProblem& pb, const InterpolationOptions& opt, InterpolationSolution& out) {
+  const std::vector<Vec3>& at = fit.positions;
   for (std::size_t i = 0; i < at.size(); ++i) {
     const double miss = (at[i] - pb.fixes[i].p_n).cwiseAbs().maxCoeff();
     out.worst_misfit_m = std::max(out.worst_misfit_m, miss);
@@ -386,15 +461,11 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
     out.iterations += steps;
     out.converged = out.converged && steps < opt.max_iterations;
   }
-  const Fit fit = ls.fit(theta);
+  const Fit fit = ls.fit(theta, &out.path_n);
   // a model that cannot meet the fixes is the more basic failure: report it first
-  check_misfit(ls, pb, opt, theta, out);
+  check_misfit(fit, pb, opt, out);
   out.condition = checked_condition(fit.jacobian, pb, opt);
   fill_calibration(centre, pb.free_board, theta, (fit.jacobian.transpose() * fit.jacobian).inverse(), out);
-  std::vector<Vec3> s;
-  std::vector<Jacobian> J;
-  out.path_n.reserve(pb.counts.size() + 1);
-  model.evaluate(theta, {}, s, J, &out.path_n);
   return out;
 }
 
