@@ -1,12 +1,15 @@
 #include "sim/walker.h"
 
 #include <cmath>
+#include <fstream>
+#include <iterator>
 #include <numbers>
 #include <stdexcept>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
+#include "common/data_paths.h"
 #include "common/random_stream.h"
 #include "sim/gait.h"
 #include "sim/mujoco_model.h"
@@ -215,6 +218,18 @@ void set_initial_state(const mjModel* m, mjData* d, const JointReference& r) {
 
 namespace {
 
+// sim/models/walker.xml: the walker's MJCF with {named} fields for the values that vary
+// (step, gravity, hand offset, lever, masses and inertias), read once.
+const std::string& walker_mjcf_template() {
+  static const std::string text = [] {
+    const auto path = project_root() / "sim" / "models" / "walker.xml";
+    std::ifstream in(path, std::ios::binary);
+    if (!in) throw std::runtime_error("cannot read the walker model " + path.string());
+    return std::string(std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>());
+  }();
+  return text;
+}
+
 // Principal inertia of a solid box of the given half sizes (kg m^2).
 Vec3 box_inertia(double mass_kg, const Vec3& half_m) {
   const Vec3 h2 = half_m.cwiseProduct(half_m);
@@ -228,37 +243,7 @@ std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double grav
   // bodies without geoms: nothing collides, and kinematics then has no geom frames to place
   // (a tenth of the physics' cost); the inertias are those of a 70 kg torso box and the board
   const Vec3 box = box_inertia(70.0, Vec3(0.15, 0.2, 0.3)), board = box_inertia(spec.board_mass_kg, Vec3(0.05, 0.03, 0.01));
-  return fmt::format(R"(<mujoco model="walker">
-  <compiler angle="radian" inertiafromgeom="false"/>
-  <size nstack="20000"/>
-  <option timestep="{dt}" integrator="Euler" gravity="0 0 {gz}">
-    <flag contact="disable" constraint="disable" passive="disable" actuation="disable"/>
-  </option>
-  <worldbody>
-    <body name="torso" pos="0 0 0">
-      <joint name="torso_x" type="slide" axis="1 0 0"/>
-      <joint name="torso_y" type="slide" axis="0 1 0"/>
-      <joint name="torso_z" type="slide" axis="0 0 1"/>
-      <joint name="torso_yaw" type="hinge" axis="0 0 1"/>
-      <inertial pos="0 0 0" mass="70" diaginertia="{ti_x} {ti_y} {ti_z}"/>
-      <body name="hand" pos="{hx} {hy} {hz}">
-        <joint name="wrist_yaw" type="hinge" axis="0 0 1"/>
-        <joint name="wrist_pitch" type="hinge" axis="0 1 0"/>
-        <joint name="wrist_roll" type="hinge" axis="1 0 0"/>
-        <inertial pos="{lever} 0 0" mass="{mass}" diaginertia="{bi_x} {bi_y} {bi_z}"/>
-        <site name="imu" pos="{lever} 0 0"/>
-      </body>
-    </body>
-  </worldbody>
-  <sensor>
-    <accelerometer name="imu_acc" site="imu"/>
-    <gyro name="imu_gyro" site="imu"/>
-    <framepos name="imu_pos" objtype="site" objname="imu"/>
-    <framequat name="imu_quat" objtype="site" objname="imu"/>
-    <framelinvel name="imu_vel" objtype="site" objname="imu"/>
-  </sensor>
-</mujoco>
-)",
+  return fmt::format(fmt::runtime(walker_mjcf_template()),
                      fmt::arg("dt", physics_dt_s), fmt::arg("gz", -gravity_mps2), fmt::arg("hx", kHandOffset_m.x()),
                      fmt::arg("hy", kHandOffset_m.y()), fmt::arg("hz", kHandOffset_m.z()), fmt::arg("lever", lever),
                      fmt::arg("mass", spec.board_mass_kg), fmt::arg("ti_x", box.x()), fmt::arg("ti_y", box.y()),
