@@ -26,7 +26,8 @@ double running_cadence_hz(double speed_mps, double leg_length_m) {
 
 }  // namespace
 
-Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng) : spec_(spec) {
+Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng)
+    : spec_(spec) {
   double phase = rng.uniform(0.0, kTwoPi);
   for (int leg = 0; leg < path.leg_count(); ++leg) {
     const double f = (spec.running ? running_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)
@@ -37,29 +38,38 @@ Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng) : spe
     leg_start_s_.push_back(path.interval_start(leg));
     if (leg + 1 < path.leg_count()) phase += kTwoPi * f * (path.interval_start(leg + 1) - path.interval_start(leg));
   }
+  // drawn after the legs' draws, so that those stay what they were
+  variation_ = Wander(spec.cadence_variation, 0.1, 1.0, rng);
+}
+
+Kin Gait::phase(double t, std::size_t leg) const {
+  // theta = theta_0 + omega (t - t_leg) + omega (W(t) - W(t_leg)), W the variation's integral:
+  // the cadence is f (1 + w(t))
+  const double omega = kTwoPi * cadence_hz_[leg];
+  const Kin w = variation_.integral(t), w0 = variation_.integral(leg_start_s_[leg]);
+  return {leg_phase_[leg] + omega * (t - leg_start_s_[leg]) + omega * (w.p - w0.p), omega * (1.0 + w.v), omega * w.a};
 }
 
 Kin Gait::stride(double t, const PathState& state) const {
   if (state.leg < 0 || state.stationary) return {};
-  const auto leg = static_cast<std::size_t>(state.leg);
-  const double omega = kTwoPi * cadence_hz_[leg];
-  const double phase = leg_phase_[leg] + omega * (t - leg_start_s_[leg]);
-  return state.intensity * sin_kin(0.5 * phase, 0.5 * omega);
+  const Kin theta = phase(t, static_cast<std::size_t>(state.leg));
+  Kin sine, cosine;
+  sin_cos_kin(theta * 0.5, sine, cosine);
+  return state.intensity * sine;
 }
 
 GaitOffset Gait::at(double t, const PathState& state) const {
   if (state.leg < 0 || state.stationary) return {};
-  const auto leg = static_cast<std::size_t>(state.leg);
-  const double omega = kTwoPi * cadence_hz_[leg];
-  const double phase = leg_phase_[leg] + omega * (t - leg_start_s_[leg]);
+  const Kin theta = phase(t, static_cast<std::size_t>(state.leg));
   const double scale = std::min(state.cruise_speed_mps / kReferenceSpeed_mps, 1.5);
   const Kin& g = state.intensity;
   GaitOffset out;
-  const Kin sine = sin_kin(phase, omega);
-  const Kin cosine{sine.v / omega, -omega * sine.p, -omega * sine.v};  // the same phase's cosine: no second sin/cos
+  Kin sine, cosine, half_sine, half_cosine;
+  sin_cos_kin(theta, sine, cosine);
+  sin_cos_kin(theta * 0.5, half_sine, half_cosine);
   out.up = g * cosine * (-spec_.bob_m * scale);
   out.forward = g * sine * (spec_.surge_m * scale);
-  out.lateral = g * sin_kin(0.5 * phase, 0.5 * omega) * spec_.sway_m;
+  out.lateral = g * half_sine * spec_.sway_m;
   return out;
 }
 

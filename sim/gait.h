@@ -2,7 +2,8 @@
 // Gait of a walking person: vertical bob and forward surge once per step, lateral sway once
 // per stride, scaled by the walking intensity (speed / cruise speed) so they fade in and out
 // with the speed ramps. Cadence follows speed (step length ~ sqrt(leg length * speed)) with a
-// per-run jitter, so a step-length model has something to learn.
+// per-run jitter, and changes along the walk by a few percent (a slow random wander, 0.1-1
+// Hz), so that steps are not all alike and a step-length model has something to learn.
 #include <vector>
 
 #include "common/frames.h"
@@ -10,6 +11,7 @@
 #include "sim/kinematics.h"
 #include "sim/path.h"
 #include "sim/scenario.h"
+#include "sim/wander.h"
 
 namespace navbench::sim {
 
@@ -26,7 +28,10 @@ class Gait {
   double cadence_hz(int leg) const { return cadence_hz_[static_cast<std::size_t>(leg)]; }
 
  private:
+  // the step phase (rad) with its rates: the leg's cadence, varied by the wander
+  Kin phase(double t_s, std::size_t leg) const;
   WalkerSpec spec_;
+  Wander variation_;                 // relative change of the cadence (1)
   std::vector<double> cadence_hz_;   // step frequency per leg (Hz)
   std::vector<double> leg_phase_;    // step phase at the start of each leg's interval (rad)
   std::vector<double> leg_start_s_;

@@ -59,5 +59,11 @@ inline Kin sin_kin(double phase, double omega) {
 inline Kin cos_kin(double phase, double omega) {
   return {std::cos(phase), -omega * std::sin(phase), -omega * omega * std::cos(phase)};
 }
+// sin and cos of a phase theta(t) with its rates: (sin theta)'' = theta'' cos - theta'^2 sin.
+inline void sin_cos_kin(const Kin& theta, Kin& sine, Kin& cosine) {
+  const double s = std::sin(theta.p), c = std::cos(theta.p), w2 = theta.v * theta.v;
+  sine = {s, theta.v * c, theta.a * c - w2 * s};
+  cosine = {c, -theta.v * s, -theta.a * s - w2 * c};
+}
 
 }  // namespace navbench::sim

@@ -61,6 +61,7 @@ struct PathSpec {
 struct WalkerSpec {
   double leg_length_m = 0.9;          // sets the step length: L = 0.666 sqrt(leg_length * v) (m)
   double cadence_jitter = 0.03;       // per-run relative spread of the cadence (1 sigma)
+  double cadence_variation = 0.03;    // RMS relative change of the cadence along the walk, 0.1-1 Hz (1)
   double bob_m = 0.025;               // vertical bob amplitude at 1.3 m/s, once per step (m)
   double sway_m = 0.02;               // lateral sway amplitude, once per stride (m)
   double surge_m = 0.015;             // forward surge amplitude, once per step (m)
@@ -87,6 +88,7 @@ struct WalkerSpec {
     v("swing_m", swing_m, "swing hold: forward-backward amplitude of the hand (m)", 0.0, 0.6);
     v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
     v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
+    v("cadence_variation", cadence_variation, "RMS relative change of the cadence along the walk, 0.1-1 Hz (1)", 0.0, 0.2);
     v("bob_m", bob_m, "vertical bob amplitude at 1.3 m/s, once per step (m)", 0.0, 0.2);
     v("sway_m", sway_m, "lateral sway amplitude, once per stride (m)", 0.0, 0.2);
     v("surge_m", surge_m, "forward surge amplitude, once per step (m)", 0.0, 0.2);

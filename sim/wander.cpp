@@ -22,4 +22,15 @@ Kin Wander::at(double t) const {
   return sum;
 }
 
+Kin Wander::integral(double t) const {
+  Kin sum;
+  if (terms_.front().amplitude == 0.0) return sum;
+  for (const auto& term : terms_) {
+    // integral of a sin(w t + phi) = a (cos phi - cos(w t + phi)) / w
+    const double x = term.omega * t + term.phase, s = std::sin(x), c = std::cos(x);
+    sum = sum + Kin{term.amplitude * (std::cos(term.phase) - c) / term.omega, term.amplitude * s, term.amplitude * term.omega * c};
+  }
+  return sum;
+}
+
 }  // namespace navbench::sim

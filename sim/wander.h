@@ -12,7 +12,10 @@ class Wander {
  public:
   // rms: RMS of the signal (any unit); frequencies drawn in [f_min_hz, f_max_hz].
   Wander(double rms, double f_min_hz, double f_max_hz, RandomStream& rng);
+  Wander() = default;  // zero everywhere
   Kin at(double t_s) const;
+  // The integral from 0 to t, with the signal and its rate as derivatives (unit * s, unit, unit/s).
+  Kin integral(double t_s) const;
 
  private:
   struct Term {

@@ -234,6 +234,42 @@ TEST(Walker, RungeKuttaAtTenMillisecondsAgreesWithFineEuler) {
   RecordProperty("max_position_difference_m", std::to_string(worst_m));
 }
 
+// Step intervals while cruising: upward crossings of the vertical specific force through g,
+// interpolated between samples (s).
+std::vector<double> step_intervals_s(const Truth& truth, double from_s, double to_s) {
+  std::vector<double> crossings, intervals;
+  for (std::size_t i = 1; i < truth.samples.size(); ++i) {
+    const double t0 = to_seconds(truth.samples[i - 1].t_ns), t1 = to_seconds(truth.samples[i].t_ns);
+    if (t0 < from_s || t1 > to_s) continue;
+    const double a = (truth.samples[i - 1].q_nb * truth.samples[i - 1].f_b).z() - truth.gravity_mps2;
+    const double b = (truth.samples[i].q_nb * truth.samples[i].f_b).z() - truth.gravity_mps2;
+    if (a < 0 && b >= 0) crossings.push_back(t0 + (t1 - t0) * a / (a - b));
+  }
+  for (std::size_t i = 1; i < crossings.size(); ++i) intervals.push_back(crossings[i] - crossings[i - 1]);
+  return intervals;
+}
+
+double relative_spread(const std::vector<double>& x) {
+  double mean = 0, var = 0;
+  for (const double v : x) mean += v / static_cast<double>(x.size());
+  for (const double v : x) var += (v - mean) * (v - mean) / static_cast<double>(x.size() - 1);
+  return std::sqrt(var) / mean;
+}
+
+// Steps are not all alike: along a straight 100 m walk the step interval changes by a few
+// percent (cadence_variation, 3 % RMS); switched off, every step takes the same time.
+TEST(Walker, CadenceVariesFromStepToStepByAFewPercent) {
+  ScenarioSpec spec = load_scenario("walk_straight_100m");
+  const std::vector<double> varied = step_intervals_s(simulate(spec, 4), 15.0, 70.0);
+  spec.walker.cadence_variation = 0.0;
+  const std::vector<double> constant = step_intervals_s(simulate(spec, 4), 15.0, 70.0);
+  ASSERT_GT(varied.size(), 60u);
+  EXPECT_GT(relative_spread(varied), 0.01);
+  EXPECT_LT(relative_spread(varied), 0.06);
+  EXPECT_LT(relative_spread(constant), 0.003);
+  RecordProperty("step_interval_spread", std::to_string(relative_spread(varied)));
+}
+
 double max_tilt_deg(const Truth& truth, double from_s = 0.0) {
   double worst = 0;
   for (const auto& s : truth.samples)
