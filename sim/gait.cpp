@@ -40,14 +40,15 @@ Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng)
   }
   // drawn after the legs' draws, so that those stay what they were
   variation_ = Wander(spec.cadence_variation, 0.1, 1.0, rng);
+  for (const double start : leg_start_s_) leg_variation_.push_back(variation_.integral(start).p);
 }
 
 Kin Gait::phase(double t, std::size_t leg) const {
   // theta = theta_0 + omega (t - t_leg) + omega (W(t) - W(t_leg)), W the variation's integral:
   // the cadence is f (1 + w(t))
   const double omega = kTwoPi * cadence_hz_[leg];
-  const Kin w = variation_.integral(t), w0 = variation_.integral(leg_start_s_[leg]);
-  return {leg_phase_[leg] + omega * (t - leg_start_s_[leg]) + omega * (w.p - w0.p), omega * (1.0 + w.v), omega * w.a};
+  const Kin w = variation_.integral(t);
+  return {leg_phase_[leg] + omega * (t - leg_start_s_[leg]) + omega * (w.p - leg_variation_[leg]), omega * (1.0 + w.v), omega * w.a};
 }
 
 Kin Gait::stride(double t, const PathState& state) const {

@@ -35,6 +35,7 @@ class Gait {
   std::vector<double> cadence_hz_;   // step frequency per leg (Hz)
   std::vector<double> leg_phase_;    // step phase at the start of each leg's interval (rad)
   std::vector<double> leg_start_s_;
+  std::vector<double> leg_variation_;  // the variation's integral at each leg's start (s)
 };
 
 }  // namespace navbench::sim

@@ -12,6 +12,7 @@ Wander::Wander(double rms, double f_min_hz, double f_max_hz, RandomStream& rng) 
     term.amplitude = amplitude;
     term.omega = 2.0 * std::numbers::pi * rng.uniform(f_min_hz, f_max_hz);
     term.phase = rng.uniform(0.0, 2.0 * std::numbers::pi);
+    term.cos_phase = std::cos(term.phase);
   }
 }
 
@@ -28,7 +29,7 @@ Kin Wander::integral(double t) const {
   for (const auto& term : terms_) {
     // integral of a sin(w t + phi) = a (cos phi - cos(w t + phi)) / w
     const double x = term.omega * t + term.phase, s = std::sin(x), c = std::cos(x);
-    sum = sum + Kin{term.amplitude * (std::cos(term.phase) - c) / term.omega, term.amplitude * s, term.amplitude * term.omega * c};
+    sum = sum + Kin{term.amplitude * (term.cos_phase - c) / term.omega, term.amplitude * s, term.amplitude * term.omega * c};
   }
   return sum;
 }

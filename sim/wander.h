@@ -20,6 +20,7 @@ class Wander {
  private:
   struct Term {
     double amplitude, omega, phase;
+    double cos_phase;  // cos(phase), for the integral
   };
   std::array<Term, 3> terms_{};
 };
