@@ -2,6 +2,9 @@
 // Helpers for tests that run the navbench command.
 #include <array>
 #include <cstdio>
+#include <cstdlib>
+#include <system_error>
+#include <vector>
 #include <filesystem>
 
 #include <gtest/gtest.h>
@@ -37,16 +40,36 @@ inline std::string read_file(const std::filesystem::path& path) {
   return ss.str();
 }
 
+// Directories made by fresh_dir in this process. They are removed at exit when every test
+// in the process passed (a gate test leaves 3 GB, and repeated runs filled a 250 GB disk),
+// and kept when one failed, for a look (NAVBENCH_KEEP_TEST_DIRS=1 keeps them always).
+inline std::vector<std::filesystem::path>& made_test_dirs() {
+  static std::vector<std::filesystem::path> dirs;
+  return dirs;
+}
+inline void remove_made_test_dirs() {
+  if (std::getenv("NAVBENCH_KEEP_TEST_DIRS") || !::testing::UnitTest::GetInstance()->Passed()) return;
+  for (const auto& dir : made_test_dirs()) {
+    std::error_code ignored;
+    std::filesystem::remove_all(dir, ignored);
+  }
+}
+
 // A new empty directory for this test. The running test's name and the process id are part
 // of the path: ctest runs tests side by side, and several tests (or two checkouts' runs on
 // one machine) would otherwise share a directory and delete each other's files.
 inline std::filesystem::path fresh_dir(const std::string& name) {
+  // the list first: statics and atexit handlers end in reverse order, so the list must be
+  // constructed before the handler is registered to outlive it
+  static const bool cleanup_registered = (made_test_dirs(), std::atexit(remove_made_test_dirs) == 0);
+  (void)cleanup_registered;
   const auto* info = ::testing::UnitTest::GetInstance()->current_test_info();
   const std::string test = info ? std::string(info->test_suite_name()) + "." + info->name() : "none";
   const auto dir = std::filesystem::temp_directory_path() /
                    ("navbench_test_" + std::to_string(::getpid()) + "_" + test + "_" + name);
   std::filesystem::remove_all(dir);
   std::filesystem::create_directories(dir);
+  made_test_dirs().push_back(dir);
   return dir;
 }
 
