@@ -22,14 +22,13 @@ std::filesystem::path temporary_beside(const std::filesystem::path& path) {
 
 void write_file_atomic(const std::filesystem::path& path, std::string_view content) {
   AtomicFileWriter writer(path);
-  writer.buffer().assign(content);
+  writer.write(content);
   writer.commit();
 }
 
 AtomicFileWriter::AtomicFileWriter(const std::filesystem::path& path)
     : path_(path), tmp_(temporary_beside(path)), out_(tmp_, std::ios::binary | std::ios::trunc) {
   if (!out_) throw InputError(path.string(), 0, "", "cannot open for writing");
-  buffer_.reserve(kFlushBytes + 4096);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -41,6 +40,12 @@ AtomicFileWriter::~AtomicFileWriter() {
 
 void AtomicFileWriter::flush_if_full() {
   if (buffer_.size() >= kFlushBytes) write_buffer();
+}
+
+void AtomicFileWriter::write(std::string_view text) {
+  write_buffer();
+  out_.write(text.data(), static_cast<std::streamsize>(text.size()));
+  if (!out_) throw InputError(path_.string(), 0, "", "write failed (disk full?)");
 }
 
 void AtomicFileWriter::write_buffer() {

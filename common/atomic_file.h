@@ -24,6 +24,8 @@ class AtomicFileWriter {
   // The buffer to append to; it goes to the file whenever it passes 1 MB.
   std::string& buffer() { return buffer_; }
   void flush_if_full();
+  // Appends text straight to the file (after what the buffer holds), without copying it.
+  void write(std::string_view text);
   void commit();
 
  private:

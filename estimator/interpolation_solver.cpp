@@ -196,10 +196,14 @@ class LeastSquares {
   }
 
  private:
-  Vec3 residual_of(std::size_t i, const std::vector<Vec3>& s) const {
+  // the model's position at fix i, between the sites of its sample k and k + 1 (indices_ holds both)
+  Vec3 position_of(std::size_t i, const std::vector<Vec3>& s) const {
     const auto& site = sites_[i];
-    const std::size_t a = index_of(site.k), b = a + 1;
-    return weight(i) * ((1 - site.u) * s[a] + site.u * s[b] - pb_.fixes[i].p_n);
+    const std::size_t a = index_of(site.k);
+    return (1 - site.u) * s[a] + site.u * s[a + 1];
+  }
+  Vec3 residual_of(std::size_t i, const std::vector<Vec3>& s) const {
+    return weight(i) * (position_of(i, s) - pb_.fixes[i].p_n);
   }
   double weight(std::size_t i) const { return 1.0 / (pb_.fixes[i].sigma_m > 0 ? pb_.fixes[i].sigma_m : kExactPointSigma_m); }
 
@@ -212,10 +216,10 @@ class LeastSquares {
     int row = 0;
     for (std::size_t i = 0; i < sites_.size(); ++i) {
       const auto& site = sites_[i];
-      const std::size_t a = index_of(site.k), b = a + 1;  // indices_ holds k and k + 1
+      const std::size_t a = index_of(site.k);
       const double w = weight(i);
-      const Vec3 position = (1 - site.u) * s[a] + site.u * s[b];
-      const Jacobian jac = (1 - site.u) * J[a] + site.u * J[b];
+      const Vec3 position = position_of(i, s);
+      const Jacobian jac = (1 - site.u) * J[a] + site.u * J[a + 1];
       f.positions.push_back(position);
       f.residual.segment<3>(row) = w * (position - pb_.fixes[i].p_n);
       f.jacobian.middleRows(row, 3) = w * jac.leftCols(n);

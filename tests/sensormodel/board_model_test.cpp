@@ -32,16 +32,7 @@ SensorRecording flat_at(double temperature_degC) {
   sim::ScenarioSpec scenario;
   scenario.duration_s = 2.0;
   scenario.board = "thesis2006";
-  Truth truth;
-  truth.gravity_mps2 = kStandardGravity_mps2;
-  for (int k = 0; k <= 200; ++k) {
-    TruthSample s;
-    s.t_ns = from_seconds(k * 0.01);
-    s.f_b = {0, 0, kStandardGravity_mps2};
-    s.temperature_degC = temperature_degC;
-    s.stationary = true;
-    truth.samples.push_back(s);
-  }
+  const Truth truth = flat_truth(2.0, temperature_degC);
   BoardPreset preset = load_board_preset_by_name("thesis2006");
   preset.errors = {};
   preset.errors.gas.mean_counts = {548, 617};
