@@ -167,6 +167,21 @@ Metrics calibration_metrics(const std::filesystem::path& recording_dir, const st
   return m;
 }
 
+// The interpolation solver's own account, where the estimator reports one:
+// solver_iterations (Levenberg-Marquardt steps) and solver_converged (1, or 0 when it stopped
+// at its step limit: the path is then the last step's, not the least-squares solution).
+Metrics solver_metrics(const std::filesystem::path& estimate_dir) {
+  std::ifstream cal_in(estimate_dir / "calibration.json");
+  if (!cal_in) return {};
+  const auto cal = nlohmann::json::parse(cal_in, nullptr, false);
+  if (cal.is_discarded() || !cal.contains("solver")) return {};
+  const auto& solver = cal["solver"];
+  Metrics m;
+  if (solver.contains("iterations")) m.emplace_back("solver_iterations", solver["iterations"].get<double>());
+  if (solver.contains("converged")) m.emplace_back("solver_converged", solver["converged"].get<bool>() ? 1.0 : 0.0);
+  return m;
+}
+
 double read_floor_height(const std::filesystem::path& meta_file) {
   std::ifstream in(meta_file);
   const auto meta = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
@@ -186,6 +201,7 @@ Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesy
     for (auto& m : vertical_and_attitude_metrics(track, truth, read_floor_height(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
     for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
     for (auto& m : calibration_metrics(recording_dir, estimate_dir, truth)) metrics.push_back(std::move(m));
+    for (auto& m : solver_metrics(estimate_dir)) metrics.push_back(std::move(m));
   }
   const auto key = recording_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

@@ -43,11 +43,12 @@ ScoreTable score_table(const SuiteResult& result) {
         break;
       }
   ScoreTable table;
-  table.header = {"scenario", "estimator", "seeds", "failed"};
+  // unconverged: runs whose solver stopped at its step limit (their scores are the last step's)
+  table.header = {"scenario", "estimator", "seeds", "failed", "unconverged"};
   table.header.insert(table.header.end(), metric_names.begin(), metric_names.end());
   for (const auto& key : keys) {
     const auto& runs = groups[key];
-    std::size_t failed = 0;
+    std::size_t failed = 0, unconverged = 0;
     std::vector<std::vector<double>> values(metric_names.size());
     for (const RunResult* r : runs) {
       if (!r->error.empty()) {
@@ -55,11 +56,13 @@ ScoreTable score_table(const SuiteResult& result) {
         continue;
       }
       for (const auto& [name, value] : r->metrics) {
+        if (name == "solver_converged" && value == 0.0) ++unconverged;
         const auto i = static_cast<std::size_t>(std::find(metric_names.begin(), metric_names.end(), name) - metric_names.begin());
         if (i < metric_names.size() && !std::isnan(value)) values[i].push_back(value);  // undefined: left out
       }
     }
-    std::vector<std::string> row = {key.first, key.second, std::to_string(runs.size()), std::to_string(failed)};
+    std::vector<std::string> row = {key.first, key.second, std::to_string(runs.size()), std::to_string(failed),
+                                    std::to_string(unconverged)};
     for (const auto& v : values) {
       if (v.empty())
         row.push_back("-");

@@ -303,6 +303,7 @@ class LeastSquares {
 // the cost or the unknowns beyond rounding.
 int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double lambda) {
   Fit current = ls.fit(theta);
+  const double rows = static_cast<double>(ls.rows());
   for (int it = 1; it <= max_iterations; ++it) {
     // columns scaled to unit norm, and the damped problem solved by QR on the augmented
     // system [J D^-1; sqrt(lambda) I]: normal equations would square a condition number
@@ -315,23 +316,32 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
       augmented << scaled, std::sqrt(lambda) * Matrix::Identity(n, n);
       Vector rhs = Vector::Zero(scaled.rows() + n);
       rhs.head(scaled.rows()) = -current.residual;
-      const Vector step = scale.cwiseInverse().asDiagonal() * augmented.colPivHouseholderQr().solve(rhs);
-      // the step in units of the residuals it moves: below rounding, nothing is left to do
-      if (step.cwiseProduct(scale).norm() < 1e-10 * (1.0 + std::sqrt(current.cost()))) return it;
+      const Vector scaled_step = augmented.colPivHouseholderQr().solve(rhs);
+      const Vector step = scale.cwiseInverse().asDiagonal() * scaled_step;
+      // the decrease the linearised model promises: when even that is rounding (below
+      // 1e-10 of a unit of chi^2 per residual), no step can do better and no pass is spent
+      const double promised = current.cost() - (current.residual + scaled * scaled_step).squaredNorm();
+      if (!(promised > 1e-10 * (current.cost() + rows))) return it;
       std::optional<Fit> maybe = ls.fit_below(theta + step, current.cost());
       if (maybe && maybe->cost() <= current.cost()) {
         Fit& trial = *maybe;
+        const double gained = current.cost() - trial.cost();
         // a change far below one unit of chi^2 per residual is rounding, not progress (a
         // looser test stops single integration early in its long flat valleys, far from the
         // minimum: measured on walk_magnetic_sources, seed 8)
-        const bool converged = current.cost() - trial.cost() <= 1e-9 * (current.cost() + static_cast<double>(ls.rows()));
+        const bool converged = gained <= 1e-9 * (current.cost() + rows);
         theta += step;
         current = std::move(trial);
-        lambda = std::max(lambda / 10.0, 1e-15);
+        // below 1e-20 the damping is nothing against unit columns: pure Gauss-Newton. A
+        // double integration over hours has a condition number of 1e8-1e10, and a floor of
+        // 1e-15 damped its weakest directions to 1 % of a step: on the 10.5-hour bench it
+        // had not converged after 60 steps, and single integration started kilometres off
+        lambda /= 10.0;
+        if (lambda < 1e-20) lambda = 0.0;
         if (converged) return it;
         break;
       }
-      lambda *= 10.0;
+      lambda = std::max(10.0 * lambda, 1e-12);  // a rejected Gauss-Newton step retries slightly damped
       if (lambda > 1e8) return it;  // no descent left: at the minimum to rounding
     }
   }

@@ -44,7 +44,12 @@ BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(be
 // lengths that their models describe: the board moves forward along its x axis at 0.6-1.4
 // m/s, reads gravity and its acceleration in counts with 0.6 counts of noise, and (free
 // board) turns and rolls; a fix every 10 minutes, 2 cm. Arg 1: 0 parallel-single,
-// 1 free-double, 2 free-single.
+// 1 free-double, 2 free-single. Arg 2: the counts' noise in tenths of a count: 6 (the
+// board's, about 0.6 counts), 0 (none: the model describes the data exactly). With the
+// board's noise integrated for 10.5 hours with one calibration, single integration misses
+// the fixes by metres to kilometres on the way to its minimum and Levenberg-Marquardt
+// does not reach it within its step limit; the noise-free case is the solver's cost where
+// the model holds.
 void BM_InterpolationSolve(benchmark::State& state) {
   namespace est = navbench::estimator;
   using navbench::Quat;
@@ -67,6 +72,7 @@ void BM_InterpolationSolve(benchmark::State& state) {
   pb.v0_n = velocity(0);
   Vec3 v = pb.v0_n, position = Vec3::Zero();
   const auto fix_every = static_cast<std::size_t>(600.0 / pb.dt_s);
+  const double noise = 0.1 * static_cast<double>(state.range(2));
   for (std::size_t j = 1; j <= samples; ++j) {
     const double t = static_cast<double>(j) * pb.dt_s;
     const Vec3 v_next = velocity(t), acc = (v_next - v) / pb.dt_s;
@@ -74,7 +80,7 @@ void BM_InterpolationSolve(benchmark::State& state) {
                                            Eigen::AngleAxisd(0.3 * std::sin(0.7 * t), Vec3::UnitX()))
                                     : Quat::Identity();
     if (pb.free_board) pb.q_nb.push_back(q_nb);
-    pb.counts.push_back(o + (q_nb.conjugate() * (acc + g)).cwiseQuotient(p) + 0.6 * Vec3(rng.normal(), rng.normal(), rng.normal()));
+    pb.counts.push_back(o + (q_nb.conjugate() * (acc + g)).cwiseQuotient(p) + noise * Vec3(rng.normal(), rng.normal(), rng.normal()));
     v = v_next;
     position += pb.dt_s * v;
     if (j % fix_every == 0 || j == samples) pb.fixes.push_back({navbench::from_seconds(t), position, 0.02});
@@ -89,7 +95,7 @@ void BM_InterpolationSolve(benchmark::State& state) {
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_InterpolationSolve)->ArgsProduct({{2829, 2812000}, {0, 1, 2}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InterpolationSolve)->ArgsProduct({{2829, 2812000}, {0, 1, 2}, {6, 0}})->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

@@ -63,6 +63,21 @@ TEST(Pipeline, EstimateAndScoreTheSeedsWalk) {
   EXPECT_GT(metrics["ate_rmse_m"].get<double>(), 0.0);
 }
 
+// The interpolation solver's account reaches the scores: how many steps, and whether it
+// converged (a linear problem, double integration, must)
+TEST(Pipeline, ScoresCarryTheSolversStepsAndConvergence) {
+  const auto rec = fresh_dir("rec_solver"), est = fresh_dir("est_solver");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-free-double --out " + est.string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  const auto metrics = nlohmann::json::parse(read_file(est / "m.json"));
+  EXPECT_EQ(metrics["solver_converged"].get<double>(), 1.0);
+  EXPECT_GE(metrics["solver_iterations"].get<double>(), 1.0);
+  EXPECT_LE(metrics["solver_iterations"].get<double>(), 60.0);
+}
+
 TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
   const auto rec = fresh_dir("damaged"), est = fresh_dir("damaged_est");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);

@@ -25,7 +25,8 @@ struct Synthetic {
   Vec3 p, o, g_n;
 };
 
-Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool rotating = true) {
+// n: samples (2829: the seed's 38 s walk)
+Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool rotating = true, int n = 2829) {
   Synthetic s;
   auto& pb = s.problem;
   pb.dt_s = kDt;
@@ -37,7 +38,6 @@ Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool 
   s.o = {2041.3, 2037.8, 1983.4};
   s.g_n = free_board ? Vec3(0.12, -0.2, 9.8071) : Vec3::Zero();
   pb.start_n = {0.5, -1.0, 0.2};
-  const int n = 2829;
   auto velocity = [&](int j) {
     const double t = j * kDt;
     const double psi = rotating ? 0.6 * std::sin(0.15 * t) : 0.0;
@@ -160,6 +160,26 @@ TEST(InterpolationSolver, FreeSingleRecoversThePathOfABoardMovingAlongItsAxis) {
   s.problem.integration = Integration::kSingle;
   const auto sol = solve_interpolation(s.problem, no_priors());
   expect_recovered(sol, s);
+}
+
+// Over two hours the double integration's Jacobian has a condition number near 1e9: a
+// damping floor (1e-15 once) that is not small against its smallest singular values left
+// Levenberg-Marquardt crawling 2 % per step, and single integration then started from a
+// point kilometres off. Both stages must converge to the truth in a few steps.
+TEST(InterpolationSolver, ConvergesToTheTruthOnATwoHourRecording) {
+  const int samples = static_cast<int>(2 * 3600 / kDt);
+  for (const Integration mode : {Integration::kDouble, Integration::kSingle}) {
+    Synthetic s = make_synthetic(true, every(600.0, samples * kDt), true, samples);
+    s.problem.integration = mode;
+    InterpolationOptions options;  // the defaults: the priors decide what 12 fixes cannot
+    const auto sol = solve_interpolation(s.problem, options);
+    EXPECT_TRUE(sol.converged) << static_cast<int>(mode);
+    // measured: 8 steps for double integration (21 with the floor), 8 + 13 for single (34)
+    EXPECT_LE(sol.iterations, mode == Integration::kDouble ? 12 : 28) << static_cast<int>(mode);
+    EXPECT_LT(sol.worst_misfit_m, 1e-3) << static_cast<int>(mode);
+    EXPECT_LT(worst_path_error(sol, s), 1e-2) << static_cast<int>(mode);
+    for (int a = 0; a < 3; ++a) EXPECT_NEAR(sol.axes[static_cast<std::size_t>(a)].offset_counts, s.o[a], 0.01) << a;  // |g| prior: 0.3 sigma off the synthetic g
+  }
 }
 
 TEST(InterpolationSolver, SeedsThreePointsCannotDetermineTheFreeBoard) {
