@@ -43,8 +43,7 @@ class Model {
                 const std::function<bool(std::size_t)>* keep_going = nullptr) const {
     const Vec3 p = theta.segment<3>(0), q = theta.segment<3>(3);
     const Vec3 g = pb_.free_board ? Vec3(theta.segment<3>(6)) : Vec3(Vec3::Zero());
-    Jacobian dv = Jacobian::Zero(), ds = Jacobian::Zero(), dacc = Jacobian::Zero();
-    if (pb_.free_board) dacc.middleCols<3>(6) = -Mat3::Identity();
+    Jacobian ds = Jacobian::Zero();
     Vec3 v = pb_.v0_n, s = pb_.start_n;
     s_at.clear();
     j_at.clear();
@@ -88,21 +87,32 @@ class Model {
       }
       return;
     }
+    // dv / dtheta's gravity columns are -t I: kept as t, not summed as nine numbers per
+    // sample (the same values to the last bit, a fifth less work per sample)
+    Eigen::Matrix<double, 3, 6> dacc_pq, dv_pq = Eigen::Matrix<double, 3, 6>::Zero();
+    double t = 0.0;
+    const bool with_gravity = pb_.free_board;
     for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
       const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
       const Vec3 a = pb_.counts[j - 1] - centre_;
-      for (int c = 0; c < 3; ++c) dacc.col(c) = R.col(c) * a[c];
-      dacc.middleCols<3>(3) = -R;
+      for (int c = 0; c < 3; ++c) dacc_pq.col(c) = R.col(c) * a[c];
+      dacc_pq.rightCols<3>() = -R;
       v += dt * (R * (p.cwiseProduct(a) - q) - g);
-      dv += dt * dacc;
+      dv_pq += dt * dacc_pq;
+      t += dt;
       if (integration_ == Integration::kDouble) {
         s += dt * v;
-        ds += dt * dv;
+        ds.leftCols<6>() += dt * dv_pq;
+        if (with_gravity) ds.rightCols<3>().diagonal().array() += dt * -t;
       } else {
         const Vec3 direction = R * pb_.travel_axis_b;
         const double speed = v.norm();
         s += dt * speed * direction;
-        if (speed > 0) ds += (dt / speed) * direction * (v.transpose() * dv);
+        if (speed > 0) {
+          const Vec3 k = (dt / speed) * direction;
+          ds.leftCols<6>() += k * (v.transpose() * dv_pq);
+          if (with_gravity) ds.rightCols<3>() += k * (v * -t).transpose();
+        }
       }
       if (!record(j)) return;
     }
