@@ -116,7 +116,7 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   if (!options_file.empty()) options = load_yaml_file(options_file);
   const auto estimator = estimator::make_estimator(name, options, options_file.string());
   auto result = estimator::run_on_recording(*estimator, recording_dir);
-  EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage};
+  EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage, {}};
   std::filesystem::create_directories(out_dir);
   if (!result.estimate.track.samples.empty()) {
     write_track_csv(out_dir / "estimate.csv", result.estimate.track);
@@ -124,6 +124,12 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   }
   if (!result.estimate.detections.empty()) write_detections(out_dir / "detections.csv", result.estimate.detections);
   write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
+  const auto& cal = result.estimate.calibration;
+  if (cal.contains("solver") && !cal["solver"].value("converged", true))
+    out.solver_warning = fmt::format(
+        "{}: the solver stopped at its step limit (solver.max_iterations) before converging, {} steps in all; the path "
+        "and calibration are its last step's, not the least-squares solution",
+        name, cal["solver"].value("iterations", 0));
   out.wall_s = seconds_since(start);
   return out;
 }

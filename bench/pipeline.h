@@ -27,6 +27,7 @@ struct EstimateResult {
   BoardLogReport log_report;
   long gnss_fixes = 0, gnss_damaged = 0;
   std::string gnss_damage;
+  std::string solver_warning;  // the estimator's solver stopped at its step limit: what that means
 };
 
 // GNSS outages of a recording, from its meta.json (none when absent).

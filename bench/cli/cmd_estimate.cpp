@@ -26,6 +26,7 @@ void add_estimate(CLI::App& app, Action& action) {
                                  describe_damage(opt->in + "/board.log", r.log_report));
       if (r.gnss_damaged > 0)
         std::cerr << fmt::format("{}/gnss.nmea: {} damaged sentences skipped:\n{}", opt->in, r.gnss_damaged, r.gnss_damage);
+      if (!r.solver_warning.empty()) std::cerr << r.solver_warning << "\n";
       std::cout << fmt::format("{}: {} samples, {} GNSS fixes -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples,
                                r.gnss_fixes, opt->out, r.wall_s);
       return 0;

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "common/atomic_file.h"
 #include "tests/bench/test_util.h"
 
 namespace navbench {
@@ -76,6 +77,20 @@ TEST(Pipeline, ScoresCarryTheSolversStepsAndConvergence) {
   EXPECT_EQ(metrics["solver_converged"].get<double>(), 1.0);
   EXPECT_GE(metrics["solver_iterations"].get<double>(), 1.0);
   EXPECT_LE(metrics["solver_iterations"].get<double>(), 60.0);
+}
+
+// A solve cut off by its step limit says so, and the scores record it
+TEST(Pipeline, ASolverStoppedAtItsStepLimitIsReported) {
+  const auto rec = fresh_dir("rec_limit"), est = fresh_dir("est_limit");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  write_file_atomic(rec / "one_step.yaml", "solver:\n  max_iterations: 1\n");
+  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-free-double --options " +
+                              (rec / "one_step.yaml").string() + " --out " + est.string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  EXPECT_NE(e.output.find("stopped at its step limit (solver.max_iterations) before converging"), std::string::npos) << e.output;
+  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  EXPECT_EQ(nlohmann::json::parse(read_file(est / "m.json"))["solver_converged"].get<double>(), 0.0);
 }
 
 TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
