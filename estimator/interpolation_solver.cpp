@@ -88,7 +88,7 @@ class Model {
       return;
     }
     // dv / dtheta's gravity columns are -t I: kept as t, not summed as nine numbers per
-    // sample (the same values to the last bit, a fifth less work per sample)
+    // sample (the same values to the last bit; 18 of the pass's per-sample products and sums saved)
     Eigen::Matrix<double, 3, 6> dacc_pq, dv_pq = Eigen::Matrix<double, 3, 6>::Zero();
     double t = 0.0;
     const bool with_gravity = pb_.free_board;
