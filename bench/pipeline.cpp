@@ -145,16 +145,21 @@ std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
   return outages;
 }
 
+// A JSON file's content, or null when it is absent or not valid JSON (the scores that need it
+// are then left out).
+nlohmann::json read_json_or_null(const std::filesystem::path& file) {
+  std::ifstream in(file);
+  if (!in) return nullptr;
+  auto j = nlohmann::json::parse(in, nullptr, false);
+  return j.is_discarded() ? nlohmann::json(nullptr) : j;
+}
+
 // Accelerometer calibration against the answer key, where the estimator reports one:
 // cal_accel_{x,y,z}_scale_err_pct (relative to the true scale) and
 // cal_accel_{x,y,z}_offset_err_counts (against the true zero plus the mean gravity
 // projection, which a parallel-board method folds into its offset).
-Metrics calibration_metrics(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir,
-                            const Truth& truth) {
-  std::ifstream cal_in(estimate_dir / "calibration.json"), meta_in(recording_dir / "meta.json");
-  if (!cal_in || !meta_in) return {};
-  const auto cal = nlohmann::json::parse(cal_in, nullptr, false), meta = nlohmann::json::parse(meta_in, nullptr, false);
-  if (cal.is_discarded() || meta.is_discarded() || !cal.contains("accel") || !meta.contains("answer_key")) return {};
+Metrics calibration_metrics(const nlohmann::json& cal, const nlohmann::json& meta, const Truth& truth) {
+  if (!cal.is_object() || !cal.contains("accel") || !meta.is_object() || !meta.contains("answer_key")) return {};
   Vec3 mean_f = Vec3::Zero();
   for (const auto& s : truth.samples) mean_f += s.f_b;
   mean_f /= static_cast<double>(truth.samples.size());
@@ -176,11 +181,8 @@ Metrics calibration_metrics(const std::filesystem::path& recording_dir, const st
 // The interpolation solver's own account, where the estimator reports one:
 // solver_iterations (Levenberg-Marquardt steps) and solver_converged (1, or 0 when it stopped
 // at its step limit: the path is then the last step's, not the least-squares solution).
-Metrics solver_metrics(const std::filesystem::path& estimate_dir) {
-  std::ifstream cal_in(estimate_dir / "calibration.json");
-  if (!cal_in) return {};
-  const auto cal = nlohmann::json::parse(cal_in, nullptr, false);
-  if (cal.is_discarded() || !cal.contains("solver")) return {};
+Metrics solver_metrics(const nlohmann::json& cal) {
+  if (!cal.is_object() || !cal.contains("solver")) return {};
   const auto& solver = cal["solver"];
   Metrics m;
   if (solver.contains("iterations")) m.emplace_back("solver_iterations", solver["iterations"].get<double>());
@@ -188,11 +190,7 @@ Metrics solver_metrics(const std::filesystem::path& estimate_dir) {
   return m;
 }
 
-double read_floor_height(const std::filesystem::path& meta_file) {
-  std::ifstream in(meta_file);
-  const auto meta = in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
-  return meta.is_object() ? meta.value("floor_height_m", 3.0) : 3.0;
-}
+double floor_height_of(const nlohmann::json& meta) { return meta.is_object() ? meta.value("floor_height_m", 3.0) : 3.0; }
 
 Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
   const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
@@ -203,11 +201,13 @@ Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesy
   if (has_track) {
     const Truth truth = read_truth_csv(recording_dir / "truth.csv");
     const Track track = read_track(std::filesystem::exists(csv) ? csv : tum);
+    const auto meta = read_json_or_null(recording_dir / "meta.json");
     metrics = position_metrics(track, truth);
-    for (auto& m : vertical_and_attitude_metrics(track, truth, read_floor_height(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+    for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
     for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
-    for (auto& m : calibration_metrics(recording_dir, estimate_dir, truth)) metrics.push_back(std::move(m));
-    for (auto& m : solver_metrics(estimate_dir)) metrics.push_back(std::move(m));
+    const auto calibration = read_json_or_null(estimate_dir / "calibration.json");  // read once for both
+    for (auto& m : calibration_metrics(calibration, meta, truth)) metrics.push_back(std::move(m));
+    for (auto& m : solver_metrics(calibration)) metrics.push_back(std::move(m));
   }
   const auto key = recording_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

@@ -49,14 +49,24 @@ TEST(Pipeline, ModernBoardAndEveryDisturbanceAreByteIdenticalForTheSameSeed) {
   EXPECT_NE(meta["answer_key"]["clock_ppm"].get<double>(), 0.0);
 }
 
+// `navbench estimate` (with `extra` arguments) on the recording in rec, then `navbench score`;
+// the estimate's output and the scores come back in estimate_output and metrics.
+void estimate_and_score(const std::filesystem::path& rec, const std::filesystem::path& est, const std::string& estimator,
+                        const std::string& extra, std::string& estimate_output, nlohmann::json& metrics) {
+  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator " + estimator + extra + " --out " + est.string());
+  ASSERT_EQ(e.exit_code, 0) << e.output;
+  estimate_output = e.output;
+  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
+  ASSERT_EQ(s.exit_code, 0) << s.output;
+  metrics = nlohmann::json::parse(read_file(est / "m.json"));
+}
+
 TEST(Pipeline, EstimateAndScoreTheSeedsWalk) {
   const auto rec = fresh_dir("rec"), est = fresh_dir("est");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
-  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double --out " + est.string());
-  ASSERT_EQ(e.exit_code, 0) << e.output;
-  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
-  ASSERT_EQ(s.exit_code, 0) << s.output;
-  const auto metrics = nlohmann::json::parse(read_file(est / "m.json"));
+  std::string output;
+  nlohmann::json metrics;
+  ASSERT_NO_FATAL_FAILURE(estimate_and_score(rec, est, "thesis-parallel-double", "", output, metrics));
   // the path passes through the seed's three points (2 cm fixes) ...
   EXPECT_LT(metrics["final_error_m"].get<double>(), 0.1);
   // ... and the truth walk reaches 10 m
@@ -69,11 +79,9 @@ TEST(Pipeline, EstimateAndScoreTheSeedsWalk) {
 TEST(Pipeline, ScoresCarryTheSolversStepsAndConvergence) {
   const auto rec = fresh_dir("rec_solver"), est = fresh_dir("est_solver");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
-  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-free-double --out " + est.string());
-  ASSERT_EQ(e.exit_code, 0) << e.output;
-  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
-  ASSERT_EQ(s.exit_code, 0) << s.output;
-  const auto metrics = nlohmann::json::parse(read_file(est / "m.json"));
+  std::string output;
+  nlohmann::json metrics;
+  ASSERT_NO_FATAL_FAILURE(estimate_and_score(rec, est, "thesis-free-double", "", output, metrics));
   EXPECT_EQ(metrics["solver_converged"].get<double>(), 1.0);
   EXPECT_GE(metrics["solver_iterations"].get<double>(), 1.0);
   EXPECT_LE(metrics["solver_iterations"].get<double>(), 60.0);
@@ -84,13 +92,12 @@ TEST(Pipeline, ASolverStoppedAtItsStepLimitIsReported) {
   const auto rec = fresh_dir("rec_limit"), est = fresh_dir("est_limit");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
   write_file_atomic(rec / "one_step.yaml", "solver:\n  max_iterations: 1\n");
-  const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-free-double --options " +
-                              (rec / "one_step.yaml").string() + " --out " + est.string());
-  ASSERT_EQ(e.exit_code, 0) << e.output;
-  EXPECT_NE(e.output.find("stopped at its step limit (solver.max_iterations) before converging"), std::string::npos) << e.output;
-  const auto s = run_navbench("score --in " + rec.string() + " --estimate " + est.string() + " --json " + (est / "m.json").string());
-  ASSERT_EQ(s.exit_code, 0) << s.output;
-  EXPECT_EQ(nlohmann::json::parse(read_file(est / "m.json"))["solver_converged"].get<double>(), 0.0);
+  std::string output;
+  nlohmann::json metrics;
+  ASSERT_NO_FATAL_FAILURE(
+      estimate_and_score(rec, est, "thesis-free-double", " --options " + (rec / "one_step.yaml").string(), output, metrics));
+  EXPECT_NE(output.find("stopped at its step limit (solver.max_iterations) before converging"), std::string::npos) << output;
+  EXPECT_EQ(metrics["solver_converged"].get<double>(), 0.0);
 }
 
 TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
