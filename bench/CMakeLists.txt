@@ -13,7 +13,7 @@ add_library(navbench_bench
   svg_plot.cpp)
 target_link_libraries(navbench_bench
   PUBLIC navbench_common navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
-  PRIVATE navbench_warnings)
+  PRIVATE navbench_warnings TBB::tbb)
 
 add_executable(navbench
   cli/main.cpp

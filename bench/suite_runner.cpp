@@ -14,6 +14,7 @@
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
+#include <tbb/global_control.h>
 #include <sys/resource.h>
 #include <unistd.h>
 
@@ -134,6 +135,9 @@ SuiteResult run_suite(const SuiteOptions& options) {
   };
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());
   const auto threads = static_cast<std::size_t>(options.threads > 0 ? static_cast<unsigned>(options.threads) : hardware);
+  // the estimators' passes over long recordings run on TBB's threads: --threads bounds them
+  // too (the numbers do not change with it; only the machine's share does)
+  const tbb::global_control tbb_threads(tbb::global_control::max_allowed_parallelism, threads);
   std::vector<std::thread> pool;
   for (std::size_t t = 0; t < std::min(threads, jobs.size()); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();

@@ -3,6 +3,7 @@ add_library(navbench_estimator
   attitude_filter.cpp
   block_average.cpp
   board_readings.cpp
+  interpolation_pass.cpp
   interpolation_solver.cpp
   thesis_interpolation.cpp
   gyro_mag_detector.cpp
@@ -15,4 +16,4 @@ add_library(navbench_estimator
   thesis_parallel_double.cpp)
 target_link_libraries(navbench_estimator
   PUBLIC navbench_common
-  PRIVATE navbench_warnings)
+  PRIVATE navbench_warnings TBB::tbb)

@@ -10,13 +10,13 @@
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "estimator/interpolation_pass.h"
 
 namespace navbench::estimator {
 namespace {
 
 using Vector = Eigen::VectorXd;
 using Matrix = Eigen::MatrixXd;
-using Jacobian = Eigen::Matrix<double, 3, 9>;  // d s / d theta; a parallel board uses the first 6 columns
 
 constexpr double kExactPointSigma_m = 1e-3;  // reference points given without sigma weigh as 1 mm
 
@@ -24,105 +24,6 @@ constexpr double kExactPointSigma_m = 1e-3;  // reference points given without s
 struct FixSite {
   std::size_t k = 0;
   double u = 0.0;
-};
-
-class Model {
- public:
-  // centre: the counts the offsets are measured from (theta's q = p (o - centre))
-  Model(const InterpolationProblem& pb, Integration integration, const Vec3& centre)
-      : pb_(pb), integration_(integration), centre_(centre), n_(pb.free_board ? 9 : 6) {}
-  const Vec3& centre() const { return centre_; }
-  bool linear() const { return integration_ == Integration::kDouble; }
-  int unknowns() const { return n_; }
-
-  // s and d s / d theta at the sample indices `at` (ascending); path_out gets every s_k.
-  // keep_going, if given, is asked after each new site with the number of sites done; when it
-  // says no, the pass stops there (s_at is then shorter than at).
-  void evaluate(const Vector& theta, const std::vector<std::size_t>& at, std::vector<Vec3>& s_at,
-                std::vector<Jacobian>& j_at, std::vector<Vec3>* path_out = nullptr,
-                const std::function<bool(std::size_t)>* keep_going = nullptr) const {
-    const Vec3 p = theta.segment<3>(0), q = theta.segment<3>(3);
-    const Vec3 g = pb_.free_board ? Vec3(theta.segment<3>(6)) : Vec3(Vec3::Zero());
-    Jacobian ds = Jacobian::Zero();
-    Vec3 v = pb_.v0_n, s = pb_.start_n;
-    s_at.clear();
-    j_at.clear();
-    s_at.reserve(at.size());
-    j_at.reserve(at.size());
-    if (path_out) path_out->reserve(pb_.counts.size() + 1);
-    std::size_t next = 0;
-    auto record = [&](std::size_t k) {
-      const std::size_t before = next;
-      while (next < at.size() && at[next] == k) {
-        s_at.push_back(s);
-        j_at.push_back(ds);
-        ++next;
-      }
-      if (path_out) path_out->push_back(s);
-      return !keep_going || next == before || (*keep_going)(next);
-    };
-    if (!record(0)) return;
-    const double dt = pb_.dt_s;
-    if (pb_.q_nb.empty() && integration_ == Integration::kSingle) {
-      // a parallel board (R = I): dv / dtheta = [dt sum a~ (diagonal), -t I], six numbers
-      // instead of a 3 x 9 product per sample (most of the pass's cost)
-      Vec3 sum_a = Vec3::Zero();
-      double t = 0.0;
-      const Vec3& d = pb_.travel_axis_b;
-      for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
-        const Vec3 a = pb_.counts[j - 1] - centre_;
-        v += dt * (p.cwiseProduct(a) - q);
-        sum_a += dt * a;
-        t += dt;
-        const double speed = v.norm();
-        s += dt * speed * d;
-        if (speed > 0) {
-          // v^T dv = [v . sum_a (per axis), -t v]; the products grouped as the general pass
-          // groups them, so that both give the same numbers to the last bit
-          const Vec3 k = (dt / speed) * d;
-          ds.leftCols<3>() += k * v.cwiseProduct(sum_a).transpose();
-          ds.middleCols<3>(3) += k * (v * -t).transpose();
-        }
-        if (!record(j)) return;
-      }
-      return;
-    }
-    // dv / dtheta's gravity columns are -t I: kept as t, not summed as nine numbers per
-    // sample (the same values to the last bit; 18 of the pass's per-sample products and sums saved)
-    Eigen::Matrix<double, 3, 6> dacc_pq, dv_pq = Eigen::Matrix<double, 3, 6>::Zero();
-    double t = 0.0;
-    const bool with_gravity = pb_.free_board;
-    for (std::size_t j = 1; j <= pb_.counts.size(); ++j) {
-      const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
-      const Vec3 a = pb_.counts[j - 1] - centre_;
-      for (int c = 0; c < 3; ++c) dacc_pq.col(c) = R.col(c) * a[c];
-      dacc_pq.rightCols<3>() = -R;
-      v += dt * (R * (p.cwiseProduct(a) - q) - g);
-      dv_pq += dt * dacc_pq;
-      t += dt;
-      if (integration_ == Integration::kDouble) {
-        s += dt * v;
-        ds.leftCols<6>() += dt * dv_pq;
-        if (with_gravity) ds.rightCols<3>().diagonal().array() += dt * -t;
-      } else {
-        const Vec3 direction = R * pb_.travel_axis_b;
-        const double speed = v.norm();
-        s += dt * speed * direction;
-        if (speed > 0) {
-          const Vec3 k = (dt / speed) * direction;
-          ds.leftCols<6>() += k * (v.transpose() * dv_pq);
-          if (with_gravity) ds.rightCols<3>() += k * (v * -t).transpose();
-        }
-      }
-      if (!record(j)) return;
-    }
-  }
-
- private:
-  const InterpolationProblem& pb_;
-  Integration integration_;
-  Vec3 centre_;
-  int n_;
 };
 
 // The offset prior's centre in theta's q (measured from `centre`): offset_prior_q is
@@ -140,7 +41,7 @@ struct Fit {
 
 class LeastSquares {
  public:
-  LeastSquares(const InterpolationProblem& pb, const InterpolationOptions& opt, const Model& model)
+  LeastSquares(const InterpolationProblem& pb, const InterpolationOptions& opt, const InterpolationPass& model)
       : pb_(pb), opt_(opt), model_(model) {
     const double max_k = static_cast<double>(pb.counts.size());
     for (const auto& fix : pb.fixes) {
@@ -219,7 +120,7 @@ class LeastSquares {
 
   Fit fit_from_buffers(const Vector& theta) const {
     const std::vector<Vec3>& s = s_buffer_;
-    const std::vector<Jacobian>& J = j_buffer_;
+    const std::vector<PassJacobian>& J = j_buffer_;
     const int n = model_.unknowns();
     Fit f{Vector::Zero(rows()), Matrix::Zero(rows(), n), {}};
     f.positions.reserve(sites_.size());
@@ -229,7 +130,7 @@ class LeastSquares {
       const std::size_t a = index_of(site.k);
       const double w = weight(i);
       const Vec3 position = position_of(i, s);
-      const Jacobian jac = (1 - site.u) * J[a] + site.u * J[a + 1];
+      const PassJacobian jac = (1 - site.u) * J[a] + site.u * J[a + 1];
       f.positions.push_back(position);
       f.residual.segment<3>(row) = w * (position - pb_.fixes[i].p_n);
       f.jacobian.middleRows(row, 3) = w * jac.leftCols(n);
@@ -242,7 +143,7 @@ class LeastSquares {
   // Double integration is linear in theta: one pass over the recording gives s and J at the
   // fixes, and every later theta is s0 + J (theta - theta0), so Levenberg-Marquardt does not
   // go over the recording again. Single integration needs a pass per evaluation.
-  void evaluate(const Vector& theta, std::vector<Vec3>& s, std::vector<Jacobian>& J) const {
+  void evaluate(const Vector& theta, std::vector<Vec3>& s, std::vector<PassJacobian>& J) const {
     if (!model_.linear()) return model_.evaluate(theta, indices_, s, J);
     if (cached_theta_.size() == 0) {
       model_.evaluate(theta, indices_, cached_s_, cached_j_);
@@ -295,17 +196,17 @@ class LeastSquares {
 
   const InterpolationProblem& pb_;
   const InterpolationOptions& opt_;
-  const Model& model_;
+  const InterpolationPass& model_;
   std::vector<FixSite> sites_;
   std::vector<std::size_t> indices_;
   std::vector<std::size_t> completion_order_, completion_site_;  // fixes by the site that completes them
   // buffers kept between passes: with a fix every second, a fresh 16 MB per pass costs
   // more in page faults than the pass itself
   mutable std::vector<Vec3> s_buffer_;
-  mutable std::vector<Jacobian> j_buffer_;
+  mutable std::vector<PassJacobian> j_buffer_;
   mutable Vector cached_theta_;
   mutable std::vector<Vec3> cached_s_;
-  mutable std::vector<Jacobian> cached_j_;
+  mutable std::vector<PassJacobian> cached_j_;
 };
 
 // Levenberg-Marquardt with Marquardt's diagonal scaling; returns the iterations taken. Every
@@ -449,8 +350,8 @@ void fill_calibration(const Vec3& centre, bool free_board, const Vector& theta, 
 void interpolation_position(const InterpolationProblem& problem, Integration integration, const Eigen::VectorXd& theta,
                             std::size_t k, Vec3& s_k, Eigen::MatrixXd& ds_dtheta) {
   std::vector<Vec3> s;
-  std::vector<Jacobian> J;
-  Model(problem, integration, problem.nominal_offset_counts).evaluate(theta, {k}, s, J);
+  std::vector<PassJacobian> J;
+  InterpolationPass(problem, integration, problem.nominal_offset_counts).evaluate(theta, {k}, s, J);
   if (s.empty()) throw SolveError(fmt::format("sample {} is beyond the recording ({} samples)", k, problem.counts.size()));
   s_k = s.front();
   ds_dtheta = J.front().leftCols(theta.size());
@@ -471,14 +372,14 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   Vector theta = initial_guess(pb, centre);
   InterpolationSolution out;
   // double integration first: it is linear, so its solution is unique and starts single integration
-  const Model linear(pb, Integration::kDouble, centre);
+  const InterpolationPass linear(pb, Integration::kDouble, centre);
   const LeastSquares linear_ls(pb, opt, linear);
   check_determined(linear_ls, pb, linear.unknowns());
   // double integration is linear but for |g|: start as Gauss-Newton; single integration is
   // curved through |v|: start damped, so that fewer trial steps (passes) are rejected
   out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
   out.converged = out.iterations < opt.max_iterations;
-  const Model model(pb, pb.integration, centre);
+  const InterpolationPass model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
   if (pb.integration == Integration::kSingle) {
     const int steps = levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);

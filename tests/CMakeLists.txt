@@ -34,9 +34,11 @@ navbench_test(test_estimator
   estimator/gyro_mag_detector_test.cpp
   estimator/static_calibration_test.cpp
   estimator/magnetometer_angles_test.cpp
+  estimator/interpolation_pass_test.cpp
   estimator/interpolation_solver_test.cpp
   estimator/mag_calibration_test.cpp
   estimator/thesis_interpolation_scenario_test.cpp)
+target_link_libraries(test_estimator PRIVATE TBB::tbb)  # the pass's tests pick the thread count
 navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp

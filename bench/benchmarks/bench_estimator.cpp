@@ -3,11 +3,10 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
-
-#include "common/random_stream.h"
 #include <filesystem>
 
 #include "bench/pipeline.h"
+#include "common/random_stream.h"
 #include "estimator/interpolation_solver.h"
 #include "estimator/parallel_double_solver.h"
 #include "estimator/recording_driver.h"
@@ -46,10 +45,12 @@ BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(be
 // board) turns and rolls; a fix every 10 minutes, 2 cm. Arg 1: 0 parallel-single,
 // 1 free-double, 2 free-single. Arg 2: the counts' noise in tenths of a count: 6 (the
 // board's, about 0.6 counts), 0 (none: the model describes the data exactly). With the
-// board's noise integrated for 10.5 hours with one calibration, single integration misses
-// the fixes by metres to kilometres on the way to its minimum and Levenberg-Marquardt
-// does not reach it within its step limit; the noise-free case is the solver's cost where
-// the model holds.
+// board's noise integrated for 10.5 hours with one calibration, the velocity wanders by
+// about 1 m/s; free single integration then misses the fixes by about a kilometre
+// (worst_misfit_m) on the way to its minimum and Levenberg-Marquardt does not reach it
+// within its step limit; the noise-free case is the solver's cost where the model holds.
+// Passes over recordings longer than 65,536 samples run on all cores: the times are wall
+// times, and the CPU column is the whole process's.
 void BM_InterpolationSolve(benchmark::State& state) {
   namespace est = navbench::estimator;
   using navbench::Quat;
@@ -92,10 +93,15 @@ void BM_InterpolationSolve(benchmark::State& state) {
     benchmark::DoNotOptimize(solution.path_n.data());
     state.counters["iterations"] = solution.iterations;
     state.counters["converged"] = solution.converged;
+    state.counters["worst_misfit_m"] = solution.worst_misfit_m;
   }
   state.SetItemsProcessed(state.iterations() * state.range(0));
 }
-BENCHMARK(BM_InterpolationSolve)->ArgsProduct({{2829, 2812000}, {0, 1, 2}, {6, 0}})->Unit(benchmark::kMillisecond);
+BENCHMARK(BM_InterpolationSolve)
+    ->ArgsProduct({{2829, 2812000}, {0, 1, 2}, {6, 0}})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 

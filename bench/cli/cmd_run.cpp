@@ -44,7 +44,7 @@ void add_run(CLI::App& app, Action& action) {
   sub->add_option("--estimator-timeout", opt->estimator_timeout_s, "time limit of the external program per run (s)")
       ->check(CLI::PositiveNumber);
   sub->add_option("--seeds", opt->seeds, "seeds per scenario")->check(CLI::Range(1, 100000));
-  sub->add_option("--threads", opt->threads, "worker threads (default: all cores)")->check(CLI::Range(0, 1024));
+  sub->add_option("--threads", opt->threads, "worker threads, and the most threads an estimator's pass uses (default: all cores)")->check(CLI::Range(0, 1024));
   sub->add_option("--shard", opt->shard, "run only shard K of N (K/N), for job arrays; join with navbench merge");
   sub->add_option("--out", opt->out, "output directory");
   sub->add_flag("--check", opt->check, "gate: exit 1 when a metric regresses against expect: limits or the baseline");
