@@ -209,10 +209,14 @@ class LeastSquares {
   mutable std::vector<PassJacobian> cached_j_;
 };
 
-// Levenberg-Marquardt with Marquardt's diagonal scaling; returns the iterations taken. Every
-// trial costs a pass over the recording, so it stops as soon as a step no longer changes
-// the cost or the unknowns beyond rounding.
-int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double lambda) {
+struct Descent {
+  int steps = 0;
+  bool converged = false;  // false: stopped at the step limit
+};
+
+// Levenberg-Marquardt with Marquardt's diagonal scaling. Every trial costs a pass over the
+// recording, so it stops as soon as a step no longer changes the cost beyond rounding.
+Descent levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double lambda) {
   Fit current = ls.fit(theta);
   const double rows = static_cast<double>(ls.rows());
   for (int it = 1; it <= max_iterations; ++it) {
@@ -232,7 +236,7 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
       // the decrease the linearised model promises: when even that is rounding (below
       // 1e-10 of a unit of chi^2 per residual), no step can do better and no pass is spent
       const double promised = current.cost() - (current.residual + scaled * scaled_step).squaredNorm();
-      if (!(promised > 1e-10 * (current.cost() + rows))) return it;
+      if (!(promised > 1e-10 * (current.cost() + rows))) return {it, true};
       std::optional<Fit> maybe = ls.fit_below(theta + step, current.cost());
       if (maybe && maybe->cost() <= current.cost()) {
         Fit& trial = *maybe;
@@ -249,14 +253,14 @@ int levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iteration
         // had not converged after 60 steps, and single integration started kilometres off
         lambda /= 10.0;
         if (lambda < 1e-20) lambda = 0.0;
-        if (converged) return it;
+        if (converged) return {it, true};
         break;
       }
       lambda = std::max(10.0 * lambda, 1e-12);  // a rejected Gauss-Newton step retries slightly damped
-      if (lambda > 1e8) return it;  // no descent left: at the minimum to rounding
+      if (lambda > 1e8) return {it, true};  // no descent left: at the minimum to rounding
     }
   }
-  return max_iterations;
+  return {max_iterations, false};
 }
 
 // The priors' centres: the datasheet scale, the offset prior's centre and gravity along up.
@@ -377,14 +381,15 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   check_determined(linear_ls, pb, linear.unknowns());
   // double integration is linear but for |g|: start as Gauss-Newton; single integration is
   // curved through |v|: start damped, so that fewer trial steps (passes) are rejected
-  out.iterations = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
-  out.converged = out.iterations < opt.max_iterations;
+  const Descent linear_descent = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
+  out.iterations = linear_descent.steps;
+  out.converged = linear_descent.converged;
   const InterpolationPass model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
   if (pb.integration == Integration::kSingle) {
-    const int steps = levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
-    out.iterations += steps;
-    out.converged = out.converged && steps < opt.max_iterations;
+    const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
+    out.iterations += descent.steps;
+    out.converged = out.converged && descent.converged;
   }
   const Fit fit = ls.fit(theta, &out.path_n);
   // a model that cannot meet the fixes is the more basic failure: report it first

@@ -182,6 +182,22 @@ TEST(InterpolationSolver, ConvergesToTheTruthOnATwoHourRecording) {
   }
 }
 
+// The step limit decides "converged" only when it stops a descent that had not finished: a
+// solve that converges on its last allowed step is converged.
+TEST(InterpolationSolver, ConvergingOnTheLastAllowedStepIsConverged) {
+  const Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  InterpolationOptions options;
+  const auto free_run = solve_interpolation(s.problem, options);
+  ASSERT_TRUE(free_run.converged);
+  ASSERT_GT(free_run.iterations, 1);
+  options.max_iterations = free_run.iterations;
+  const auto at_limit = solve_interpolation(s.problem, options);
+  EXPECT_TRUE(at_limit.converged);
+  EXPECT_EQ(at_limit.iterations, free_run.iterations);
+  options.max_iterations = free_run.iterations - 1;
+  EXPECT_FALSE(solve_interpolation(s.problem, options).converged);
+}
+
 TEST(InterpolationSolver, SeedsThreePointsCannotDetermineTheFreeBoard) {
   // the seed's finding: start, reference and end give 6 equations for 9 unknowns
   const Synthetic s = make_synthetic(true, {16.0, 2829 * kDt});
