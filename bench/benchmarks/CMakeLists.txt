@@ -2,4 +2,4 @@
 add_executable(bench_simulator bench_simulator.cpp)
 target_link_libraries(bench_simulator PRIVATE navbench_bench benchmark::benchmark navbench_warnings)
 add_executable(bench_estimator bench_estimator.cpp)
-target_link_libraries(bench_estimator PRIVATE navbench_bench benchmark::benchmark navbench_warnings)
+target_link_libraries(bench_estimator PRIVATE navbench_bench benchmark::benchmark TBB::tbb navbench_warnings)

@@ -3,10 +3,15 @@
 #include <benchmark/benchmark.h>
 
 #include <cmath>
+#include <cstdint>
 #include <filesystem>
+#include <vector>
+
+#include <tbb/task_arena.h>
 
 #include "bench/pipeline.h"
 #include "common/random_stream.h"
+#include "estimator/interpolation_pass.h"
 #include "estimator/interpolation_solver.h"
 #include "estimator/parallel_double_solver.h"
 #include "estimator/recording_driver.h"
@@ -51,17 +56,17 @@ BENCHMARK(BM_ParallelDoubleSolve)->Arg(2829)->Arg(100000)->Arg(2812000)->Unit(be
 // within its step limit; the noise-free case is the solver's cost where the model holds.
 // Passes over recordings longer than 65,536 samples run on all cores: the times are wall
 // times, and the CPU column is the whole process's.
-void BM_InterpolationSolve(benchmark::State& state) {
+// method: 0 parallel-single, 1 free-double, 2 free-single; noise in tenths of a count
+navbench::estimator::InterpolationProblem bench_problem(std::size_t samples, std::int64_t method, std::int64_t noise_tenths) {
   namespace est = navbench::estimator;
   using navbench::Quat;
   using navbench::Vec3;
-  const auto samples = static_cast<std::size_t>(state.range(0));
   est::InterpolationProblem pb;
   pb.dt_s = 1.0 / 74.447;
   pb.nominal_offset_counts = {2040, 2040, 1980};
   pb.nominal_scale = Vec3::Constant(9.80665 / 140);
-  pb.free_board = state.range(1) > 0;
-  pb.integration = state.range(1) == 1 ? est::Integration::kDouble : est::Integration::kSingle;
+  pb.free_board = method > 0;
+  pb.integration = method == 1 ? est::Integration::kDouble : est::Integration::kSingle;
   pb.gravity_mps2 = 9.8071;
   const Vec3 p(0.0701, 0.0689, 0.0712), o(2041.3, 2037.8, 1983.4), g(0, 0, 9.8071);
   navbench::RandomStream rng(7, "bench.counts");
@@ -73,7 +78,7 @@ void BM_InterpolationSolve(benchmark::State& state) {
   pb.v0_n = velocity(0);
   Vec3 v = pb.v0_n, position = Vec3::Zero();
   const auto fix_every = static_cast<std::size_t>(600.0 / pb.dt_s);
-  const double noise = 0.1 * static_cast<double>(state.range(2));
+  const double noise = 0.1 * static_cast<double>(noise_tenths);
   for (std::size_t j = 1; j <= samples; ++j) {
     const double t = static_cast<double>(j) * pb.dt_s;
     const Vec3 v_next = velocity(t), acc = (v_next - v) / pb.dt_s;
@@ -86,6 +91,12 @@ void BM_InterpolationSolve(benchmark::State& state) {
     position += pb.dt_s * v;
     if (j % fix_every == 0 || j == samples) pb.fixes.push_back({navbench::from_seconds(t), position, 0.02});
   }
+  return pb;
+}
+
+void BM_InterpolationSolve(benchmark::State& state) {
+  namespace est = navbench::estimator;
+  const auto pb = bench_problem(static_cast<std::size_t>(state.range(0)), state.range(1), state.range(2));
   est::InterpolationOptions options;
   options.max_misfit_m = 1e9;  // noise double-integrated over hours: the fit is poor, the cost is what is measured
   for (auto _ : state) {
@@ -99,6 +110,36 @@ void BM_InterpolationSolve(benchmark::State& state) {
 }
 BENCHMARK(BM_InterpolationSolve)
     ->ArgsProduct({{2829, 2812000}, {0, 1, 2}, {6, 0}})
+    ->UseRealTime()
+    ->MeasureProcessCPUTime()
+    ->Unit(benchmark::kMillisecond);
+
+
+// One pass of the interpolation model (positions and Jacobian at the fixes) over the 10.5 h
+// recording, on 1 or 2 threads: the parallel speed-up of the chunked pass, in one run.
+// Arg 1 as above; arg 2: threads.
+void BM_InterpolationPass(benchmark::State& state) {
+  namespace est = navbench::estimator;
+  const auto pb = bench_problem(static_cast<std::size_t>(state.range(0)), state.range(1), 6);
+  Eigen::VectorXd theta(pb.free_board ? 9 : 6);
+  theta.head<3>() = pb.nominal_scale;
+  theta.segment<3>(3).setZero();
+  if (pb.free_board) theta.tail<3>() = navbench::Vec3(0, 0, pb.gravity_mps2);
+  std::vector<std::size_t> at;
+  for (const auto& fix : pb.fixes) at.push_back(static_cast<std::size_t>(navbench::to_seconds(fix.t_ns) / pb.dt_s));
+  const est::InterpolationPass pass(pb, pb.integration, pb.nominal_offset_counts);
+  std::vector<navbench::Vec3> s;
+  std::vector<est::PassJacobian> J;
+  tbb::task_arena arena(static_cast<int>(state.range(2)));
+  arena.execute([&] { pass.evaluate(theta, at, s, J); });  // the theta-independent chunk sums, once
+  for (auto _ : state) {
+    arena.execute([&] { pass.evaluate(theta, at, s, J); });
+    benchmark::DoNotOptimize(s.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_InterpolationPass)
+    ->ArgsProduct({{2812000}, {0, 1, 2}, {1, 2}})
     ->UseRealTime()
     ->MeasureProcessCPUTime()
     ->Unit(benchmark::kMillisecond);
