@@ -173,8 +173,29 @@ void InterpolationPass::evaluate(const Eigen::VectorXd& theta, const std::vector
     return done(site);
   }
   compute_chunk_starts();
+  run_chunks(theta, chunks, st, site, s_at, j_at, at, path_out, keep_going);
+}
+
+InterpolationPass::State InterpolationPass::start_of(std::size_t c, const Eigen::VectorXd& theta) const {
+  // the velocity at the chunk's start from its theta-independent sums; position and
+  // Jacobian from zero, shifted by the earlier chunks' sums afterwards
+  State start = chunk_starts_[c];
   const Vec3 p = theta.segment<3>(0), q = theta.segment<3>(3);
   const Vec3 g = pb_.free_board ? Vec3(theta.segment<3>(6)) : Vec3(Vec3::Zero());
+  const Eigen::Matrix<double, 6, 1> pq = theta.head<6>();
+  start.v_n = parallel_single_ ? Vec3(pb_.v0_n + p.cwiseProduct(start.sum_a) - q * start.t_s)
+                               : Vec3(pb_.v0_n + start.dv_pq * pq - start.t_s * g);
+  return start;
+}
+
+void InterpolationPass::run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
+                                   std::size_t first_site, std::vector<Vec3>& s_at, std::vector<PassJacobian>& j_at,
+                                   const std::vector<std::size_t>& at, std::vector<Vec3>* path_out,
+                                   const std::function<bool(std::size_t)>* keep_going) const {
+  auto done = [&](std::size_t sites) {
+    s_at.resize(sites);
+    j_at.resize(sites);
+  };
   std::vector<State> ends(chunks.size());
   Vec3 offset_s = Vec3::Zero();
   PassJacobian offset_ds = PassJacobian::Zero();
@@ -186,17 +207,9 @@ void InterpolationPass::evaluate(const Eigen::VectorXd& theta, const std::vector
   for (std::size_t w0 = 0; w0 < chunks.size(); w0 += wave) {
     const std::size_t w1 = std::min(chunks.size(), w0 + wave);
     tbb::parallel_for(w0, w1, [&](std::size_t c) {
-      State local = st;
-      std::size_t local_site = c == 0 ? site : chunks[c].site_begin;
-      if (c > 0) {
-        // the velocity at the chunk's start from its theta-independent sums; position and
-        // Jacobian from zero, shifted by the earlier chunks' sums below
-        local = chunk_starts_[c];
-        const Eigen::Matrix<double, 6, 1> pq = theta.head<6>();
-        local.v_n = parallel_single_ ? Vec3(pb_.v0_n + p.cwiseProduct(local.sum_a) - q * local.t_s)
-                                     : Vec3(pb_.v0_n + local.dv_pq * pq - local.t_s * g);
-      }
-      run(theta, chunks[c], local, s_at, j_at, at, path_out, local_site, nullptr);
+      State local = c == 0 ? first : start_of(c, theta);
+      std::size_t site = c == 0 ? first_site : chunks[c].site_begin;
+      run(theta, chunks[c], local, s_at, j_at, at, path_out, site, nullptr);
       ends[c] = local;
     });
     for (std::size_t c = w0; c < w1; ++c) {

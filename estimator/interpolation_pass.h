@@ -64,6 +64,14 @@ class InterpolationPass {
            std::vector<PassJacobian>& j_at, const std::vector<std::size_t>& at, std::vector<Vec3>* path,
            std::size_t& site, const std::function<bool(std::size_t)>* keep_going) const;
   void compute_chunk_starts() const;
+  // the state before chunk c > 0 at theta: its velocity, position and Jacobian zero
+  State start_of(std::size_t c, const Eigen::VectorXd& theta) const;
+  // the chunks in waves on all cores, from `first` (the state before chunk 0, whose sites
+  // start at first_site); each chunk's sums shifted by those of the chunks before it
+  void run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
+                  std::size_t first_site, std::vector<Vec3>& s_at, std::vector<PassJacobian>& j_at,
+                  const std::vector<std::size_t>& at, std::vector<Vec3>* path_out,
+                  const std::function<bool(std::size_t)>* keep_going) const;
 
   const InterpolationProblem& pb_;
   Integration integration_;
