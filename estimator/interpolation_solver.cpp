@@ -72,6 +72,14 @@ class LeastSquares {
   }
   int rows() const { return 3 * static_cast<int>(pb_.fixes.size()) + prior_rows(); }
 
+  // the fit passes every fix within the misfit limit (the check the solution must pass)
+  bool meets_fixes(const Fit& f) const {
+    for (std::size_t i = 0; i < f.positions.size(); ++i)
+      if ((f.positions[i] - pb_.fixes[i].p_n).cwiseAbs().maxCoeff() > std::max(opt_.max_misfit_m, 5.0 * pb_.fixes[i].sigma_m))
+        return false;
+    return true;
+  }
+
   // path_out: also every s_k, from a real pass (the final evaluation: fit, misfit and path
   // from one pass over the recording)
   Fit fit(const Vector& theta, std::vector<Vec3>* path_out = nullptr) const {
@@ -216,7 +224,8 @@ struct Descent {
 
 // Levenberg-Marquardt with Marquardt's diagonal scaling. Every trial costs a pass over the
 // recording, so it stops as soon as a step no longer changes the cost beyond rounding.
-Descent levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double lambda) {
+Descent levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double converged_gain,
+                            double lambda) {
   Fit current = ls.fit(theta);
   const double rows = static_cast<double>(ls.rows());
   for (int it = 1; it <= max_iterations; ++it) {
@@ -241,10 +250,14 @@ Descent levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_itera
       if (maybe && maybe->cost() <= current.cost()) {
         Fit& trial = *maybe;
         const double gained = current.cost() - trial.cost();
-        // a change far below one unit of chi^2 per residual is rounding, not progress (a
-        // looser test stops single integration early in its long flat valleys, far from the
-        // minimum: measured on walk_magnetic_sources, seed 8)
-        const bool converged = gained <= 1e-9 * (current.cost() + rows);
+        // converged: a gain far below one unit of chi^2 per residual is rounding, not
+        // progress; and once the path meets every fix, a gain below converged_gain (Ceres'
+        // function tolerance) is not worth a pass. The looser test alone stopped single
+        // integration in its long flat valleys before the path met the fixes (2 of 10
+        // walk_magnetic_disturbances parallel-single runs failed the misfit check)
+        const double scale_of_cost = current.cost() + rows;
+        const bool converged = gained <= 1e-9 * scale_of_cost ||
+                               (gained <= converged_gain * scale_of_cost && ls.meets_fixes(trial));
         theta += step;
         current = std::move(trial);
         // below 1e-20 the damping is nothing against unit columns: pure Gauss-Newton. A
@@ -381,17 +394,18 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   check_determined(linear_ls, pb, linear.unknowns());
   // double integration is linear but for |g|: start as Gauss-Newton; single integration is
   // curved through |v|: start damped, so that fewer trial steps (passes) are rejected
-  const Descent linear_descent = levenberg_marquardt(linear_ls, theta, opt.max_iterations, 1e-12);
+  const Descent linear_descent = levenberg_marquardt(linear_ls, theta, opt.max_iterations, opt.converged_gain, 1e-12);
   out.iterations = linear_descent.steps;
   out.converged = linear_descent.converged;
   const InterpolationPass model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
   if (pb.integration == Integration::kSingle) {
-    const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, 1e-3);
+    const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, opt.converged_gain, 1e-3);
     out.iterations += descent.steps;
     out.converged = out.converged && descent.converged;
   }
   const Fit fit = ls.fit(theta, &out.path_n);
+  out.cost = fit.cost();
   // a model that cannot meet the fixes is the more basic failure: report it first
   check_misfit(fit, pb, opt, out);
   out.condition = checked_condition(fit.jacobian, pb, opt);

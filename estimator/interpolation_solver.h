@@ -45,6 +45,9 @@ struct InterpolationOptions {
   double max_condition = 1e10;         // larger condition numbers are reported as ill-posed (1)
   double max_misfit_m = 1.0;           // a fix missed by more than this and 5 sigma is an error (m)
   int max_iterations = 60;             // Levenberg-Marquardt steps (1)
+  // once the path meets every fix (max_misfit_m), a step that gains less than this fraction
+  // of (cost + residuals) ends the solve (1): Ceres' default function tolerance
+  double converged_gain = 1e-6;
   template <class V> void visit(V& v) {
     v("scale_prior_rel_sigma", scale_prior_rel_sigma, "prior on the scale: datasheet +- this fraction (1); 0 = none", 0.0, 10.0);
     v("offset_prior_counts", offset_prior_counts, "prior on the offset around the datasheet zero (free board) or the static start's reading (parallel) +- this (counts); 0 = none", 0.0, 1e5);
@@ -53,6 +56,7 @@ struct InterpolationOptions {
     v("max_condition", max_condition, "largest accepted condition number (1)", 1.0, 1e16);
     v("max_misfit_m", max_misfit_m, "a fix missed by more than this and 5 sigma is an error (m)", 0.0, 1e6);
     v("max_iterations", max_iterations, "Levenberg-Marquardt steps (1)", 1, 10000);
+    v("converged_gain", converged_gain, "once every fix is met, a step gaining less than this fraction of (cost + residuals) ends the solve (1)", 1e-12, 1.0);
   }
 };
 
@@ -83,6 +87,7 @@ struct InterpolationSolution {
   int iterations = 0;                     // Levenberg-Marquardt steps, both stages
   bool converged = true;                  // false: a stage stopped at max_iterations
   double worst_misfit_m = 0.0;            // largest coordinate miss at a fix (m)
+  double cost = 0.0;                      // the least-squares cost at the solution: fixes and priors, chi^2 (1)
   std::vector<Vec3> path_n;               // s_k for k = 0..N at t = k dt (m)
 };
 

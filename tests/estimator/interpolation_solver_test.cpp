@@ -1,11 +1,13 @@
 #include "estimator/interpolation_solver.h"
 
 #include <cmath>
+#include <cstdint>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "common/error.h"
+#include "common/random_stream.h"
 #include "estimator/parallel_double_solver.h"
 
 namespace navbench::estimator {
@@ -180,6 +182,34 @@ TEST(InterpolationSolver, ConvergesToTheTruthOnATwoHourRecording) {
     EXPECT_LT(worst_path_error(sol, s), 1e-2) << static_cast<int>(mode);
     for (int a = 0; a < 3; ++a) EXPECT_NEAR(sol.axes[static_cast<std::size_t>(a)].offset_counts, s.o[a], 0.01) << a;  // |g| prior: 0.3 sigma off the synthetic g
   }
+}
+
+// Once the path meets every fix, a step that gains less than converged_gain of the cost
+// ends the solve: over five noisy seeds of a parallel single-integration walk (three fixes,
+// flat valleys), the default (1e-6) stops far earlier than a descent to rounding (1e-12),
+// at a path as close to the truth (measured: within 0.5 cm, the loose stop closer in 3 of 5).
+TEST(InterpolationSolver, TheDefaultToleranceStopsEarlierAtAPathAsCloseToTheTruth) {
+  int steps_default = 0, steps_strict = 0;
+  for (int seed = 1; seed <= 5; ++seed) {
+    Synthetic s = make_synthetic(false, {16.0, 30.0, 2829 * kDt}, false);
+    s.problem.integration = Integration::kSingle;
+    RandomStream rng(static_cast<std::uint64_t>(seed), "test.tolerance.counts");
+    for (auto& c : s.problem.counts) c += 0.6 * Vec3(rng.normal(), rng.normal(), rng.normal());
+    InterpolationOptions options;
+    const auto loose = solve_interpolation(s.problem, options);
+    options.converged_gain = 1e-12;
+    options.max_iterations = 1000;
+    const auto strict = solve_interpolation(s.problem, options);
+    ASSERT_TRUE(strict.converged) << seed;
+    steps_default += loose.iterations;
+    steps_strict += strict.iterations;
+    // the stricter descent reaches a lower cost, up to 64 units of chi^2 lower in a
+    // valley it needs 953 steps to cross, but its path is no closer to the truth
+    EXPECT_LE(strict.cost, loose.cost + 1e-9) << seed;
+    EXPECT_LT(worst_path_error(loose, s), worst_path_error(strict, s) + 0.01) << seed;
+  }
+  // measured: 189 steps against 1373 (one seed needs 953 to converge to rounding)
+  EXPECT_LT(2 * steps_default, steps_strict);
 }
 
 // The step limit decides "converged" only when it stops a descent that had not finished: a
