@@ -223,7 +223,8 @@ struct Descent {
 };
 
 // Levenberg-Marquardt with Marquardt's diagonal scaling. Every trial costs a pass over the
-// recording, so it stops as soon as a step no longer changes the cost beyond rounding.
+// recording, so it stops as soon as a step gains only rounding, or, once the path meets the
+// fixes, less than converged_gain of the cost.
 Descent levenberg_marquardt(const LeastSquares& ls, Vector& theta, int max_iterations, double converged_gain,
                             double lambda) {
   Fit current = ls.fit(theta);
