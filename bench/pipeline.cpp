@@ -110,13 +110,15 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
 }
 
 EstimateResult estimate_dir(const std::string& name, const std::filesystem::path& recording_dir,
-                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file) {
+                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file,
+                            const estimator::ProgressReport& progress) {
   const auto start = std::chrono::steady_clock::now();
   YAML::Node options;
   if (!options_file.empty()) options = load_yaml_file(options_file);
   const auto estimator = estimator::make_estimator(name, options, options_file.string());
-  auto result = estimator::run_on_recording(*estimator, recording_dir);
+  auto result = estimator::run_on_recording(*estimator, recording_dir, progress);
   EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage, {}};
+  if (progress) progress("writing", 0.0);
   std::filesystem::create_directories(out_dir);
   if (!result.estimate.track.samples.empty()) {
     write_track_csv(out_dir / "estimate.csv", result.estimate.track);
@@ -124,6 +126,7 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   }
   if (!result.estimate.detections.empty()) write_detections(out_dir / "detections.csv", result.estimate.detections);
   write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
+  if (progress) progress("writing", 1.0);
   const auto& cal = result.estimate.calibration;
   if (cal.contains("solver") && !cal["solver"].value("converged", true))
     out.solver_warning = fmt::format(

@@ -9,6 +9,7 @@
 
 #include "bench/metrics.h"
 #include "common/board_log.h"
+#include "estimator/recording_driver.h"
 #include "sim/scenario.h"
 
 namespace navbench::bench {
@@ -34,8 +35,10 @@ struct EstimateResult {
 std::vector<Interval> read_outages(const std::filesystem::path& meta_file);
 
 // Runs a built-in estimator on a recording; writes estimate.csv, estimate.tum, calibration.json.
+// progress: the driver's stages, then "writing" (0 as it starts, 1 when the files are in place).
 EstimateResult estimate_dir(const std::string& estimator, const std::filesystem::path& recording_dir,
-                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {});
+                            const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {},
+                            const estimator::ProgressReport& progress = {});
 
 // Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against truth.csv
 // (and the outages in meta.json).

@@ -104,6 +104,7 @@ BoardLogReader::BoardLogReader(const std::filesystem::path& path, int bits)
 
 bool BoardLogReader::read_line(std::string& line) {
   if (!std::getline(in_, line)) return false;
+  bytes_read_ += line.size() + (in_.eof() ? 0 : 1);
   if (!line.empty() && line.back() == '\r') line.pop_back();
   ++report_.lines_read;
   return true;

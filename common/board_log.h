@@ -4,6 +4,7 @@
 // timestamps. The recorder cuts the first and the last line, so readers drop both; a line
 // with missing or garbled values is counted, reported with its line number and skipped
 // (its time slot is kept, so the time base of the rest stays right).
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
@@ -52,6 +53,8 @@ class BoardLogReader {
   std::optional<LogSlot> next();
   const BoardLogReport& report() const { return report_; }
   const std::string& file() const { return file_; }
+  // the bytes of the file read so far (line ends included), for progress reports
+  std::uintmax_t bytes_read() const { return bytes_read_; }
 
  private:
   bool read_line(std::string& line);
@@ -63,6 +66,7 @@ class BoardLogReader {
   long pending_line_ = 0;
   BoardLogReport report_;
   int bits_ = 12;
+  std::uintmax_t bytes_read_ = 0;
 };
 
 // Whole-file convenience for tools and tests.

@@ -72,30 +72,46 @@ Track read_track_tum(const std::filesystem::path& path) {
 
 }  // namespace
 
+// Both writers stream through AtomicFileWriter: a 10.5 h track is 2.8 M lines, which as one
+// string (and a vector of cell strings per line) cost more than the estimator's solve.
 void write_track_csv(const std::filesystem::path& path, const Track& track) {
   const bool quat = has_attitude(track);
-  std::string text = quat ? csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m", "qw", "qx", "qy", "qz"})
-                          : csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m"});
+  AtomicFileWriter out(path);
+  std::string& text = out.buffer();
+  text = quat ? csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m", "qw", "qx", "qy", "qz"}) : csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m"});
   for (const auto& s : track.samples) {
-    std::vector<std::string> cells = {csv_number(to_seconds(s.t_ns)), csv_number(s.p_n.x()),
-                                      csv_number(s.p_n.y()), csv_number(s.p_n.z())};
+    append_csv_number(text, to_seconds(s.t_ns));
+    for (const double c : {s.p_n.x(), s.p_n.y(), s.p_n.z()}) {
+      text += ',';
+      append_csv_number(text, c);
+    }
     if (quat)
-      for (double c : {s.q_nb->w(), s.q_nb->x(), s.q_nb->y(), s.q_nb->z()}) cells.push_back(csv_number(c));
-    text += csv_line(cells);
+      for (const double c : {s.q_nb->w(), s.q_nb->x(), s.q_nb->y(), s.q_nb->z()}) {
+        text += ',';
+        append_csv_number(text, c);
+      }
+    text += '\n';
+    out.flush_if_full();
   }
-  write_file_atomic(path, text);
+  out.commit();
 }
 
 void write_track_tum(const std::filesystem::path& path, const Track& track) {
   // TUM requires an orientation; tracks without one are written with the identity.
-  std::string text = "# t x y z qx qy qz qw (ENU)\n";
+  AtomicFileWriter out(path);
+  std::string& text = out.buffer();
+  text = "# t x y z qx qy qz qw (ENU)\n";
   for (const auto& s : track.samples) {
     const Quat q = s.q_nb.value_or(Quat::Identity());
-    text += fmt::format("{} {} {} {} {} {} {} {}\n", csv_number(to_seconds(s.t_ns)),
-                        csv_number(s.p_n.x()), csv_number(s.p_n.y()), csv_number(s.p_n.z()),
-                        csv_number(q.x()), csv_number(q.y()), csv_number(q.z()), csv_number(q.w()));
+    append_csv_number(text, to_seconds(s.t_ns));
+    for (const double c : {s.p_n.x(), s.p_n.y(), s.p_n.z(), q.x(), q.y(), q.z(), q.w()}) {
+      text += ' ';
+      append_csv_number(text, c);
+    }
+    text += '\n';
+    out.flush_if_full();
   }
-  write_file_atomic(path, text);
+  out.commit();
 }
 
 Track read_track(const std::filesystem::path& path) {

@@ -40,4 +40,11 @@ std::vector<CountRow> seed_block_average(const std::vector<CountRow>& rows, int 
   return out;
 }
 
+const std::vector<CountRow>& seed_block_average(const std::vector<CountRow>& rows, int size,
+                                                std::vector<CountRow>& averaged) {
+  if (size == 1) return rows;
+  averaged = seed_block_average(rows, size);
+  return averaged;
+}
+
 }  // namespace navbench::estimator

@@ -14,4 +14,9 @@ std::vector<double> matlab_moving_average(const std::vector<double>& y, int span
 
 std::vector<CountRow> seed_block_average(const std::vector<CountRow>& rows, int size);
 
+// rows themselves for size 1 (no copy: a 10.5 h log is 270 MB of rows), else their block
+// average, kept in `averaged`
+const std::vector<CountRow>& seed_block_average(const std::vector<CountRow>& rows, int size,
+                                                std::vector<CountRow>& averaged);
+
 }  // namespace navbench::estimator

@@ -36,7 +36,7 @@ std::vector<GnssPosition> read_gnss(const std::filesystem::path& file, const Ses
 
 }  // namespace
 
-DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& dir) {
+DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& dir, const ProgressReport& progress) {
   const SessionInfo session = read_session_info(dir / "recording.json");
   const BoardDatasheet sheet = load_board_datasheet_by_name(session.board);
   std::vector<ReferencePoint> references;
@@ -56,12 +56,20 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
       estimator.feed_reference(references[next_reference++]);
     while (next_fix < gnss.size() && gnss[next_fix].t_ns <= t_ns) estimator.feed_gnss(gnss[next_fix++]);
   };
+  const auto log_bytes = static_cast<double>(std::max<std::uintmax_t>(1, std::filesystem::file_size(dir / "board.log")));
+  auto report_reading = [&] {
+    if (progress) progress("reading board.log", std::min(1.0, static_cast<double>(reader.bytes_read()) / log_bytes));
+  };
+  report_reading();
   long k = 0;
   while (auto slot = reader.next()) {
     feed_until(from_seconds((static_cast<double>(k++) + 0.5) * period_s));
     estimator.feed_sample(*slot);
+    if (k % 65536 == 0) report_reading();
   }
   feed_until(std::numeric_limits<TimeNs>::max());
+  if (progress) progress("reading board.log", 1.0);
+  if (progress) progress("estimating", 0.0);
   result.estimate = estimator.finish();
   result.log_report = reader.report();
   return result;

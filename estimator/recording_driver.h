@@ -3,7 +3,9 @@
 // gnss.nmea when present) to an
 // estimator in time order, streaming the log, and reports damaged lines.
 #include <filesystem>
+#include <functional>
 #include <string>
+#include <string_view>
 
 #include "common/board_log.h"
 #include "estimator/estimator.h"
@@ -17,6 +19,12 @@ struct DriverResult {
   std::string gnss_damage;  // one line per reported damaged sentence
 };
 
-DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& recording_dir);
+// Told what the run is doing and how far it is (0..1) within that stage: "reading board.log"
+// (by bytes, about every 65,536 lines and at its end) and "estimating" (the estimator's
+// finish, 0 as it starts).
+using ProgressReport = std::function<void(std::string_view stage, double fraction)>;
+
+DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& recording_dir,
+                              const ProgressReport& progress = {});
 
 }  // namespace navbench::estimator

@@ -96,7 +96,8 @@ std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& ro
 
 Estimate ThesisInterpolation::finish() {
   if (!samples_.any_valid()) throw SolveError(fmt::format("{}: the board log holds no valid sample", name_));
-  const std::vector<CountRow> rows = seed_block_average(samples_.rows(), options_.smooth);
+  std::vector<CountRow> averaged;
+  const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   InterpolationProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
   pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
@@ -132,6 +133,7 @@ Estimate ThesisInterpolation::finish() {
     throw SolveError(fmt::format("{}: {}", name_, e.what()));
   }
   Estimate estimate;
+  estimate.track.samples.reserve(solution.path_n.size());
   for (std::size_t k = 0; k < solution.path_n.size(); ++k) {
     // the attitude at s_k is the one at the end of sample k (the track of a free board has it)
     std::optional<Quat> q_nb;

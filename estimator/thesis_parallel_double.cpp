@@ -40,7 +40,8 @@ void ThesisParallelDouble::feed_gnss(const GnssPosition& fix) {
 
 Estimate ThesisParallelDouble::finish() {
   if (!samples_.any_valid()) throw SolveError("the board log holds no valid sample");
-  const std::vector<CountRow> rows = seed_block_average(samples_.rows(), options_.smooth);
+  std::vector<CountRow> averaged;
+  const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   ParallelDoubleProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
   pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
@@ -62,6 +63,7 @@ Estimate ThesisParallelDouble::finish() {
 
   const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
   Estimate estimate;
+  estimate.track.samples.reserve(solution.path_n.size());
   for (std::size_t k = 0; k < solution.path_n.size(); ++k)
     estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), solution.path_n[k], std::nullopt});
   estimate.calibration = calibration_json(solution);

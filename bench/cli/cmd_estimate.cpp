@@ -1,12 +1,34 @@
+#include <cstdio>
 #include <iostream>
 #include <memory>
+#include <string>
 
 #include <fmt/format.h>
+#include <unistd.h>
 
 #include "bench/cli/commands.h"
 #include "bench/pipeline.h"
 
 namespace navbench::cli {
+namespace {
+
+// "reading board.log  42 %" on one terminal line, redrawn as the run goes; nothing when
+// stderr is not a terminal (CI logs, pipes)
+estimator::ProgressReport terminal_progress() {
+  if (!::isatty(STDERR_FILENO)) return {};
+  return [last = std::string(), last_pct = -1](std::string_view stage, double fraction) mutable {
+    const int pct = static_cast<int>(100.0 * fraction);
+    if (stage == last && pct == last_pct) return;
+    if (!last.empty() && stage != last) std::fprintf(stderr, "\n");
+    last = std::string(stage);
+    last_pct = pct;
+    std::fprintf(stderr, "\r%s %3d %%", last.c_str(), pct);
+    if (stage == "writing" && fraction >= 1.0) std::fprintf(stderr, "\n");
+    std::fflush(stderr);
+  };
+}
+
+}  // namespace
 
 void add_estimate(CLI::App& app, Action& action) {
   struct Options {
@@ -20,7 +42,7 @@ void add_estimate(CLI::App& app, Action& action) {
   sub->add_option("--options", opt->options, "YAML file with the estimator's options");
   sub->callback([opt, &action] {
     action = [opt] {
-      const auto r = bench::estimate_dir(opt->estimator, opt->in, opt->out, opt->options);
+      const auto r = bench::estimate_dir(opt->estimator, opt->in, opt->out, opt->options, terminal_progress());
       if (r.log_report.damaged > 0)
         std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", opt->in, r.log_report.damaged,
                                  describe_damage(opt->in + "/board.log", r.log_report));

@@ -1,10 +1,15 @@
 // End-to-end through the navbench command: simulate, estimate, score, run, interpolate.
 #include <algorithm>
 #include <fstream>
+#include <string>
+#include <string_view>
+#include <utility>
+#include <vector>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "bench/pipeline.h"
 #include "common/atomic_file.h"
 #include "tests/bench/test_util.h"
 
@@ -98,6 +103,39 @@ TEST(Pipeline, ASolverStoppedAtItsStepLimitIsReported) {
       estimate_and_score(rec, est, "thesis-free-double", " --options " + (rec / "one_step.yaml").string(), output, metrics));
   EXPECT_NE(output.find("stopped at its step limit (solver.max_iterations) before converging"), std::string::npos) << output;
   EXPECT_EQ(metrics["solver_converged"].get<double>(), 0.0);
+}
+
+// estimate_dir tells its progress: reading the log by bytes (monotone, about every 65,536
+// lines, ending at 1), then estimating, then writing (ending at 1), in that order.
+TEST(Pipeline, EstimateReportsItsProgressStageByStage) {
+  const auto rec = fresh_dir("rec_progress"), est = fresh_dir("est_progress");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  // 25 copies of the 2829-line log: 70,000 lines, so that reading reports on the way
+  const std::string log = read_file(rec / "board.log");
+  std::string longer;
+  for (int i = 0; i < 25; ++i) longer += log;
+  write_file_atomic(rec / "board.log", longer);
+  std::vector<std::pair<std::string, double>> reports;
+  bench::estimate_dir("thesis-parallel-double", rec, est, {},
+                      [&](std::string_view stage, double fraction) { reports.emplace_back(std::string(stage), fraction); });
+  ASSERT_GE(reports.size(), 5u);
+  std::vector<std::string> stages;
+  double last = -1;
+  for (const auto& [stage, fraction] : reports) {
+    EXPECT_GE(fraction, 0.0);
+    EXPECT_LE(fraction, 1.0);
+    if (stages.empty() || stages.back() != stage) {
+      stages.push_back(stage);
+      last = -1;
+    }
+    EXPECT_GE(fraction, last) << stage;
+    last = fraction;
+  }
+  EXPECT_EQ(stages, (std::vector<std::string>{"reading board.log", "estimating", "writing"}));
+  const auto reading = std::count_if(reports.begin(), reports.end(), [](const auto& r) { return r.first == "reading board.log"; });
+  EXPECT_GE(reading, 3);  // the start, one on the way, the end
+  EXPECT_EQ(reports[static_cast<std::size_t>(reading) - 1].second, 1.0);
+  EXPECT_EQ(reports.back(), (std::pair<std::string, double>{"writing", 1.0}));
 }
 
 TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
