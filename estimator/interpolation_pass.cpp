@@ -11,6 +11,10 @@ InterpolationPass::InterpolationPass(const InterpolationProblem& pb, Integration
     : pb_(pb), integration_(integration), centre_(centre),
       parallel_single_(pb.q_nb.empty() && integration == Integration::kSingle) {}
 
+Mat3 InterpolationPass::R_nb(std::size_t j) const {
+  return pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
+}
+
 std::vector<InterpolationPass::Chunk> InterpolationPass::chunks_for(const std::vector<std::size_t>& at) const {
   const std::size_t n = pb_.counts.size();
   std::vector<Chunk> chunks;
@@ -26,6 +30,12 @@ std::vector<InterpolationPass::Chunk> InterpolationPass::chunks_for(const std::v
 }
 
 namespace {
+
+// d acc / d (p, q) for a sample read as a~ (centred counts) at attitude R: [R diag(a~), -R]
+void acceleration_jacobian(const Mat3& R, const Vec3& a, Eigen::Matrix<double, 3, 6>& dacc_pq) {
+  for (int c = 0; c < 3; ++c) dacc_pq.col(c) = R.col(c) * a[c];
+  dacc_pq.rightCols<3>() = -R;
+}
 
 // Kahan's compensated sum: a chunk's sums reach 1e5 counts s and are multiplied by the scale
 // and cancelled against the offset's t q; summed plainly, they lose 1e-6 of a count s, and
@@ -58,10 +68,8 @@ void InterpolationPass::compute_chunk_starts() const {
         sum_a[c].add(dt * a);
         continue;
       }
-      const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
       Mat36 dacc_pq;
-      for (int k = 0; k < 3; ++k) dacc_pq.col(k) = R.col(k) * a[k];
-      dacc_pq.rightCols<3>() = -R;
+      acceleration_jacobian(R_nb(j), a, dacc_pq);
       dv_pq[c].add(dt * dacc_pq);
     }
   });
@@ -120,10 +128,9 @@ bool InterpolationPass::run(const Eigen::VectorXd& theta, const Chunk& chunk, St
   Eigen::Matrix<double, 3, 6> dacc_pq;
   const bool with_gravity = pb_.free_board;
   for (std::size_t j = chunk.first; j <= chunk.last; ++j) {
-    const Mat3 R = pb_.q_nb.empty() ? Mat3(Mat3::Identity()) : pb_.q_nb[j - 1].toRotationMatrix();
+    const Mat3 R = R_nb(j);
     const Vec3 a = pb_.counts[j - 1] - centre_;
-    for (int c = 0; c < 3; ++c) dacc_pq.col(c) = R.col(c) * a[c];
-    dacc_pq.rightCols<3>() = -R;
+    acceleration_jacobian(R, a, dacc_pq);
     st.v_n += dt * (R * (p.cwiseProduct(a) - q) - g);
     st.dv_pq += dt * dacc_pq;
     st.t_s += dt;
@@ -173,7 +180,7 @@ void InterpolationPass::evaluate(const Eigen::VectorXd& theta, const std::vector
     return done(site);
   }
   compute_chunk_starts();
-  run_chunks(theta, chunks, st, site, s_at, j_at, at, path_out, keep_going);
+  done(run_chunks(theta, chunks, st, site, s_at, j_at, at, path_out, keep_going));
 }
 
 InterpolationPass::State InterpolationPass::start_of(std::size_t c, const Eigen::VectorXd& theta) const {
@@ -188,14 +195,10 @@ InterpolationPass::State InterpolationPass::start_of(std::size_t c, const Eigen:
   return start;
 }
 
-void InterpolationPass::run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
-                                   std::size_t first_site, std::vector<Vec3>& s_at, std::vector<PassJacobian>& j_at,
-                                   const std::vector<std::size_t>& at, std::vector<Vec3>* path_out,
-                                   const std::function<bool(std::size_t)>* keep_going) const {
-  auto done = [&](std::size_t sites) {
-    s_at.resize(sites);
-    j_at.resize(sites);
-  };
+std::size_t InterpolationPass::run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
+                                          std::size_t first_site, std::vector<Vec3>& s_at, std::vector<PassJacobian>& j_at,
+                                          const std::vector<std::size_t>& at, std::vector<Vec3>* path_out,
+                                          const std::function<bool(std::size_t)>* keep_going) const {
   std::vector<State> ends(chunks.size());
   Vec3 offset_s = Vec3::Zero();
   PassJacobian offset_ds = PassJacobian::Zero();
@@ -226,9 +229,9 @@ void InterpolationPass::run_chunks(const Eigen::VectorXd& theta, const std::vect
       if (path_out)
         for (std::size_t k = chunks[c].first; k <= chunks[c].last; ++k) (*path_out)[k] += chunk_offset_s[c];
     });
-    if (keep_going && !(*keep_going)(chunks[w1 - 1].site_end)) return done(chunks[w1 - 1].site_end);
+    if (keep_going && !(*keep_going)(chunks[w1 - 1].site_end)) return chunks[w1 - 1].site_end;
   }
-  done(chunks.back().site_end);
+  return chunks.back().site_end;
 }
 
 }  // namespace navbench::estimator

@@ -53,10 +53,10 @@ class InterpolationPass {
   struct Chunk {
     std::size_t first = 0, last = 0;        // samples j = first..last (1-based: counts[j - 1])
     std::size_t site_begin = 0, site_end = 0;  // the sites `at` in this chunk
-    State start;                            // theta-independent parts of the state before `first`
   };
 
   std::vector<Chunk> chunks_for(const std::vector<std::size_t>& at) const;
+  Mat3 R_nb(std::size_t j) const;  // the attitude of sample j (1-based); identity on a parallel board
   // samples first..last from st; the state after each sample k = at[site] is written to
   // s_at / j_at (site advancing), and every s_k to path (when given). False: keep_going
   // said stop.
@@ -67,8 +67,9 @@ class InterpolationPass {
   // the state before chunk c > 0 at theta: its velocity, position and Jacobian zero
   State start_of(std::size_t c, const Eigen::VectorXd& theta) const;
   // the chunks in waves on all cores, from `first` (the state before chunk 0, whose sites
-  // start at first_site); each chunk's sums shifted by those of the chunks before it
-  void run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
+  // start at first_site); each chunk's sums shifted by those of the chunks before it.
+  // Returns the sites done (fewer than at.size() when keep_going said stop).
+  std::size_t run_chunks(const Eigen::VectorXd& theta, const std::vector<Chunk>& chunks, const State& first,
                   std::size_t first_site, std::vector<Vec3>& s_at, std::vector<PassJacobian>& j_at,
                   const std::vector<std::size_t>& at, std::vector<Vec3>* path_out,
                   const std::function<bool(std::size_t)>* keep_going) const;

@@ -20,6 +20,13 @@ using Matrix = Eigen::MatrixXd;
 
 constexpr double kExactPointSigma_m = 1e-3;  // reference points given without sigma weigh as 1 mm
 
+// A fix's miss: the largest coordinate difference (m); and the largest the solution may
+// have: the misfit limit or 5 sigma (m).
+double miss_m(const Vec3& at, const ReferencePoint& fix) { return (at - fix.p_n).cwiseAbs().maxCoeff(); }
+double allowed_miss_m(const ReferencePoint& fix, const InterpolationOptions& opt) {
+  return std::max(opt.max_misfit_m, 5.0 * fix.sigma_m);
+}
+
 // A position at a fractional sample index x: s(x) = (1 - u) s_k + u s_{k+1}.
 struct FixSite {
   std::size_t k = 0;
@@ -75,8 +82,7 @@ class LeastSquares {
   // the fit passes every fix within the misfit limit (the check the solution must pass)
   bool meets_fixes(const Fit& f) const {
     for (std::size_t i = 0; i < f.positions.size(); ++i)
-      if ((f.positions[i] - pb_.fixes[i].p_n).cwiseAbs().maxCoeff() > std::max(opt_.max_misfit_m, 5.0 * pb_.fixes[i].sigma_m))
-        return false;
+      if (miss_m(f.positions[i], pb_.fixes[i]) > allowed_miss_m(pb_.fixes[i], opt_)) return false;
     return true;
   }
 
@@ -330,9 +336,9 @@ double checked_condition(const Matrix& jacobian, const InterpolationProblem& pb,
 void check_misfit(const Fit& fit, const InterpolationProblem& pb, const InterpolationOptions& opt, InterpolationSolution& out) {
   const std::vector<Vec3>& at = fit.positions;
   for (std::size_t i = 0; i < at.size(); ++i) {
-    const double miss = (at[i] - pb.fixes[i].p_n).cwiseAbs().maxCoeff();
+    const double miss = miss_m(at[i], pb.fixes[i]);
     out.worst_misfit_m = std::max(out.worst_misfit_m, miss);
-    if (miss > std::max(opt.max_misfit_m, 5.0 * pb.fixes[i].sigma_m))
+    if (miss > allowed_miss_m(pb.fixes[i], opt))
       throw SolveError(fmt::format(
           "the model cannot pass through the known positions: it misses the one at t = {:.3f} s by {:.3g} m{}",
           to_seconds(pb.fixes[i].t_ns), miss,
