@@ -12,7 +12,7 @@ add_library(navbench_bench
   report.cpp
   svg_plot.cpp)
 target_link_libraries(navbench_bench
-  PUBLIC navbench_common navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
+  PUBLIC navbench_common navbench_recording navbench_truth navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
   PRIVATE navbench_warnings TBB::tbb)
 
 add_executable(navbench

@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <csignal>
+#include <cstdlib>
 #include <fstream>
 #include <sstream>
 #include <stdexcept>
@@ -41,7 +42,8 @@ std::string tail_of(const std::filesystem::path& file, std::size_t max_chars) {
 
 // Runs `sh -c command` in its own process group with output to `log`; returns the wait status
 // or throws on time-out (after killing the group).
-int run_with_timeout(const std::string& command, const std::filesystem::path& log, double timeout_s) {
+int run_with_timeout(const std::string& command, const std::filesystem::path& cwd, const std::filesystem::path& log,
+                     double timeout_s) {
   const pid_t pid = ::fork();
   if (pid < 0) throw std::runtime_error("cannot fork");
   if (pid == 0) {
@@ -53,6 +55,7 @@ int run_with_timeout(const std::string& command, const std::filesystem::path& lo
       ::dup2(fd, STDERR_FILENO);
     }
     if (null_in >= 0) ::dup2(null_in, STDIN_FILENO);
+    if (::chdir(cwd.c_str()) != 0) ::_exit(126);
     ::execl("/bin/sh", "sh", "-c", command.c_str(), static_cast<char*>(nullptr));
     ::_exit(127);
   }
@@ -71,22 +74,58 @@ int run_with_timeout(const std::string& command, const std::filesystem::path& lo
   }
 }
 
+
+// A private folder for one external run: a copy of the recording and an empty output folder,
+// removed when the run ends, however it ends.
+class Scratch {
+ public:
+  explicit Scratch(const std::filesystem::path& recording_dir) {
+    std::string pattern = (std::filesystem::temp_directory_path() / "navbench-external-XXXXXX").string();
+    if (!::mkdtemp(pattern.data())) throw std::runtime_error("cannot make a scratch folder in " + pattern);
+    root_ = pattern;
+    std::filesystem::copy(recording_dir, in(), std::filesystem::copy_options::recursive);
+    std::filesystem::create_directories(out());
+  }
+  ~Scratch() {
+    std::error_code ignored;
+    std::filesystem::remove_all(root_, ignored);
+  }
+  Scratch(const Scratch&) = delete;
+  Scratch& operator=(const Scratch&) = delete;
+  std::filesystem::path root() const { return root_; }
+  std::filesystem::path in() const { return root_ / "recording"; }
+  std::filesystem::path out() const { return root_ / "out"; }
+
+ private:
+  std::filesystem::path root_;
+};
+
+// Moves what the program wrote into the run's folder (replacing an earlier run's files).
+void collect_outputs(const std::filesystem::path& from, const std::filesystem::path& to) {
+  for (const auto& entry : std::filesystem::directory_iterator(from)) {
+    const auto target = to / entry.path().filename();
+    std::filesystem::remove_all(target);
+    std::filesystem::copy(entry.path(), target, std::filesystem::copy_options::recursive);
+  }
+}
+
 }  // namespace
 
 void run_external_estimator(const ExternalEstimator& estimator, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  for (const char* stale : {"estimate.csv", "estimate.tum"}) std::filesystem::remove(out_dir / stale);
-  const std::string command =
-      substitute(substitute(estimator.command, "{in}", recording_dir.string()), "{out}", out_dir.string());
+  for (const char* stale : {"estimate.csv", "estimate.tum", "estimate.json", "stderr.log"}) std::filesystem::remove(out_dir / stale);
+  const Scratch scratch(recording_dir);
+  const std::string command = substitute(substitute(estimator.command, "{in}", scratch.in().string()), "{out}", scratch.out().string());
   const auto log = out_dir / "stderr.log";
   const std::string prefix = fmt::format("external estimator '{}'", estimator.name);
   int status = 0;
   try {
-    status = run_with_timeout(command, log, estimator.timeout_s);
+    status = run_with_timeout(command, scratch.root(), log, estimator.timeout_s);
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("{} {}; output: {}", prefix, e.what(), tail_of(log, 400)));
   }
+  collect_outputs(scratch.out(), out_dir);
   if (WIFSIGNALED(status))
     throw std::runtime_error(fmt::format("{} was killed by signal {}; output: {}", prefix, WTERMSIG(status), tail_of(log, 400)));
   if (WEXITSTATUS(status) != 0)

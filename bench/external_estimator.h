@@ -1,7 +1,10 @@
 #pragma once
-// Any program can be scored: it is run as `sh -c COMMAND` with {in} replaced by the
-// recording directory and {out} by the directory it must write estimate.csv or
-// estimate.tum into. It gets a time limit (its whole process group is killed when it runs
+// Any program can be scored: it is run as `sh -c COMMAND` with {in} replaced by a copy of
+// the recording folder and {out} by the folder it must write estimate.csv or estimate.tum
+// (and optionally estimate.json) into. Both sit in a scratch folder of their own, which is
+// also its working directory, so nothing the program is given leads to the answer folder
+// or to other runs; its outputs are then moved into the run's folder. (This keeps honest
+// programs honest: it is no sandbox against one that searches the disk.) It gets a time limit (its whole process group is killed when it runs
 // over), its stdout and stderr go to {out}/stderr.log, and a failure, a time-out or a
 // malformed track is reported as an error that names the cause.
 #include <filesystem>

@@ -86,7 +86,23 @@ nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_
 
 }  // namespace
 
-SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir) {
+SimulationDirs simulation_dirs(const std::filesystem::path& dir) { return {dir / "recording", dir / "answer"}; }
+
+std::filesystem::path resolve_recording_dir(const std::filesystem::path& dir) {
+  if (std::filesystem::exists(dir / "board.log")) return dir;
+  if (std::filesystem::exists(dir / "recording" / "board.log")) return dir / "recording";
+  throw InputError(dir.string(), 0, "", "holds no board.log (nor recording/board.log): not a recording folder");
+}
+
+std::filesystem::path resolve_answer_dir(const std::filesystem::path& dir) {
+  if (std::filesystem::exists(dir / "truth.csv")) return dir;
+  if (std::filesystem::exists(dir / "answer" / "truth.csv")) return dir / "answer";
+  if (std::filesystem::exists(dir.parent_path() / "answer" / "truth.csv")) return dir.parent_path() / "answer";
+  throw InputError(dir.string(), 0, "", "holds no truth.csv (nor answer/truth.csv, nor ../answer/truth.csv): not an answer folder");
+}
+
+SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& out) {
+  const SimulationDirs dirs = simulation_dirs(out);
   SimulateResult result;
   auto start = std::chrono::steady_clock::now();
   Truth truth = sim::simulate(scenario, seed);
@@ -99,12 +115,13 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
   result.samples = static_cast<long>(recording.samples.size());
 
   start = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(dir);
-  sensormodel::write_recording(dir.string(), recording);
-  sensormodel::write_disturbance_key(dir.string(), recording);
+  std::filesystem::create_directories(dirs.recording);
+  std::filesystem::create_directories(dirs.answer);
+  sensormodel::write_recording(dirs.recording.string(), recording);
+  sensormodel::write_disturbance_key(dirs.answer.string(), recording);
   const Truth truth_out = sim::decimate(std::move(truth), scenario.truth_rate_hz);  // the recording is made
-  write_truth_files(dir / "truth.csv", dir / "truth.tum", truth_out);
-  write_file_atomic(dir / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
+  write_truth_files(dirs.answer / "truth.csv", dirs.answer / "truth.tum", truth_out);
+  write_file_atomic(dirs.answer / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
   result.write_s = seconds_since(start);
   return result;
 }
@@ -195,24 +212,24 @@ Metrics solver_metrics(const nlohmann::json& cal) {
 
 double floor_height_of(const nlohmann::json& meta) { return meta.is_object() ? meta.value("floor_height_m", 3.0) : 3.0; }
 
-Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir) {
+Metrics score_dirs(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
   const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
   const bool has_track = std::filesystem::exists(csv) || std::filesystem::exists(tum);
   if (!has_track && !std::filesystem::exists(detections))
     throw InputError(estimate_dir.string(), 0, "", "holds no estimate.csv, estimate.tum or detections.csv");
   Metrics metrics;
   if (has_track) {
-    const Truth truth = read_truth_csv(recording_dir / "truth.csv");
+    const Truth truth = read_truth_csv(answer_dir / "truth.csv");
     const Track track = read_track(std::filesystem::exists(csv) ? csv : tum);
-    const auto meta = read_json_or_null(recording_dir / "meta.json");
+    const auto meta = read_json_or_null(answer_dir / "meta.json");
     metrics = position_metrics(track, truth);
     for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
-    for (auto& m : outage_metrics(track, truth, read_outages(recording_dir / "meta.json"))) metrics.push_back(std::move(m));
+    for (auto& m : outage_metrics(track, truth, read_outages(answer_dir / "meta.json"))) metrics.push_back(std::move(m));
     const auto calibration = read_json_or_null(estimate_dir / "calibration.json");  // read once for both
     for (auto& m : calibration_metrics(calibration, meta, truth)) metrics.push_back(std::move(m));
     for (auto& m : solver_metrics(calibration)) metrics.push_back(std::move(m));
   }
-  const auto key = recording_dir / "disturbance.csv";
+  const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))
     for (auto& m : detection_metrics(read_disturbance_key(key), read_detections(detections))) metrics.push_back(std::move(m));
   return metrics;

@@ -19,8 +19,22 @@ struct SimulateResult {
   long samples = 0;
 };
 
-// Writes board.log, recording.json, reference_points.csv (what the user has) and
-// truth.csv, truth.tum, meta.json (scenario, seed, board, answer key) into `dir`.
+// The two sibling folders a simulation writes: `recording/` holds what a user has (board.log,
+// imu.csv, recording.json, reference_points.csv, gnss.nmea) and is all an estimator is given;
+// `answer/` holds the truth and the answer key (truth.csv, truth.tum, meta.json,
+// disturbance.csv) and is read only by scoring.
+struct SimulationDirs {
+  std::filesystem::path recording, answer;
+};
+SimulationDirs simulation_dirs(const std::filesystem::path& dir);
+
+// The recording folder a user names: DIR itself, or DIR/recording when DIR is a simulation's
+// output. The answer folder likewise: DIR/answer, DIR itself (it holds truth.csv), or the
+// sibling of a recording folder. Errors name the folder and what is missing.
+std::filesystem::path resolve_recording_dir(const std::filesystem::path& dir);
+std::filesystem::path resolve_answer_dir(const std::filesystem::path& dir);
+
+// Simulates the scenario into simulation_dirs(dir).
 SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir);
 
 struct EstimateResult {
@@ -40,9 +54,9 @@ EstimateResult estimate_dir(const std::string& estimator, const std::filesystem:
                             const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {},
                             const estimator::ProgressReport& progress = {});
 
-// Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against truth.csv
-// (and the outages in meta.json).
-Metrics score_dirs(const std::filesystem::path& recording_dir, const std::filesystem::path& estimate_dir);
+// Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against the answer
+// folder's truth.csv (and the outages and answer key in its meta.json).
+Metrics score_dirs(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir);
 
 nlohmann::ordered_json metrics_json(const Metrics& metrics);
 

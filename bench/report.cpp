@@ -67,7 +67,7 @@ nlohmann::json read_json(const std::filesystem::path& path) {
 // offset the seed's method finds includes the mean gravity projection, so the "true" offset
 // shown is zero + sensitivity * mean(f_b) / g0.
 std::string calibration_section(const std::vector<std::string>& estimators, const std::filesystem::path& dir, const Truth& truth) {
-  const auto meta = read_json(dir / "recording" / "meta.json");
+  const auto meta = read_json(dir / "answer" / "meta.json");
   if (!meta.is_object() || !meta.contains("answer_key")) return "";
   Vec3 mean_f = Vec3::Zero();
   for (const auto& s : truth.samples) mean_f += s.f_b;
@@ -96,7 +96,7 @@ std::string calibration_section(const std::vector<std::string>& estimators, cons
 // disturbed intervals shaded, each detector's flags) and the precision/recall curve over
 // the detector threshold (the disturbance study).
 std::string disturbance_plots(const RunPlan& plan, const std::filesystem::path& dir) {
-  const auto key_file = dir / "recording" / "disturbance.csv";
+  const auto key_file = dir / "answer" / "disturbance.csv";
   if (!std::filesystem::exists(key_file)) return "";
   const auto labels = read_disturbance_key(key_file);
   if (std::none_of(labels.begin(), labels.end(), [](const auto& l) { return l.disturbed; })) return "";
@@ -170,9 +170,9 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
   const auto dir = out_dir / "runs" / scenario.name / fmt::format("seed{}", scenario.seed);
   std::string html = fmt::format("<h2>{}</h2>\n<p class=\"note\">{} Seed {}.</p>\n", escape(scenario.name), escape(scenario.description),
                                  scenario.seed);
-  if (!std::filesystem::exists(dir / "recording" / "truth.csv"))
+  if (!std::filesystem::exists(dir / "answer" / "truth.csv"))
     return html + "<p class=\"note\">The run files of this scenario are not in this directory (merged from shards run elsewhere).</p>\n";
-  const Truth truth = read_truth_csv(dir / "recording" / "truth.csv");
+  const Truth truth = read_truth_csv(dir / "answer" / "truth.csv");
   Plot top{"Path from above", "east (m)", "north (m)", {}, {}, true};
   Plot east{"East against time (the seed's x)", "time (s)", "east (m)", {}, {}, false};
   Plot height{"Height", "time (s)", "up (m)", {}, {}, false};
@@ -227,7 +227,7 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
     }
     top.series.push_back(refs);
   }
-  const auto outages = read_outages(dir / "recording" / "meta.json");
+  const auto outages = read_outages(dir / "answer" / "meta.json");
   for (const auto& o : outages)
     for (Plot* p : {&east, &height, &error}) p->shaded_x.emplace_back(o.start_s, o.end_s);
   if (!error.shaded_x.empty()) error.title += " - GNSS outages shaded";

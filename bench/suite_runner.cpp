@@ -59,8 +59,8 @@ class Progress {
 
 void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>& runs, JobTiming& timing) {
   const auto dir = options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
-  const auto recording = dir / "recording";
-  const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, recording);
+  const auto [recording, answer] = simulation_dirs(dir);
+  const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, dir);
   timing = {job.scenario.name, job.seed, job.scenario.duration_s, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
   for (const auto& name : options.plan.estimators) {
     RunResult run{job.scenario.name, name, job.seed, {}, {}};
@@ -73,7 +73,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
         estimate_dir(name, recording, out);
       timing.estimate_s += seconds_since(start);
       start = std::chrono::steady_clock::now();
-      run.metrics = score_dirs(recording, out);
+      run.metrics = score_dirs(answer, out);
       timing.score_s += seconds_since(start);
     } catch (const std::exception& e) {
       run.error = e.what();

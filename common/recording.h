@@ -54,6 +54,7 @@ struct SessionInfo {
   bool has_origin = false;
   double origin_lat_deg = 0.0, origin_lon_deg = 0.0, origin_height_m = 0.0;
   double start_utc_s = 0.0;  // UTC time of day at t = 0 (s)
+  double date_year = 2026.0; // decimal year of the session (yr): with the origin, the magnetic model's field there
 };
 
 }  // namespace navbench

@@ -40,6 +40,7 @@ void write_session_info(const std::filesystem::path& path, const SessionInfo& in
   if (info.has_origin) {
     j["origin"] = {{"lat_deg", info.origin_lat_deg}, {"lon_deg", info.origin_lon_deg}, {"height_m", info.origin_height_m}};
     j["start_utc_s"] = info.start_utc_s;
+    j["date_year"] = info.date_year;
   }
   write_file_atomic(path, j.dump(2) + "\n");
 }
@@ -67,6 +68,7 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
       info.origin_lon_deg = j["origin"].at("lon_deg").get<double>();
       info.origin_height_m = j["origin"].at("height_m").get<double>();
       info.start_utc_s = j.value("start_utc_s", 0.0);
+      info.date_year = j.value("date_year", info.date_year);
     }
   } catch (const nlohmann::json::exception& e) {
     throw InputError(file, 0, "", e.what());

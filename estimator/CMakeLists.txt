@@ -11,9 +11,10 @@ add_library(navbench_estimator
   mag_calibration.cpp
   parallel_double_solver.cpp
   recording_driver.cpp
+  start_frame.cpp
   static_calibration.cpp
   registry.cpp
   thesis_parallel_double.cpp)
 target_link_libraries(navbench_estimator
-  PUBLIC navbench_common
+  PUBLIC navbench_common navbench_recording
   PRIVATE navbench_warnings TBB::tbb)

@@ -46,6 +46,17 @@ Vec3 BoardReadings::b_b(const CountRow& row) const {
   return (raw - sheet_->mag.zero_counts).cwiseProduct(sheet_->mag.axis_sign) / sheet_->mag.counts_per_unit;
 }
 
+StaticMeans static_means(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_samples) {
+  StaticMeans means;
+  for (std::size_t k = 0; k < static_samples; ++k) {
+    means.f_b += readings.f_b(rows[k]);
+    means.b_b += readings.b_b(rows[k]);
+  }
+  means.f_b /= static_cast<double>(static_samples);
+  means.b_b /= static_cast<double>(static_samples);
+  return means;
+}
+
 std::size_t static_start_samples(std::size_t n, double duration_s, double seconds, const char* who) {
   const double dt = duration_s / static_cast<double>(n);
   const auto count = static_cast<std::size_t>(seconds / dt);

@@ -7,6 +7,7 @@
 #include <array>
 #include <cstdint>
 #include <utility>
+#include <vector>
 
 #include "common/board_datasheet.h"
 #include "estimator/block_average.h"
@@ -33,6 +34,13 @@ class BoardReadings {
 // The mean temperature-corrected gyro counts over rows [0, static_samples): the gyro zero.
 template <class Rows>
 Vec3 static_gyro_zero(const BoardDatasheet& sheet, const Rows& rows, std::size_t static_samples);
+
+// The mean specific force (m/s^2) and field (uT), board axes, over rows [0, static_samples).
+struct StaticMeans {
+  Vec3 f_b = Vec3::Zero();
+  Vec3 b_b = Vec3::Zero();
+};
+StaticMeans static_means(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_samples);
 
 // The number of samples in the first `seconds` of a recording of n samples over duration_s;
 // SolveError naming `who` when that is under 10 samples or the whole recording.

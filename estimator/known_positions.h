@@ -8,6 +8,7 @@
 
 #include "common/error.h"
 #include "common/recording.h"
+#include "estimator/start_frame.h"
 
 namespace navbench::estimator {
 
@@ -26,6 +27,12 @@ inline KnownPositions known_positions(std::vector<ReferencePoint> references, co
   out.fixes.assign(references.begin() + 1, references.end());
   out.fixes.insert(out.fixes.end(), gnss.begin(), gnss.end());
   return out;
+}
+
+// The fixes turned into the board's start frame (start_frame.h); the start stays where it is.
+inline KnownPositions in_start_frame(KnownPositions known, const StartFrame& frame) {
+  for (auto& fix : known.fixes) fix.p_n = frame.position_to_start(fix.p_n);
+  return known;
 }
 
 }  // namespace navbench::estimator

@@ -1,5 +1,7 @@
 #include "estimator/thesis_interpolation.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 #include "common/error.h"
@@ -28,12 +30,8 @@ std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const std:
 
 std::vector<Quat> filter_attitudes(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_n,
                                    double dt_s, AttitudeFilterGains gains) {
-  Vec3 gravity_b = Vec3::Zero(), field_b = Vec3::Zero();
-  for (std::size_t k = 0; k < static_n; ++k) {
-    gravity_b += readings.f_b(rows[k]);
-    field_b += readings.b_b(rows[k]);
-  }
-  AttitudeFilter filter(gravity_b, field_b / static_cast<double>(static_n), readings.omega_b(rows.front()), gains);
+  const StaticMeans at_rest = static_means(readings, rows, static_n);
+  AttitudeFilter filter(at_rest.f_b, at_rest.b_b, readings.omega_b(rows.front()), gains);
   std::vector<Quat> out;
   out.reserve(rows.size());
   for (const auto& row : rows) {
@@ -88,6 +86,25 @@ void ThesisInterpolation::feed_gnss(const GnssPosition& fix) {
   if (options_.gnss_fixes) gnss_.push_back({fix.t_ns, fix.p_n, options_.gnss_sigma_m});
 }
 
+double ThesisInterpolation::heading_of_start(const KnownPositions& known, const StaticMeans& at_rest) const {
+  const double magnetic = start_heading_rad(at_rest.f_b, at_rest.b_b, session_, free_board_);
+  if (free_board_ || integration_ != Integration::kSingle) return magnetic;
+  // A parallel board integrated singly moves only along its travel axis, so its model puts
+  // every fix on one line from the start: the direction to the best-placed fix (distance
+  // over sigma) is the heading, far better than the magnetometer's degree or two, which
+  // this model cannot absorb (it fails the misfit check instead).
+  const ReferencePoint* best = nullptr;
+  double best_ratio = 0.0;
+  for (const auto& fix : known.fixes) {
+    const double ratio = (fix.p_n - known.start_n).head<2>().norm() / std::max(fix.sigma_m, 1e-3);
+    if (ratio > best_ratio) best_ratio = ratio, best = &fix;
+  }
+  if (!best || best_ratio < options_.geometry_heading_min_ratio) return magnetic;
+  const Vec3 to_fix = best->p_n - known.start_n;
+  const double axis_in_board = std::atan2(options_.travel_axis_b.y(), options_.travel_axis_b.x());
+  return std::remainder(std::atan2(to_fix.y(), to_fix.x()) - axis_in_board, 2.0 * std::numbers::pi);
+}
+
 std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const {
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
   if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
@@ -104,7 +121,6 @@ Estimate ThesisInterpolation::finish() {
   pb.free_board = free_board_;
   pb.integration = integration_;
   pb.travel_axis_b = options_.travel_axis_b;
-  pb.v0_n = session_.v0_n;
   pb.nominal_offset_counts = sheet_.accel.zero_counts;
   pb.nominal_scale = sheet_.accel.axis_sign / sheet_.accel_counts_per_mps2();
   pb.gravity_mps2 = session_.has_origin ? normal_gravity_mps2(session_.origin_lat_deg, session_.origin_height_m)
@@ -123,6 +139,11 @@ Estimate ThesisInterpolation::finish() {
     pb.offset_prior_q = static_mean_q(pb, static_n);
   }
   KnownPositions known = known_positions(references_, gnss_, name_);
+  // solved in the board's start frame (the attitude filter's too), turned into ENU after
+  const StaticMeans at_rest = static_means(readings, rows, static_n);
+  const StartFrame frame(known.start_n, heading_of_start(known, at_rest));
+  known = in_start_frame(std::move(known), frame);
+  pb.v0_n = frame.vector_to_start(session_.v0_n);
   pb.start_n = known.start_n;
   pb.fixes = std::move(known.fixes);
 
@@ -137,10 +158,11 @@ Estimate ThesisInterpolation::finish() {
   for (std::size_t k = 0; k < solution.path_n.size(); ++k) {
     // the attitude at s_k is the one at the end of sample k (the track of a free board has it)
     std::optional<Quat> q_nb;
-    if (!pb.q_nb.empty()) q_nb = pb.q_nb[std::min(k, pb.q_nb.size() - 1)];
-    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), solution.path_n[k], q_nb});
+    if (!pb.q_nb.empty()) q_nb = frame.attitude_to_enu(pb.q_nb[std::min(k, pb.q_nb.size() - 1)]);
+    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), q_nb});
   }
   estimate.calibration = calibration_json(solution, free_board_);
+  estimate.calibration["start_heading_deg"] = frame.heading_rad() / kRad;
   return estimate;
 }
 

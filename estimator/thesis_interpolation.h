@@ -11,14 +11,16 @@
 // attitude_filter.h with the magnetometer as a full vector (it dips 64 deg and does not see
 // acceleration) and the accelerometer slow; its frame is level with the board's starting
 // heading. Either way
-// the navigation frame is the board's at the start, as in the seed: the scenario must start
-// with the board's x axis along the frame's x (east).
+// the solve runs in the board's frame at the start, as in the seed, turned into ENU by the
+// board's heading at the start (start_frame.h).
 #include <string>
 
 #include "estimator/attitude_filter.h"
 #include "estimator/estimator.h"
 #include "estimator/held_samples.h"
+#include "estimator/board_readings.h"
 #include "estimator/interpolation_solver.h"
+#include "estimator/known_positions.h"
 
 namespace navbench::estimator {
 
@@ -33,6 +35,7 @@ struct ThesisInterpolationOptions {
   double tilt_time_s = 2.0;            // filter: accelerometer tilt correction time constant (s)
   double field_time_s = 1.0;           // filter: magnetometer full-vector correction time constant (s)
   Vec3 travel_axis_b = Vec3::UnitX();  // single integration: board axis along the direction of travel
+  double geometry_heading_min_ratio = 20.0;  // parallel single: heading from the fix farthest from the start (in its sigmas) when it is this far (1)
   template <class V> void visit(V& v) {
     v("solver", solver, "Levenberg-Marquardt solver and priors");
     v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
@@ -44,6 +47,8 @@ struct ThesisInterpolationOptions {
     v("tilt_time_s", tilt_time_s, "filter: accelerometer tilt correction time constant (s)", 0.01, 1000.0);
     v("field_time_s", field_time_s, "filter: magnetometer full-vector correction time constant (s)", 0.01, 1000.0);
     v("travel_axis_b", travel_axis_b, "single integration: board axis along the direction of travel, x y z");
+    v("geometry_heading_min_ratio", geometry_heading_min_ratio,
+      "parallel single integration: the start heading is the direction to the fix farthest from the start, in units of its sigma, when that is at least this (1); else the magnetometer's", 1.0, 1e9);
   }
 };
 
@@ -58,6 +63,7 @@ class ThesisInterpolation final : public Estimator {
   Estimate finish() override;
 
  private:
+  double heading_of_start(const KnownPositions& known, const StaticMeans& at_rest) const;
   std::vector<Quat> attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const;
   std::string name_;
   bool free_board_;

@@ -1,8 +1,10 @@
 #include "estimator/thesis_parallel_double.h"
 
 #include <algorithm>
+#include <numbers>
 
 #include "common/error.h"
+#include "estimator/board_readings.h"
 #include "estimator/known_positions.h"
 #include "estimator/temperature_correction.h"
 
@@ -45,7 +47,6 @@ Estimate ThesisParallelDouble::finish() {
   ParallelDoubleProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
   pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
-  pb.v0_n = session_.v0_n;
   pb.nominal_offset_counts = sheet_.accel.zero_counts;
   pb.nominal_scale_mps2_per_count = 1.0 / sheet_.accel_counts_per_mps2();
   pb.counts.reserve(rows.size());
@@ -58,6 +59,14 @@ Estimate ThesisParallelDouble::finish() {
     pb.counts.push_back(a);
   }
   KnownPositions known = known_positions(references_, gnss_, "thesis-parallel-double");
+  // solved in the board's start frame: the board keeps its attitude, so its axes are that frame's
+  // (over the samples as logged: the seed's smoothing leaves too few in a 1 s static start)
+  const auto& logged = samples_.rows();
+  const std::size_t static_n = static_start_samples(logged.size(), session_.duration_s, options_.static_start_s, "thesis-parallel-double");
+  const StaticMeans at_rest = static_means(BoardReadings(sheet_, Vec3::Zero()), logged, static_n);
+  const StartFrame frame(known.start_n, start_heading_rad(at_rest.f_b, at_rest.b_b, session_, false));
+  known = in_start_frame(std::move(known), frame);
+  pb.v0_n = frame.vector_to_start(session_.v0_n);
   pb.start_n = known.start_n;
   pb.fixes = std::move(known.fixes);
 
@@ -65,8 +74,10 @@ Estimate ThesisParallelDouble::finish() {
   Estimate estimate;
   estimate.track.samples.reserve(solution.path_n.size());
   for (std::size_t k = 0; k < solution.path_n.size(); ++k)
-    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), solution.path_n[k], std::nullopt});
+    estimate.track.samples.push_back(
+        {from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), std::nullopt});
   estimate.calibration = calibration_json(solution);
+  estimate.calibration["start_heading_deg"] = frame.heading_rad() * 180.0 / std::numbers::pi;
   return estimate;
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // Estimator "thesis-parallel-double": the seed's method for a board that keeps its
 // orientation (eq 2.23), with its temperature correction (eq 4.12) and optional smoothing
-// (Listing B.1). The board frame is taken as the navigation frame, as the seed did.
+// (Listing B.1). It solves in the board's frame, as the seed did, turned into ENU by the
+// board's heading at the start (start_frame.h).
 #include "estimator/block_average.h"
 #include "estimator/estimator.h"
 #include "estimator/held_samples.h"
@@ -15,12 +16,14 @@ struct ThesisParallelDoubleOptions {
   int smooth = 1;                      // the seed's smooth size (samples); 1 = none
   bool gnss_fixes = false;             // use GNSS fixes as known positions too
   double gnss_sigma_m = 2.0;           // assumed GNSS error per coordinate, 1 sigma (m)
+  double static_start_s = 1.0;         // the recording starts at rest this long (s): the start heading
   template <class V> void visit(V& v) {
     v("solver", solver, "least-squares solver");
     v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
     v("smooth", smooth, "the seed's smooth size, Listing B.1 (samples)", 1, 100000);
     v("gnss_fixes", gnss_fixes, "use GNSS fixes as known positions too");
     v("gnss_sigma_m", gnss_sigma_m, "assumed GNSS error per coordinate, 1 sigma (m)", 0.01, 100.0);
+    v("static_start_s", static_start_s, "the recording starts at rest for this long (s): the start heading", 0.01, 600.0);
   }
 };
 

@@ -4,8 +4,7 @@ add_library(navbench_sensormodel
   board_preset.cpp
   gnss_receiver.cpp
   magnetic_disturbance.cpp
-  triad.cpp
-  wmm.cpp)
+  triad.cpp)
 target_link_libraries(navbench_sensormodel
-  PUBLIC navbench_common navbench_sim
+  PUBLIC navbench_common navbench_recording navbench_truth navbench_sim
   PRIVATE PkgConfig::GeographicLib navbench_warnings)

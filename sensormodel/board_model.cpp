@@ -9,7 +9,7 @@
 #include "common/board_log.h"
 #include "common/csv.h"
 #include "common/recording_io.h"
-#include "sensormodel/wmm.h"
+#include "common/earth_field.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -203,6 +203,7 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   out.session.origin_lon_deg = scenario.origin.lon_deg;
   out.session.origin_height_m = scenario.origin.height_m;
   out.session.start_utc_s = scenario.gnss.start_utc_s;
+  out.session.date_year = scenario.date_year;
   out.key = sampler.key();
   out.key.sample_rate_hz = rate_hz;
   out.key.clock_ppm = ppm;

@@ -6,9 +6,10 @@ add_library(navbench_sim
   rk4_stepper.cpp
   route.cpp
   scenario.cpp
+  scenario_transform.cpp
   simulate.cpp
   walker.cpp
   wander.cpp)
 target_link_libraries(navbench_sim
-  PUBLIC navbench_common mujoco::mujoco
+  PUBLIC navbench_common navbench_truth mujoco::mujoco
   PRIVATE PkgConfig::GeographicLib navbench_warnings)

@@ -13,6 +13,7 @@ navbench_test(test_common
   common/board_log_test.cpp
   common/board_datasheet_test.cpp
   common/csv_track_test.cpp
+  common/earth_field_test.cpp
   common/gnss_test.cpp
   common/random_stream_test.cpp
   common/yaml_options_test.cpp)
@@ -24,7 +25,6 @@ navbench_test(test_sim
   sim/walker_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
-  sensormodel/wmm_test.cpp
   sensormodel/gnss_receiver_test.cpp
   sensormodel/magnetic_disturbance_test.cpp)
 navbench_test(test_estimator
@@ -48,5 +48,20 @@ navbench_test(test_bench
   bench/shard_test.cpp
   bench/report_test.cpp
   bench/detection_metrics_test.cpp
-  bench/allan_test.cpp)
+  bench/allan_test.cpp
+  bench/metamorphic_test.cpp)
 add_dependencies(test_bench navbench)
+
+# The layer rules (cmake/NavbenchLayers.cmake): a probe estimator that reaches the truth
+# library through a helper fails to configure; a clean one configures; no estimator source
+# includes a truth, sim, sensormodel or bench header.
+add_test(NAME Layers.EstimatorReachingTruthFailsToConfigure
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/layers -B ${CMAKE_CURRENT_BINARY_DIR}/layers_leak
+          -DNAVBENCH_SOURCE_DIR=${NAVBENCH_SOURCE_DIR} -DPROBE_LEAK=ON)
+set_tests_properties(Layers.EstimatorReachingTruthFailsToConfigure PROPERTIES
+  PASS_REGULAR_EXPRESSION "layer rule broken: navbench_estimator links navbench_truth")
+add_test(NAME Layers.CleanEstimatorConfigures
+  COMMAND ${CMAKE_COMMAND} -S ${CMAKE_CURRENT_SOURCE_DIR}/layers -B ${CMAKE_CURRENT_BINARY_DIR}/layers_clean
+          -DNAVBENCH_SOURCE_DIR=${NAVBENCH_SOURCE_DIR} -DPROBE_LEAK=OFF)
+add_test(NAME Layers.EstimatorSourcesIncludeNoTruthHeader
+  COMMAND ${CMAKE_COMMAND} -DNAVBENCH_SOURCE_DIR=${NAVBENCH_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.cmake)

@@ -153,7 +153,7 @@ void BM_GyroMagDetector(benchmark::State& state) {
   long samples = 0;
   for (auto _ : state) {
     auto detector = navbench::estimator::make_estimator("gyro-mag-consistency");
-    const auto result = navbench::estimator::run_on_recording(*detector, dir);
+    const auto result = navbench::estimator::run_on_recording(*detector, navbench::bench::simulation_dirs(dir).recording);
     samples += result.log_report.samples;
     benchmark::DoNotOptimize(result.estimate.detections.data());
   }

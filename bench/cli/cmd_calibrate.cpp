@@ -146,7 +146,7 @@ void add_study(CLI::App& app, Action& action) {
       auto simulate = [&](const std::string& name) {
         const auto dir = out / name;
         bench::simulate_to_dir(sim::load_scenario("study/" + name), opt->seed, dir);
-        return dir;
+        return bench::simulation_dirs(dir).recording;
       };
       const auto calibration_dir = simulate("gyro_static_calibration");
       const BoardDatasheet sheet = load_board_datasheet_by_name("thesis2006");

@@ -5,7 +5,7 @@
 
 #include "bench/cli/commands.h"
 #include "common/atomic_file.h"
-#include "sensormodel/wmm.h"
+#include "common/earth_field.h"
 
 namespace navbench::cli {
 
@@ -20,7 +20,7 @@ void add_convert_wmm(CLI::App& app, Action& action) {
   sub->add_option("--name", opt->name, "model name (files NAME.wmm, NAME.wmm.cof)");
   sub->callback([opt, &action] {
     action = [opt] {
-      const auto files = sensormodel::convert_wmm_cof(opt->cof, opt->name);
+      const auto files = convert_wmm_cof(opt->cof, opt->name);
       const std::filesystem::path dir(opt->out);
       write_file_atomic(dir / (opt->name + ".wmm"), files.metadata);
       write_file_atomic(dir / (opt->name + ".wmm.cof"), files.coefficients);

@@ -36,18 +36,19 @@ void add_estimate(CLI::App& app, Action& action) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum, calibration.json");
-  sub->add_option("--in", opt->in, "recording directory (board.log, recording.json, reference_points.csv)")->required();
+  sub->add_option("--in", opt->in, "recording folder (board.log, recording.json, ...), or a simulation's output (its recording/ is used)")->required();
   sub->add_option("--estimator", opt->estimator, "estimator name (navbench list estimators)")->required();
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_option("--options", opt->options, "YAML file with the estimator's options");
   sub->callback([opt, &action] {
     action = [opt] {
-      const auto r = bench::estimate_dir(opt->estimator, opt->in, opt->out, opt->options, terminal_progress());
+      const std::string in = bench::resolve_recording_dir(opt->in).string();
+      const auto r = bench::estimate_dir(opt->estimator, in, opt->out, opt->options, terminal_progress());
       if (r.log_report.damaged > 0)
-        std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", opt->in, r.log_report.damaged,
-                                 describe_damage(opt->in + "/board.log", r.log_report));
+        std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", in, r.log_report.damaged,
+                                 describe_damage(in + "/board.log", r.log_report));
       if (r.gnss_damaged > 0)
-        std::cerr << fmt::format("{}/gnss.nmea: {} damaged sentences skipped:\n{}", opt->in, r.gnss_damaged, r.gnss_damage);
+        std::cerr << fmt::format("{}/gnss.nmea: {} damaged sentences skipped:\n{}", in, r.gnss_damaged, r.gnss_damage);
       if (!r.solver_warning.empty()) std::cerr << r.solver_warning << "\n";
       std::cout << fmt::format("{}: {} samples, {} GNSS fixes -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples,
                                r.gnss_fixes, opt->out, r.wall_s);

@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "bench/cli/commands.h"
+#include "bench/pipeline.h"
 #include "bench/svg_plot.h"
 #include "common/atomic_file.h"
 #include "common/truth_io.h"
@@ -16,11 +17,11 @@ void add_plot(CLI::App& app, Action& action) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("plot", "Draw a recording's truth path (top view, height over time) as an SVG");
-  sub->add_option("--in", opt->in, "recording directory (truth.csv)")->required();
+  sub->add_option("--in", opt->in, "a simulation's output, or its answer/ folder (truth.csv)")->required();
   sub->add_option("--out", opt->out, "SVG file to write (default: DIR/truth.svg)");
   sub->callback([opt, &action] {
     action = [opt] {
-      const Truth truth = read_truth_csv(std::filesystem::path(opt->in) / "truth.csv");
+      const Truth truth = read_truth_csv(bench::resolve_answer_dir(opt->in) / "truth.csv");
       bench::Series top{"truth", {}, {}, bench::palette(0)}, up{"truth", {}, {}, bench::palette(0)};
       for (const auto& s : truth.samples) {
         top.x.push_back(s.p_n.x());

@@ -55,5 +55,29 @@ TEST(ExternalEstimator, ThePythonExampleIsScoredLikeABuiltIn) {
   EXPECT_LT(results["runs"][1]["metrics"]["final_error_m"].get<double>(), 0.1);
 }
 
+// The contract: an external program gets the recording and nothing else. It lists every file
+// it can reach from {in}, {out} and its working directory (their parent included) and writes a
+// track that stays at the start; neither the truth nor the answer key is among them, and the
+// recording it was handed holds exactly the user's files.
+TEST(ExternalEstimator, SeesTheRecordingAndNoTruthFile) {
+  const auto dir = fresh_dir("external_listing");
+  const std::string command =
+      "find {in} {in}/.. {out}/.. . -maxdepth 2 > {out}/seen.txt 2>/dev/null; ls {in} > {out}/given.txt; "
+      "for t in $(seq 0 38); do echo \"$t 0 0 0 0 0 0 1\"; done > {out}/estimate.tum";
+  const auto r = run_navbench("run --scenarios thesis_out_and_back --quiet --out " + dir.string() +
+                              " --estimators thesis-parallel-double --estimator-name lister --estimator-cmd '" + command + "'");
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto run_dir = dir / "runs" / "thesis_out_and_back" / "seed1" / "lister";
+  const std::string seen = read_file(run_dir / "seen.txt");
+  ASSERT_FALSE(seen.empty());
+  for (const char* answer : {"truth.csv", "truth.tum", "meta.json", "disturbance.csv", "answer"})
+    EXPECT_EQ(seen.find(answer), std::string::npos) << answer << " reachable:\n" << seen;
+  EXPECT_EQ(read_file(run_dir / "given.txt"), "board.log\ngnss.nmea\nimu.csv\nrecording.json\nreference_points.csv\n");
+  // the run's own answer folder is untouched and the track was scored against it
+  EXPECT_TRUE(std::filesystem::exists(dir / "runs" / "thesis_out_and_back" / "seed1" / "answer" / "truth.csv"));
+  const auto results = nlohmann::json::parse(read_file(dir / "results.json"));
+  EXPECT_GT(results["runs"][1]["metrics"]["max_error_m"].get<double>(), 1.0);
+}
+
 }  // namespace
 }  // namespace navbench

@@ -51,18 +51,20 @@ TEST(Gate, FailuresAreCountedAndOneMoreIsARegression) {
   const auto dir = fresh_dir("gate_failures");
   const std::string common = "run --scenarios trolley_out_and_back --seeds 2 --quiet --estimators thesis-parallel-double "
                              "--estimator-name flaky --baseline " + (dir / "baseline.json").string();
-  // an external program that fails on seed 2 only (its log names the seed), then on both
-  auto flaky = [&](const std::string& name, const std::string& fail_when) {
+  // an external program that fails on one of the two runs (the second to start: it cannot
+  // tell which seed it has, the recording folder it gets names none), then on both
+  auto flaky = [&](const std::string& name, bool always) {
     const auto script = dir / (name + ".sh");
+    const std::string fail_when = always ? "true" : "! mkdir " + (dir / (name + ".first")).string() + " 2>/dev/null";
     std::ofstream(script) << "#!/bin/sh\n" << NAVBENCH_CLI << " estimate --in \"$1\" --estimator thesis-parallel-double --out \"$2\" >/dev/null\n"
-                          << "case \"$1\" in " << fail_when << ") echo 'cannot solve' >&2; exit 3;; esac\n";
+                          << "if " << fail_when << "; then echo 'cannot solve' >&2; exit 3; fi\n";
     return "sh " + script.string() + " {in} {out}";
   };
-  const auto base = run_navbench(common + " --out " + (dir / "a").string() + " --estimator-cmd '" + flaky("one", "*seed2*") +
+  const auto base = run_navbench(common + " --out " + (dir / "a").string() + " --estimator-cmd '" + flaky("one", false) +
                                  "' --update-baseline --check");
   ASSERT_EQ(base.exit_code, 0) << base.output;
   EXPECT_NE(testing::read_file(dir / "baseline.json").find("\"failed_runs\": 1"), std::string::npos);
-  const auto worse = run_navbench(common + " --out " + (dir / "b").string() + " --estimator-cmd '" + flaky("all", "*") + "' --check");
+  const auto worse = run_navbench(common + " --out " + (dir / "b").string() + " --estimator-cmd '" + flaky("all", true) + "' --check");
   EXPECT_EQ(worse.exit_code, 1) << worse.output;
   EXPECT_NE(worse.output.find("| trolley_out_and_back | flaky | failed_runs |"), std::string::npos) << worse.output;
 }

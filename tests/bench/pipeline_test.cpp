@@ -25,12 +25,13 @@ TEST(Pipeline, SimulateIsByteIdenticalForTheSameSeed) {
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + a.string()).exit_code, 0);
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + b.string()).exit_code, 0);
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 8 --out " + c.string()).exit_code, 0);
-  for (const char* file : {"board.log", "imu.csv", "gnss.nmea", "truth.csv", "truth.tum", "reference_points.csv", "meta.json", "recording.json"}) {
+  for (const char* file : {"recording/board.log", "recording/imu.csv", "recording/gnss.nmea", "answer/truth.csv", "answer/truth.tum",
+                           "recording/reference_points.csv", "answer/meta.json", "recording/recording.json"}) {
     EXPECT_FALSE(read_file(a / file).empty()) << file;
     EXPECT_EQ(read_file(a / file), read_file(b / file)) << file;
   }
-  EXPECT_NE(read_file(a / "board.log"), read_file(c / "board.log"));
-  const auto meta = nlohmann::json::parse(read_file(a / "meta.json"));
+  EXPECT_NE(read_file(a / "recording/board.log"), read_file(c / "recording/board.log"));
+  const auto meta = nlohmann::json::parse(read_file(a / "answer/meta.json"));
   EXPECT_EQ(meta["scenario"], "thesis_out_and_back");
   EXPECT_EQ(meta["seed"], 7);
   EXPECT_EQ(meta["board"], "thesis2006");
@@ -47,9 +48,9 @@ TEST(Pipeline, ModernBoardAndEveryDisturbanceAreByteIdenticalForTheSameSeed) {
   std::ofstream(dir / "modern.yaml") << text;
   for (const char* out : {"a", "b"})
     ASSERT_EQ(run_navbench("simulate --scenario " + (dir / "modern.yaml").string() + " --seed 4 --out " + (dir / out).string()).exit_code, 0);
-  for (const char* file : {"board.log", "imu.csv", "disturbance.csv", "meta.json"})
+  for (const char* file : {"recording/board.log", "recording/imu.csv", "answer/disturbance.csv", "answer/meta.json"})
     EXPECT_EQ(read_file(dir / "a" / file), read_file(dir / "b" / file)) << file;
-  const auto meta = nlohmann::json::parse(read_file(dir / "a" / "meta.json"));
+  const auto meta = nlohmann::json::parse(read_file(dir / "a" / "answer/meta.json"));
   EXPECT_FALSE(meta["answer_key"]["damaged_lines"].empty());
   EXPECT_NE(meta["answer_key"]["clock_ppm"].get<double>(), 0.0);
 }
@@ -96,11 +97,11 @@ TEST(Pipeline, ScoresCarryTheSolversStepsAndConvergence) {
 TEST(Pipeline, ASolverStoppedAtItsStepLimitIsReported) {
   const auto rec = fresh_dir("rec_limit"), est = fresh_dir("est_limit");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
-  write_file_atomic(rec / "one_step.yaml", "solver:\n  max_iterations: 1\n");
+  write_file_atomic(est / "one_step.yaml", "solver:\n  max_iterations: 1\n");
   std::string output;
   nlohmann::json metrics;
   ASSERT_NO_FATAL_FAILURE(
-      estimate_and_score(rec, est, "thesis-free-double", " --options " + (rec / "one_step.yaml").string(), output, metrics));
+      estimate_and_score(rec, est, "thesis-free-double", " --options " + (est / "one_step.yaml").string(), output, metrics));
   EXPECT_NE(output.find("stopped at its step limit (solver.max_iterations) before converging"), std::string::npos) << output;
   EXPECT_EQ(metrics["solver_converged"].get<double>(), 0.0);
 }
@@ -111,12 +112,12 @@ TEST(Pipeline, EstimateReportsItsProgressStageByStage) {
   const auto rec = fresh_dir("rec_progress"), est = fresh_dir("est_progress");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
   // 25 copies of the 2829-line log: 70,000 lines, so that reading reports on the way
-  const std::string log = read_file(rec / "board.log");
+  const std::string log = read_file(rec / "recording/board.log");
   std::string longer;
   for (int i = 0; i < 25; ++i) longer += log;
-  write_file_atomic(rec / "board.log", longer);
+  write_file_atomic(rec / "recording/board.log", longer);
   std::vector<std::pair<std::string, double>> reports;
-  bench::estimate_dir("thesis-parallel-double", rec, est, {},
+  bench::estimate_dir("thesis-parallel-double", rec / "recording", est, {},
                       [&](std::string_view stage, double fraction) { reports.emplace_back(std::string(stage), fraction); });
   ASSERT_GE(reports.size(), 5u);
   std::vector<std::string> stages;
@@ -141,13 +142,13 @@ TEST(Pipeline, EstimateReportsItsProgressStageByStage) {
 TEST(Pipeline, DamagedLogLinesAreReportedAndTheRestIsUsed) {
   const auto rec = fresh_dir("damaged"), est = fresh_dir("damaged_est");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
-  std::string log = read_file(rec / "board.log");
+  std::string log = read_file(rec / "recording/board.log");
   // damage line 100: drop its last value
   std::size_t pos = 0;
   for (int line = 1; line < 100; ++line) pos = log.find('\n', pos) + 1;
   const std::size_t end = log.find('\r', pos);
   log.erase(log.rfind(',', end), end - log.rfind(',', end));
-  std::ofstream(rec / "board.log", std::ios::binary) << log;
+  std::ofstream(rec / "recording/board.log", std::ios::binary) << log;
   const auto e = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double --out " + est.string());
   EXPECT_EQ(e.exit_code, 0) << e.output;
   EXPECT_NE(e.output.find("board.log:100:"), std::string::npos) << e.output;
@@ -185,7 +186,7 @@ TEST(Pipeline, PlotDrawsTheTruthPath) {
 TEST(Pipeline, InterpolateIsTheSeedsCall) {
   const auto rec = fresh_dir("interp");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
-  const auto r = run_navbench("interpolate --log " + (rec / "board.log").string() +
+  const auto r = run_navbench("interpolate --log " + (rec / "recording/board.log").string() +
                               " --duration 38 --v0 0,0,0 --start 0,0,0 --end 0,0,0 --ref 10,0,0 --ref-time 16 --smooth 10"
                               " --out " + (rec / "path.csv").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;

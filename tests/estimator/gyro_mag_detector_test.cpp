@@ -80,8 +80,8 @@ TEST(GyroMagDetector, FindsTheWalksDisturbancesOnUnseenSeeds) {
   for (std::uint64_t seed = 101; seed <= 108; ++seed) {
     const auto dir = testing::fresh_dir("detector_" + std::to_string(seed));
     bench::simulate_to_dir(sim::load_scenario("walk_magnetic_disturbances"), seed, dir / "rec");
-    bench::estimate_dir("gyro-mag-consistency", dir / "rec", dir / "est");
-    const auto m = bench::score_dirs(dir / "rec", dir / "est");
+    bench::estimate_dir("gyro-mag-consistency", dir / "rec" / "recording", dir / "est");
+    const auto m = bench::score_dirs(dir / "rec" / "answer", dir / "est");
     f1.push_back(metric(m, "detection_f1"));
     found.push_back(metric(m, "detection_events_found") / metric(m, "detection_events"));
     false_alarms.push_back(metric(m, "detection_false_alarms_per_min"));

@@ -14,7 +14,7 @@ using testing::run_navbench;
 nlohmann::json simulate(const std::string& scenario, const std::filesystem::path& dir, int seed = 1) {
   const auto r = run_navbench("simulate --scenario " + scenario + " --seed " + std::to_string(seed) + " --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
-  return nlohmann::json::parse(read_file(dir / "meta.json"));
+  return nlohmann::json::parse(read_file(dir / "answer" / "meta.json"));
 }
 
 // Issue 5: calibrate temperature on the simulated indoor/outdoor pair returns aT within 2 %.
@@ -22,8 +22,8 @@ TEST(Calibrate, TemperatureRecoversTheSeedsCoefficients) {
   const auto dir = fresh_dir("calibrate_temperature");
   simulate("study/static_indoor", dir / "in");
   simulate("study/static_outdoor", dir / "out");
-  const auto r = run_navbench("calibrate temperature --indoor " + (dir / "in/board.log").string() + " --outdoor " +
-                              (dir / "out/board.log").string() + " --out " + (dir / "t.json").string());
+  const auto r = run_navbench("calibrate temperature --indoor " + (dir / "in/recording/board.log").string() + " --outdoor " +
+                              (dir / "out/recording/board.log").string() + " --out " + (dir / "t.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(read_file(dir / "t.json"));
   // the flat board's z channel carries the signal the seed used (Table 4.2)
@@ -35,7 +35,7 @@ TEST(Calibrate, TemperatureRecoversTheSeedsCoefficients) {
 TEST(Calibrate, GyroOffsetsMatchTheAnswerKey) {
   const auto dir = fresh_dir("calibrate_gyro");
   const auto meta = simulate("study/gyro_static_calibration", dir / "rec", 7);
-  const auto r = run_navbench("calibrate gyro --log " + (dir / "rec/board.log").string() + " --out " + (dir / "g.json").string());
+  const auto r = run_navbench("calibrate gyro --log " + (dir / "rec/recording/board.log").string() + " --out " + (dir / "g.json").string());
   ASSERT_EQ(r.exit_code, 0) << r.output;
   const auto j = nlohmann::json::parse(read_file(dir / "g.json"));
   const char* axes[3] = {"x", "y", "z"};

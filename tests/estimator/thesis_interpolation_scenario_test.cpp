@@ -23,9 +23,9 @@ ScenarioRun run(const std::string& scenario_name, std::uint64_t seed, const std:
   // own prefix: the parallel-double scenario tests use scenario_seed_estimator too, and ctest runs them side by side
   const auto dir = testing::fresh_dir("interp_" + scenario_name + "_" + std::to_string(seed) + "_" + estimator);
   bench::simulate_to_dir(sim::load_scenario(scenario_name), seed, dir / "rec");
-  bench::estimate_dir(estimator, dir / "rec", dir / "est");
+  bench::estimate_dir(estimator, dir / "rec" / "recording", dir / "est");
   ScenarioRun out;
-  for (const auto& [name, value] : bench::score_dirs(dir / "rec", dir / "est"))
+  for (const auto& [name, value] : bench::score_dirs(dir / "rec" / "answer", dir / "est"))
     if (name == "max_error_m") out.max_error_m = value;
   std::ifstream in(dir / "est" / "calibration.json");
   out.calibration = nlohmann::json::parse(in);

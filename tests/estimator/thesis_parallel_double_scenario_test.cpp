@@ -14,8 +14,8 @@ double max_error(const std::string& scenario_name, std::uint64_t seed, const std
   const auto dir = testing::fresh_dir(scenario_name + "_" + std::to_string(seed) + "_" + estimator);
   const auto scenario = sim::load_scenario(scenario_name);
   bench::simulate_to_dir(scenario, seed, dir / "rec");
-  bench::estimate_dir(estimator, dir / "rec", dir / "est");
-  for (const auto& [name, value] : bench::score_dirs(dir / "rec", dir / "est"))
+  bench::estimate_dir(estimator, dir / "rec" / "recording", dir / "est");
+  for (const auto& [name, value] : bench::score_dirs(dir / "rec" / "answer", dir / "est"))
     if (name == "max_error_m") return value;
   return -1;
 }

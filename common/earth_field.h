@@ -13,7 +13,7 @@ namespace GeographicLib {
 class MagneticModel;
 }
 
-namespace navbench::sensormodel {
+namespace navbench {
 
 struct WmmFiles {
   std::string metadata;      // NAME.wmm (text)
@@ -38,4 +38,4 @@ class EarthField {
   std::unique_ptr<GeographicLib::MagneticModel> model_;
 };
 
-}  // namespace navbench::sensormodel
+}  // namespace navbench

@@ -1,4 +1,4 @@
-#include "sensormodel/wmm.h"
+#include "common/earth_field.h"
 
 #include <cstdint>
 #include <cstring>
@@ -13,7 +13,7 @@
 #include "common/data_paths.h"
 #include "common/error.h"
 
-namespace navbench::sensormodel {
+namespace navbench {
 namespace {
 
 constexpr int kDegree = 12;  // WMM: degree and order 12
@@ -86,7 +86,7 @@ WmmFiles convert_wmm_cof(const std::filesystem::path& cof_file, const std::strin
       "WMMF-2\nName {}\nDescription World Magnetic Model {}\nURL https://www.ncei.noaa.gov/products/world-magnetic-model\n"
       "Publisher National Oceanic and Atmospheric Administration\nReleaseDate {}\nConversionDate {}\nDataVersion 1\n"
       "Radius 6371200\nEpoch {}\nMinTime {}\nMaxTime {}\nMinHeight -1000\nMaxHeight 850000\n"
-      "# converted by navbench (sensormodel/wmm.cpp) from {}\nID {}\n",
+      "# converted by navbench (common/earth_field.cpp) from {}\nID {}\n",
       name, model, iso, iso, epoch, epoch, epoch + 5, cof_file.filename().string(), id);
   std::string& cof = out.coefficients;
   cof.append(id.substr(0, 8));
@@ -112,4 +112,4 @@ Vec3 EarthField::field_n_uT(double lat_deg, double lon_deg, double height_m, dou
   return Vec3(east, north, up) * 1e-3;
 }
 
-}  // namespace navbench::sensormodel
+}  // namespace navbench

@@ -1,4 +1,4 @@
-#include "sensormodel/wmm.h"
+#include "common/earth_field.h"
 
 #include <filesystem>
 
@@ -6,7 +6,7 @@
 
 #include "tests/bench/test_util.h"
 
-namespace navbench::sensormodel {
+namespace navbench {
 namespace {
 
 const std::filesystem::path kShared = std::filesystem::path(NAVBENCH_SOURCE_DIR) / ".." / "shared" / "data" / "wmm" / "WMM2025.COF";
@@ -44,4 +44,4 @@ TEST(Wmm, MalformedCoefficientFileNamesTheLine) {
 }
 
 }  // namespace
-}  // namespace navbench::sensormodel
+}  // namespace navbench

@@ -1,0 +1,19 @@
+#pragma once
+// Scenario transforms for metamorphic tests: the same walk turned to face another way, or
+// carried to another place on Earth. A correct estimator scores the same on both (within
+// the statistics of the seeds), because nothing it may rely on changes: the physics is the
+// same walk rotated, and only the Earth's field and gravity differ with the place.
+#include "sim/scenario.h"
+
+namespace navbench::sim {
+
+// The scenario turned by `deg` counter-clockwise (seen from above) about the vertical
+// through the path's start: headings, leg end points, waypoints, the stated start velocity
+// and the magnetic sources (positions and moments) turn with it; board-carried magnets
+// and everything in the board frame stay.
+ScenarioSpec turned(ScenarioSpec scenario, double deg);
+
+// The scenario moved so that its ENU origin is at (lat_deg, lon_deg); heights stay.
+ScenarioSpec moved(ScenarioSpec scenario, double lat_deg, double lon_deg);
+
+}  // namespace navbench::sim

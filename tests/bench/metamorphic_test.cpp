@@ -1,0 +1,134 @@
+// Metamorphic tests of the estimator contract: the same walk turned to face north, west
+// and south, or carried to another latitude, scores like the original facing east (median
+// over seeds the estimators were not tuned on), and no estimator fails on one heading
+// where it succeeds on another. The estimators see only the recording: they must find the
+// board's heading themselves.
+#include <algorithm>
+#include <atomic>
+#include <map>
+#include <thread>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "bench/pipeline.h"
+#include "estimator/registry.h"
+#include "sim/scenario_transform.h"
+#include "tests/bench/test_util.h"
+
+namespace navbench::bench {
+namespace {
+
+struct Variant {
+  std::string name;
+  sim::ScenarioSpec scenario;
+};
+
+std::vector<Variant> variants_of(const std::string& scenario_name) {
+  const sim::ScenarioSpec east = sim::load_scenario(scenario_name);
+  return {{"east", east},
+          {"north", sim::turned(east, 90.0)},
+          {"west", sim::turned(east, 180.0)},
+          {"south", sim::turned(east, 270.0)},
+          // Helsinki: the field dips 75 deg instead of 64 and gravity is 0.1 % stronger
+          {"north at 60.2 N", sim::moved(sim::turned(east, 90.0), 60.17, 24.94)}};
+}
+
+std::vector<std::string> track_estimators() {
+  std::vector<std::string> names;
+  for (const auto& name : estimator::default_estimators())
+    if (name.rfind("thesis-", 0) == 0) names.push_back(name);  // the detector has no track
+  return names;
+}
+
+// The estimators held to the contract. The others are scored and printed beside them but
+// not yet held: the free-board methods' attitude filter takes its tilt from the
+// magnetometer's full vector, whose hard iron and scale errors (3 counts, 3 %) turn the
+// attitude by a degree or more in a way that depends on the heading, and a degree of tilt
+// is metres after 16 s of double integration (their medians move by 20-80 % between
+// headings over six seeds); the single-integration methods fail on most seeds at every
+// heading (the seed's walk back without turning; on the straight walk LM's outcome).
+bool held_to_contract(const std::string& estimator) {
+  return estimator == "thesis-parallel-double" || estimator == "thesis-parallel-double-gnss";
+}
+
+// max_error_m of every (variant, estimator, seed); NaN where the estimator failed.
+using Scores = std::map<std::string, std::map<std::string, std::vector<double>>>;
+
+Scores score_variants(const std::vector<Variant>& variants, const std::vector<std::uint64_t>& seeds) {
+  const auto estimators = track_estimators();
+  struct Job {
+    std::size_t variant, seed;
+  };
+  std::vector<Job> jobs;
+  for (std::size_t v = 0; v < variants.size(); ++v)
+    for (std::size_t s = 0; s < seeds.size(); ++s) jobs.push_back({v, s});
+  std::vector<std::vector<double>> results(jobs.size(), std::vector<double>(estimators.size(), std::nan("")));
+  std::atomic<std::size_t> next{0};
+  auto worker = [&] {
+    for (std::size_t j; (j = next++) < jobs.size();) {
+      const auto& job = jobs[j];
+      const auto dir = testing::fresh_dir(fmt::format("meta_{}_{}_{}", variants[job.variant].scenario.name, job.variant, seeds[job.seed]));
+      simulate_to_dir(variants[job.variant].scenario, seeds[job.seed], dir);
+      const auto [recording, answer] = simulation_dirs(dir);
+      for (std::size_t e = 0; e < estimators.size(); ++e) {
+        try {
+          estimate_dir(estimators[e], recording, dir / estimators[e]);
+          for (const auto& [name, value] : score_dirs(answer, dir / estimators[e]))
+            if (name == "max_error_m") results[j][e] = value;
+        } catch (const std::exception&) {
+        }
+      }
+    }
+  };
+  std::thread a(worker), b(worker);
+  a.join();
+  b.join();
+  Scores scores;
+  for (std::size_t j = 0; j < jobs.size(); ++j)
+    for (std::size_t e = 0; e < estimators.size(); ++e)
+      scores[variants[jobs[j].variant].name][estimators[e]].push_back(results[j][e]);
+  return scores;
+}
+
+double median_of_successes(std::vector<double> v) {
+  v.erase(std::remove_if(v.begin(), v.end(), [](double x) { return std::isnan(x); }), v.end());
+  if (v.empty()) return std::nan("");
+  std::sort(v.begin(), v.end());
+  const std::size_t n = v.size();
+  return n % 2 ? v[n / 2] : 0.5 * (v[n / 2 - 1] + v[n / 2]);
+}
+
+void expect_heading_and_place_invariant(const std::string& scenario_name) {
+  const std::vector<std::uint64_t> seeds = {101, 102, 103, 104, 105, 106};  // not the suite's 1-10
+  const auto variants = variants_of(scenario_name);
+  const Scores scores = score_variants(variants, seeds);
+  std::string table = fmt::format("{} median max_error_m over seeds 101-106 (failures): east, north, west, south, north at 60.2 N\n", scenario_name);
+  for (const auto& estimator : track_estimators()) {
+    const auto& east = scores.at("east").at(estimator);
+    const double reference = median_of_successes(east);
+    table += fmt::format("  {:<28}", estimator);
+    for (const auto& variant : variants) {
+      const auto& runs = scores.at(variant.name).at(estimator);
+      const double median = median_of_successes(runs);
+      const auto failures = std::count_if(runs.begin(), runs.end(), [](double x) { return std::isnan(x); });
+      table += fmt::format(" {:>8.3f} ({})", median, failures);
+      if (!held_to_contract(estimator)) continue;
+      for (std::size_t s = 0; s < seeds.size(); ++s)
+        EXPECT_EQ(std::isnan(runs[s]), std::isnan(east[s]))
+            << estimator << " seed " << seeds[s] << ": fails on one heading and not on the other (" << variant.name << ")";
+      if (std::isnan(reference) || std::isnan(median)) continue;
+      EXPECT_LE(std::abs(median - reference), std::max(0.15 * reference, 0.15))
+          << estimator << " " << variant.name << ": median max error " << median << " m against " << reference << " m facing east";
+    }
+    table += "\n";
+  }
+  std::cout << table;
+}
+
+TEST(Metamorphic, SeedsWalkScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("thesis_out_and_back"); }
+TEST(Metamorphic, TrolleyScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("trolley_out_and_back"); }
+TEST(Metamorphic, StraightWalkScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("walk_straight_100m"); }
+
+}  // namespace
+}  // namespace navbench::bench

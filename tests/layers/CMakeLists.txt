@@ -1,0 +1,21 @@
+# A probe project for the layer check (tests/CMakeLists.txt configures it twice): an
+# "estimator" that reaches the truth library through a helper must fail to configure, and
+# one that links only the recording library must configure.
+cmake_minimum_required(VERSION 3.25)
+project(navbench_layers_probe LANGUAGES CXX)
+include(${NAVBENCH_SOURCE_DIR}/cmake/NavbenchLayers.cmake)
+file(WRITE ${CMAKE_BINARY_DIR}/empty.cpp "int navbench_probe() { return 0; }\n")
+add_library(navbench_common STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+add_library(navbench_recording STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+add_library(navbench_truth STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+add_library(helper STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+target_link_libraries(helper PUBLIC navbench_truth)
+add_library(navbench_sensormodel STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+add_library(navbench_sim STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+add_library(navbench_estimator STATIC ${CMAKE_BINARY_DIR}/empty.cpp)
+if(PROBE_LEAK)
+  target_link_libraries(navbench_estimator PRIVATE navbench_recording helper)
+else()
+  target_link_libraries(navbench_estimator PUBLIC navbench_recording)
+endif()
+navbench_check_layers()
