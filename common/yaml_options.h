@@ -147,6 +147,53 @@ class OptionDescriber {
   std::string text_;
 };
 
+// A list whose elements are options structs (a Vec3 is not one, though Eigen gives it a visit()).
+template <class T, class V>
+concept ListOfVisitable = requires(T list, typename T::value_type item, V& visitor) {
+  list.push_back(item);
+  item.visit(visitor);
+} && !std::is_same_v<typename T::value_type, Vec3>;
+
+// A Markdown table row per field, `| key.path | doc |`, nested structs flattened with dots
+// and lists of structs as `key[].field`; the scenario reference in docs/scenarios.md is this
+// table (a test compares them), so no key is missing or repeated there.
+class MarkdownDescriber {
+ public:
+  explicit MarkdownDescriber(std::string prefix = "") : prefix_(std::move(prefix)) {}
+  template <class T>
+  void operator()(const char* key, T& value, const char* doc, double = 0, double = 0) {
+    const std::string path = prefix_ + key;
+    std::string cell;
+    for (const char* c = doc; *c; ++c) cell += *c == '|' ? std::string("\\|") : std::string(1, *c);
+    if constexpr (!std::is_same_v<T, Vec3> && requires { value.visit(*this); }) {
+      text_ += "| `" + path + "` | " + cell + " |\n";
+      MarkdownDescriber nested(path + ".");
+      value.visit(nested);
+      text_ += nested.text();
+    } else if constexpr (ListOfVisitable<T, MarkdownDescriber>) {
+      text_ += "| `" + path + "[]` | " + cell + " |\n";
+      typename T::value_type item{};
+      MarkdownDescriber nested(path + "[].");
+      item.visit(nested);
+      text_ += nested.text();
+    } else {
+      text_ += "| `" + path + "` | " + cell + " |\n";
+    }
+  }
+  const std::string& text() const { return text_; }
+
+ private:
+  std::string prefix_;
+  std::string text_;
+};
+
+template <class Options>
+std::string describe_options_markdown(Options options) {
+  MarkdownDescriber describer;
+  options.visit(describer);
+  return "| key | meaning (unit) |\n|---|---|\n" + describer.text();
+}
+
 template <class Options>
 std::string describe_options(Options options) {
   OptionDescriber describer;

@@ -49,7 +49,8 @@ navbench_test(test_bench
   bench/report_test.cpp
   bench/detection_metrics_test.cpp
   bench/allan_test.cpp
-  bench/metamorphic_test.cpp)
+  bench/metamorphic_test.cpp
+  bench/docs_test.cpp)
 add_dependencies(test_bench navbench)
 
 # The layer rules (cmake/NavbenchLayers.cmake): a probe estimator that reaches the truth

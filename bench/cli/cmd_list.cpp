@@ -4,6 +4,7 @@
 #include <fmt/format.h>
 
 #include "bench/cli/commands.h"
+#include "common/yaml_options.h"
 #include "estimator/registry.h"
 #include "sensormodel/board_preset.h"
 #include "sim/scenario.h"
@@ -13,7 +14,9 @@ namespace navbench::cli {
 void add_list(CLI::App& app, Action& action) {
   auto what = std::make_shared<std::string>();
   CLI::App* sub = app.add_subcommand("list", "List scenarios, estimators or board presets");
-  sub->add_option("what", *what, "scenarios | estimators | boards")->required()->check(CLI::IsMember({"scenarios", "estimators", "boards"}));
+  sub->add_option("what", *what, "scenarios | estimators | boards | scenario-keys (every key of a scenario file, as the table in docs/scenarios.md)")
+      ->required()
+      ->check(CLI::IsMember({"scenarios", "estimators", "boards", "scenario-keys"}));
   sub->callback([what, &action] {
     action = [what] {
       if (*what == "scenarios") {
@@ -21,6 +24,8 @@ void add_list(CLI::App& app, Action& action) {
           const auto s = sim::load_scenario(name);
           std::cout << fmt::format("{:<24} {}\n", name, s.description);
         }
+      } else if (*what == "scenario-keys") {
+        std::cout << describe_options_markdown(sim::ScenarioSpec{});
       } else if (*what == "estimators") {
         for (const auto& e : estimator::list_estimators()) std::cout << fmt::format("{:<24} {}\n", e.name, e.description);
       } else {
