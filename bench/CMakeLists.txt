@@ -1,6 +1,7 @@
 # navbench_bench: metrics, pipeline and suite runner; the navbench command; benchmarks.
 add_library(navbench_bench
   allan.cpp
+  calibration_errors.cpp
   detection_metrics.cpp
   metrics.cpp
   pipeline.cpp

@@ -15,6 +15,7 @@
 
 #include "common/error.h"
 #include "common/track_io.h"
+#include "estimator/estimate_io.h"
 
 namespace navbench::bench {
 namespace {
@@ -114,7 +115,8 @@ void collect_outputs(const std::filesystem::path& from, const std::filesystem::p
 void run_external_estimator(const ExternalEstimator& estimator, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir) {
   std::filesystem::create_directories(out_dir);
-  for (const char* stale : {"estimate.csv", "estimate.tum", "estimate.json", "stderr.log"}) std::filesystem::remove(out_dir / stale);
+  for (const char* stale : {"estimate.csv", "estimate.tum", "estimate_causal.csv", "estimate_causal.tum", "estimate.json", "stderr.log"})
+    std::filesystem::remove(out_dir / stale);
   const Scratch scratch(recording_dir);
   const std::string command = substitute(substitute(estimator.command, "{in}", scratch.in().string()), "{out}", scratch.out().string());
   const auto log = out_dir / "stderr.log";
@@ -137,6 +139,13 @@ void run_external_estimator(const ExternalEstimator& estimator, const std::files
     read_track(std::filesystem::exists(csv) ? csv : tum);
   } catch (const std::exception& e) {
     throw std::runtime_error(fmt::format("{} wrote a malformed track: {}", prefix, e.what()));
+  }
+  if (std::filesystem::exists(out_dir / "estimate.json")) {
+    try {
+      estimator::read_estimate_json(out_dir / "estimate.json");
+    } catch (const std::exception& e) {
+      throw std::runtime_error(fmt::format("{} wrote a malformed estimate.json: {}", prefix, e.what()));
+    }
   }
 }
 

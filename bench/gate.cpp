@@ -29,20 +29,31 @@ bool higher_is_better(const std::string& metric) {
          metric == "floor_correct_pct";
 }
 
+// Every label the runs carry (an estimator, and NAME:causal beside its smoothed track), in
+// the plan's order.
+std::vector<std::string> scored_labels(const SuiteResult& result) {
+  std::vector<std::string> labels;
+  for (const auto& estimator : result.plan.estimators)
+    for (const std::string& label : {estimator, estimator + ":causal"})
+      if (std::any_of(result.runs.begin(), result.runs.end(), [&](const RunResult& r) { return r.label() == label; }))
+        labels.push_back(label);
+  return labels;
+}
+
 std::filesystem::path default_baseline_path() { return project_root() / "bench" / "baseline.json"; }
 
 std::map<std::string, std::map<std::string, double>> medians(const SuiteResult& result) {
   std::map<std::string, std::map<std::string, std::vector<double>>> values;
   for (const auto& r : result.runs)
     for (const auto& [name, value] : r.metrics)
-      if (!std::isnan(value)) values[r.scenario + "/" + r.estimator][name].push_back(value);
+      if (!std::isnan(value)) values[r.scenario + "/" + r.label()][name].push_back(value);
   std::map<std::string, std::map<std::string, double>> out;
   for (const auto& [key, metrics] : values)
     for (const auto& [name, v] : metrics) out[key][name] = percentile(v, 50);
   // failed_runs: how many seeds the estimator could not solve (a count, not a median), so that
   // a method that fails by design on a scenario is recorded, and one more failure is caught
   for (const auto& r : result.runs) {
-    double& failed = out[r.scenario + "/" + r.estimator]["failed_runs"];
+    double& failed = out[r.scenario + "/" + r.label()]["failed_runs"];
     if (!r.error.empty()) failed += 1.0;
   }
   return out;
@@ -87,14 +98,14 @@ std::vector<Regression> find_regressions(const SuiteResult& result, const Baseli
   // counted (failed_runs) and gated against the baseline's count
   for (const auto& r : result.runs) {
     const bool expected = std::any_of(scenarios.begin(), scenarios.end(), [&](const auto& s) {
-      return s.name == r.scenario && s.expect.count(r.estimator) > 0;
+      return s.name == r.scenario && s.expect.count(r.label()) > 0;
     });
     if (!r.error.empty() && expected)
-      out.push_back({r.scenario, r.estimator, "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
+      out.push_back({r.scenario, r.label(), "(failed)", 0, 0, 0, fmt::format("seed {}: {}", r.seed, r.error)});
   }
   for (const auto& scenario : scenarios) {
     const std::string& scenario_name = scenario.name;
-    for (const auto& estimator : result.plan.estimators) {
+    for (const auto& estimator : scored_labels(result)) {
       const std::string key = scenario_name + "/" + estimator;
       const auto found = now.find(key);
       if (found == now.end()) continue;

@@ -6,12 +6,14 @@
 #include <fstream>
 #include <mutex>
 
+#include "bench/calibration_errors.h"
 #include "bench/detection_metrics.h"
 #include "common/atomic_file.h"
 #include "common/board_datasheet.h"
 #include "common/error.h"
 #include "common/track_io.h"
 #include "common/truth_io.h"
+#include "estimator/estimate_io.h"
 #include "estimator/recording_driver.h"
 #include "estimator/registry.h"
 #include "common/yaml_options.h"
@@ -136,22 +138,30 @@ EstimateResult estimate_dir(const std::string& name, const std::filesystem::path
   auto result = estimator::run_on_recording(*estimator, recording_dir, progress);
   EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage, {}};
   if (progress) progress("writing", 0.0);
-  std::filesystem::create_directories(out_dir);
-  if (!result.estimate.track.samples.empty()) {
-    write_track_csv(out_dir / "estimate.csv", result.estimate.track);
-    write_track_tum(out_dir / "estimate.tum", result.estimate.track);
-  }
-  if (!result.estimate.detections.empty()) write_detections(out_dir / "detections.csv", result.estimate.detections);
-  write_file_atomic(out_dir / "calibration.json", result.estimate.calibration.dump(2) + "\n");
+  write_estimate(out_dir, result.estimate);
   if (progress) progress("writing", 1.0);
-  const auto& cal = result.estimate.calibration;
-  if (cal.contains("solver") && !cal["solver"].value("converged", true))
+  const auto& diagnostics = result.estimate.diagnostics;
+  if (diagnostics.converged && !*diagnostics.converged)
     out.solver_warning = fmt::format(
         "{}: the solver stopped at its step limit (solver.max_iterations) before converging, {} steps in all; the path "
         "and calibration are its last step's, not the least-squares solution",
-        name, cal["solver"].value("iterations", 0));
+        name, diagnostics.iterations.value_or(0));
   out.wall_s = seconds_since(start);
   return out;
+}
+
+void write_estimate(const std::filesystem::path& out_dir, const estimator::Estimate& estimate) {
+  std::filesystem::create_directories(out_dir);
+  if (const Track* primary = estimate.primary_track()) {
+    write_track_csv(out_dir / "estimate.csv", *primary);
+    write_track_tum(out_dir / "estimate.tum", *primary);
+  }
+  if (estimate.causal && estimate.smoothed) {
+    write_track_csv(out_dir / "estimate_causal.csv", *estimate.causal);
+    write_track_tum(out_dir / "estimate_causal.tum", *estimate.causal);
+  }
+  if (!estimate.detections.empty()) write_detections(out_dir / "detections.csv", estimate.detections);
+  write_file_atomic(out_dir / "estimate.json", estimator::estimate_json(estimate).dump(2) + "\n");
 }
 
 std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
@@ -165,6 +175,8 @@ std::vector<Interval> read_outages(const std::filesystem::path& meta_file) {
   return outages;
 }
 
+namespace {
+
 // A JSON file's content, or null when it is absent or not valid JSON (the scores that need it
 // are then left out).
 nlohmann::json read_json_or_null(const std::filesystem::path& file) {
@@ -174,65 +186,76 @@ nlohmann::json read_json_or_null(const std::filesystem::path& file) {
   return j.is_discarded() ? nlohmann::json(nullptr) : j;
 }
 
-// Accelerometer calibration against the answer key, where the estimator reports one:
-// cal_accel_{x,y,z}_scale_err_pct (relative to the true scale) and
-// cal_accel_{x,y,z}_offset_err_counts (against the true zero plus the mean gravity
-// projection, which a parallel-board method folds into its offset).
-Metrics calibration_metrics(const nlohmann::json& cal, const nlohmann::json& meta, const Truth& truth) {
-  if (!cal.is_object() || !cal.contains("accel") || !meta.is_object() || !meta.contains("answer_key")) return {};
-  Vec3 mean_f = Vec3::Zero();
-  for (const auto& s : truth.samples) mean_f += s.f_b;
-  mean_f /= static_cast<double>(truth.samples.size());
-  const auto& key = meta["answer_key"];
+// Calibration against the answer key, where the estimator reports one (calibration_errors.h):
+// cal_{accel,gyro,mag}_{x,y,z}_scale_err_pct (relative to the true scale) and
+// cal_..._offset_err_counts (against the true zero, plus the mean input where the bias is
+// counted from it: a parallel board's accelerometer offsets).
+Metrics calibration_metrics(const estimator::Calibration& calibration, const nlohmann::json& meta, const Truth& truth) {
   Metrics m;
-  const char* axes[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    const auto& c = cal["accel"][axes[a]];
-    const double true_scale = key["accel_scale_mps2_per_count"][a].get<double>();
-    const double true_offset = key["accel"]["zero_counts"][a].get<double>() +
-                               key["accel"]["counts_per_unit"][a].get<double>() * mean_f[a] / kStandardGravity_mps2;
-    m.emplace_back(fmt::format("cal_accel_{}_scale_err_pct", axes[a]),
-                   100.0 * (c["scale_mps2_per_count"].get<double>() / true_scale - 1.0));
-    m.emplace_back(fmt::format("cal_accel_{}_offset_err_counts", axes[a]), c["offset_counts"].get<double>() - true_offset);
+  for (const auto& e : calibration_errors(calibration, meta, truth)) {
+    m.emplace_back(fmt::format("cal_{}_{}_scale_err_pct", e.triad, e.axis), e.scale_err_pct());
+    m.emplace_back(fmt::format("cal_{}_{}_offset_err_counts", e.triad, e.axis), e.bias_err_counts());
   }
   return m;
 }
 
-// The interpolation solver's own account, where the estimator reports one:
-// solver_iterations (Levenberg-Marquardt steps) and solver_converged (1, or 0 when it stopped
-// at its step limit: the path is then the last step's, not the least-squares solution).
-Metrics solver_metrics(const nlohmann::json& cal) {
-  if (!cal.is_object() || !cal.contains("solver")) return {};
-  const auto& solver = cal["solver"];
+// The solver's own account, where the estimator reports one: solver_iterations (steps) and
+// solver_converged (1, or 0 when it stopped at its step limit: the path is then the last
+// step's, not the least-squares solution).
+Metrics solver_metrics(const estimator::Diagnostics& diagnostics) {
   Metrics m;
-  if (solver.contains("iterations")) m.emplace_back("solver_iterations", solver["iterations"].get<double>());
-  if (solver.contains("converged")) m.emplace_back("solver_converged", solver["converged"].get<bool>() ? 1.0 : 0.0);
+  if (diagnostics.iterations) m.emplace_back("solver_iterations", *diagnostics.iterations);
+  if (diagnostics.converged) m.emplace_back("solver_converged", *diagnostics.converged ? 1.0 : 0.0);
   return m;
 }
 
 double floor_height_of(const nlohmann::json& meta) { return meta.is_object() ? meta.value("floor_height_m", 3.0) : 3.0; }
 
-Metrics score_dirs(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
-  const auto csv = estimate_dir / "estimate.csv", tum = estimate_dir / "estimate.tum", detections = estimate_dir / "detections.csv";
-  const bool has_track = std::filesystem::exists(csv) || std::filesystem::exists(tum);
-  if (!has_track && !std::filesystem::exists(detections))
+// The track file of a kind in `dir` (CSV preferred), or empty.
+std::filesystem::path track_file(const std::filesystem::path& dir, const std::string& stem) {
+  for (const char* ext : {".csv", ".tum"})
+    if (std::filesystem::exists(dir / (stem + ext))) return dir / (stem + ext);
+  return {};
+}
+
+Metrics track_metrics(const Track& track, const Truth& truth, const nlohmann::json& meta, const std::filesystem::path& answer_dir) {
+  Metrics metrics = position_metrics(track, truth);
+  for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
+  for (auto& m : outage_metrics(track, truth, read_outages(answer_dir / "meta.json"))) metrics.push_back(std::move(m));
+  return metrics;
+}
+
+}  // namespace
+
+std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
+  const auto primary = track_file(estimate_dir, "estimate"), causal = track_file(estimate_dir, "estimate_causal");
+  const auto detections = estimate_dir / "detections.csv";
+  if (primary.empty() && !std::filesystem::exists(detections))
     throw InputError(estimate_dir.string(), 0, "", "holds no estimate.csv, estimate.tum or detections.csv");
-  Metrics metrics;
-  if (has_track) {
+  // without estimate.json (an external program's bare track) the track counts as smoothed
+  estimator::EstimateFile file;
+  if (std::filesystem::exists(estimate_dir / "estimate.json")) file = estimator::read_estimate_json(estimate_dir / "estimate.json");
+  if (!causal.empty() && file.primary != estimator::TrackKind::kSmoothed)
+    throw InputError((estimate_dir / "estimate.json").string(), 0, "track",
+                     "estimate_causal.* is given, so estimate.csv must be the smoothed track");
+  std::vector<TrackScore> scores(1);
+  scores[0].kind = file.primary;
+  if (!primary.empty()) {
     const Truth truth = read_truth_csv(answer_dir / "truth.csv");
-    const Track track = read_track(std::filesystem::exists(csv) ? csv : tum);
     const auto meta = read_json_or_null(answer_dir / "meta.json");
-    metrics = position_metrics(track, truth);
-    for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
-    for (auto& m : outage_metrics(track, truth, read_outages(answer_dir / "meta.json"))) metrics.push_back(std::move(m));
-    const auto calibration = read_json_or_null(estimate_dir / "calibration.json");  // read once for both
-    for (auto& m : calibration_metrics(calibration, meta, truth)) metrics.push_back(std::move(m));
-    for (auto& m : solver_metrics(calibration)) metrics.push_back(std::move(m));
+    scores[0].metrics = track_metrics(read_track(primary), truth, meta, answer_dir);
+    for (auto& m : calibration_metrics(file.calibration, meta, truth)) scores[0].metrics.push_back(std::move(m));
+    for (auto& m : solver_metrics(file.diagnostics)) scores[0].metrics.push_back(std::move(m));
+    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(read_track(causal), truth, meta, answer_dir)});
   }
   const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))
-    for (auto& m : detection_metrics(read_disturbance_key(key), read_detections(detections))) metrics.push_back(std::move(m));
-  return metrics;
+    for (auto& m : detection_metrics(read_disturbance_key(key), read_detections(detections))) scores[0].metrics.push_back(std::move(m));
+  return scores;
+}
+
+Metrics score_dirs(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
+  return score_estimate(answer_dir, estimate_dir).front().metrics;
 }
 
 nlohmann::ordered_json metrics_json(const Metrics& metrics) {

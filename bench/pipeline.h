@@ -9,6 +9,7 @@
 
 #include "bench/metrics.h"
 #include "common/board_log.h"
+#include "estimator/estimate.h"
 #include "estimator/recording_driver.h"
 #include "sim/scenario.h"
 
@@ -48,7 +49,7 @@ struct EstimateResult {
 // GNSS outages of a recording, from its meta.json (none when absent).
 std::vector<Interval> read_outages(const std::filesystem::path& meta_file);
 
-// Runs a built-in estimator on a recording; writes estimate.csv, estimate.tum, calibration.json.
+// Runs a built-in estimator on a recording; writes its estimate (write_estimate).
 // progress: the driver's stages, then "writing" (0 as it starts, 1 when the files are in place).
 EstimateResult estimate_dir(const std::string& estimator, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {},
@@ -57,6 +58,19 @@ EstimateResult estimate_dir(const std::string& estimator, const std::filesystem:
 // Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against the answer
 // folder's truth.csv (and the outages and answer key in its meta.json).
 Metrics score_dirs(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir);
+
+// The scores of every track an estimate holds: the primary track (estimate.csv or .tum, with
+// the calibration, solver and detection scores) first, then the causal track
+// (estimate_causal.*) when both are given. Without estimate.json the track counts as smoothed.
+struct TrackScore {
+  estimator::TrackKind kind = estimator::TrackKind::kSmoothed;
+  Metrics metrics;
+};
+std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir);
+
+// Writes an estimate: estimate.csv and estimate.tum (the primary track), estimate_causal.*
+// (the causal track beside a smoothed one), detections.csv, estimate.json.
+void write_estimate(const std::filesystem::path& out_dir, const estimator::Estimate& estimate);
 
 nlohmann::ordered_json metrics_json(const Metrics& metrics);
 

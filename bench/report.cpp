@@ -15,7 +15,9 @@
 #include "bench/svg_plot.h"
 #include "common/board_datasheet.h"
 #include "common/recording_io.h"
+#include "bench/calibration_errors.h"
 #include "common/track_io.h"
+#include "estimator/estimate_io.h"
 #include "common/truth_io.h"
 #include "sim/scenario.h"
 
@@ -63,33 +65,29 @@ nlohmann::json read_json(const std::filesystem::path& path) {
   return in ? nlohmann::json::parse(in, nullptr, false) : nlohmann::json();
 }
 
-// Estimated accelerometer calibration against the answer key. On a parallel board the
-// offset the seed's method finds includes the mean gravity projection, so the "true" offset
-// shown is zero + sensitivity * mean(f_b) / g0.
+// Estimated calibration against the answer key (calibration_errors.h: a parallel board's
+// accelerometer offsets are compared with the true zero plus the mean gravity projection).
 std::string calibration_section(const std::vector<std::string>& estimators, const std::filesystem::path& dir, const Truth& truth) {
   const auto meta = read_json(dir / "answer" / "meta.json");
-  if (!meta.is_object() || !meta.contains("answer_key")) return "";
-  Vec3 mean_f = Vec3::Zero();
-  for (const auto& s : truth.samples) mean_f += s.f_b;
-  mean_f /= static_cast<double>(truth.samples.size());
-  const auto& key = meta["answer_key"];
   std::vector<std::vector<std::string>> rows;
-  const char* axes[3] = {"x", "y", "z"};
   for (const auto& name : estimators) {
-    const auto cal = read_json(dir / name / "calibration.json");
-    if (!cal.is_object() || !cal.contains("accel")) continue;
-    for (int a = 0; a < 3; ++a) {
-      const auto& c = cal["accel"][axes[a]];
-      const double true_scale = key["accel_scale_mps2_per_count"][a].get<double>();
-      const double true_offset = key["accel"]["zero_counts"][a].get<double>() +
-                                 key["accel"]["counts_per_unit"][a].get<double>() * mean_f[a] / kStandardGravity_mps2;
-      rows.push_back({name, axes[a], fmt::format("{:.6f}", c["scale_mps2_per_count"].get<double>()), fmt::format("{:.6f}", true_scale),
-                      fmt::format("{:.2f}", c["offset_counts"].get<double>()), fmt::format("{:.2f}", true_offset)});
+    if (!std::filesystem::exists(dir / name / "estimate.json")) continue;
+    estimator::EstimateFile file;
+    try {
+      file = estimator::read_estimate_json(dir / name / "estimate.json");
+    } catch (const std::exception&) {
+      continue;  // a malformed external estimate is reported on the scoreboard
     }
+    for (const auto& e : calibration_errors(file.calibration, meta, truth))
+      rows.push_back({name, e.triad + " " + e.axis, fmt::format("{:.6g} +- {:.2g}", e.estimated_scale, e.scale_sigma),
+                      fmt::format("{:.6g}", e.true_scale), fmt::format("{:.2f} +- {:.2f}", e.estimated_bias_counts, e.bias_sigma_counts),
+                      fmt::format("{:.2f}", e.true_bias_counts)});
   }
   if (rows.empty()) return "";
   return "<h3>Calibration against the answer key</h3>\n" +
-         html_table({"estimator", "accel axis", "scale (m/s^2/count)", "true scale", "offset (counts)", "true offset incl. mean gravity"}, rows);
+         html_table({"estimator", "axis", "scale (SI/count) +- 1 sigma", "true scale", "bias (counts) +- 1 sigma",
+                     "true bias (at the estimator's datum)"},
+                    rows);
 }
 
 // Where the scenario has magnetic disturbances: the timeline (true heading error, the

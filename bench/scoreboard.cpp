@@ -32,7 +32,7 @@ ScoreTable score_table(const SuiteResult& result) {
   std::map<std::pair<std::string, std::string>, std::vector<const RunResult*>> groups;
   std::vector<std::string> metric_names;
   for (const auto& r : result.runs) {
-    const auto key = std::make_pair(r.scenario, r.estimator);
+    const auto key = std::make_pair(r.scenario, r.label());
     if (!groups.count(key)) keys.push_back(key);
     groups[key].push_back(&r);
   }
@@ -74,7 +74,7 @@ ScoreTable score_table(const SuiteResult& result) {
     table.rows.push_back(std::move(row));
   }
   for (const auto& r : result.runs)
-    if (!r.error.empty()) table.failures.push_back(fmt::format("{} / {} / seed {}: {}", r.scenario, r.estimator, r.seed, r.error));
+    if (!r.error.empty()) table.failures.push_back(fmt::format("{} / {} / seed {}: {}", r.scenario, r.label(), r.seed, r.error));
   return table;
 }
 

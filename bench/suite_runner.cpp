@@ -64,6 +64,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
   timing = {job.scenario.name, job.seed, job.scenario.duration_s, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
   for (const auto& name : options.plan.estimators) {
     RunResult run{job.scenario.name, name, job.seed, {}, {}};
+    std::vector<TrackScore> scores;
     try {
       const auto out = dir / name;
       auto start = std::chrono::steady_clock::now();
@@ -73,12 +74,21 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
         estimate_dir(name, recording, out);
       timing.estimate_s += seconds_since(start);
       start = std::chrono::steady_clock::now();
-      run.metrics = score_dirs(answer, out);
+      scores = score_estimate(answer, out);
       timing.score_s += seconds_since(start);
     } catch (const std::exception& e) {
       run.error = e.what();
     }
-    runs.push_back(std::move(run));
+    if (scores.empty()) {
+      runs.push_back(std::move(run));
+      continue;
+    }
+    for (auto& score : scores) {  // one result per track, the primary first
+      RunResult scored = run;
+      scored.track = estimator::track_kind_name(score.kind);
+      scored.metrics = std::move(score.metrics);
+      runs.push_back(std::move(scored));
+    }
   }
 }
 
@@ -158,7 +168,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
 std::string results_json(const SuiteResult& result) {
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
   for (const auto& r : result.runs) {
-    nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", "offline"}};
+    nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", r.track}};
     if (r.error.empty())
       j["metrics"] = metrics_json(r.metrics);  // NaN (undefined metric) is written as null
     else
@@ -179,7 +189,7 @@ SuiteResult read_results_json(const std::filesystem::path& path) {
                    plan.at("seeds").get<int>()};
     for (const auto& r : j.at("runs")) {
       RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
-                    r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string())};
+                    r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string()), r.value("track", std::string("smoothed"))};
       if (r.contains("metrics"))
         for (const auto& [name, value] : r.at("metrics").items())
           run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
@@ -197,7 +207,7 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   auto same_plan = [&](const RunPlan& p) {
     return p.scenarios == plan.scenarios && p.estimators == plan.estimators && p.seeds == plan.seeds;
   };
-  std::map<std::tuple<std::size_t, std::uint64_t, std::size_t>, RunResult> ordered;
+  std::map<std::tuple<std::size_t, std::uint64_t, std::size_t, std::string>, RunResult> ordered;
   auto index_of = [](const std::vector<std::string>& list, const std::string& name) {
     return static_cast<std::size_t>(std::find(list.begin(), list.end(), name) - list.begin());
   };
@@ -205,9 +215,11 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   for (const auto& shard : shards) {
     if (!same_plan(shard.plan)) throw InputError("merge: the results come from different plans (scenarios, estimators, seeds)");
     for (const auto& r : shard.runs) {
-      const auto key = std::make_tuple(index_of(names, r.scenario), r.seed, index_of(plan.estimators, r.estimator));
+      // a smoothed track (key "") sorts before the causal one beside it
+      const auto key = std::make_tuple(index_of(names, r.scenario), r.seed, index_of(plan.estimators, r.estimator),
+                                       r.track == "smoothed" ? std::string() : r.track);
       if (!ordered.emplace(key, r).second)
-        throw InputError(fmt::format("merge: {} / {} / seed {} appears in two shards", r.scenario, r.estimator, r.seed));
+        throw InputError(fmt::format("merge: {} / {} / seed {} appears in two shards", r.scenario, r.label(), r.seed));
     }
   }
   SuiteResult merged;

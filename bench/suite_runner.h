@@ -35,6 +35,10 @@ struct RunResult {
   std::uint64_t seed = 0;
   Metrics metrics;
   std::string error;  // set when the estimator failed; metrics then empty
+  std::string track = "smoothed";  // which of the estimate's tracks: smoothed | causal
+  // The name the scoreboard, the gate and the baseline know the run by: the estimator's, with
+  // ":causal" for its causal track.
+  std::string label() const { return track == "causal" ? estimator + ":causal" : estimator; }
 };
 
 struct JobTiming {

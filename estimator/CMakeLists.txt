@@ -12,6 +12,7 @@ add_library(navbench_estimator
   parallel_double_solver.cpp
   recording_driver.cpp
   start_frame.cpp
+  estimate_io.cpp
   static_calibration.cpp
   registry.cpp
   thesis_parallel_double.cpp)

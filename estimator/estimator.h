@@ -1,33 +1,19 @@
 #pragma once
 // The estimator contract. An estimator sees only what a real user has: the board's
 // datasheet, the session facts, the board log slots in time order and the reference points;
-// never truth or the answer key. finish() returns the offline track (interpolated or
-// smoothed, using every fix) and the calibration it found.
+// never truth or the answer key. finish() returns the typed estimate (estimate.h): its
+// causal and/or smoothed track, the calibration it found, detections, diagnostics.
 #include <memory>
 #include <string>
 #include <vector>
-
-#include <nlohmann/json.hpp>
 
 #include "common/board_datasheet.h"
 #include "common/board_log.h"
 #include "common/recording.h"
 #include "common/track.h"
+#include "estimator/estimate.h"
 
 namespace navbench::estimator {
-
-// A disturbance detector's verdict on one board sample.
-struct Detection {
-  TimeNs t_ns = 0;
-  double score = 0.0;  // test statistic over its threshold: > 1 means flagged (1)
-  bool flagged = false;
-};
-
-struct Estimate {
-  Track track;                    // offline track (empty for a pure detector)
-  std::vector<Detection> detections;  // magnetic-disturbance flags (detectors only)
-  nlohmann::ordered_json calibration = nlohmann::ordered_json::object();  // what it estimated
-};
 
 // A GNSS fix converted into the session's ENU frame (recording.json gives the origin).
 struct GnssPosition {

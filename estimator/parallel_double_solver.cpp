@@ -86,13 +86,17 @@ AxisCalibration solve_axis(const ParallelDoubleProblem& pb, const ParallelDouble
 
 }  // namespace
 
-nlohmann::ordered_json axis_calibration_json(const AxisCalibration& c, bool with_condition) {
-  nlohmann::ordered_json j = {{"scale_mps2_per_count", c.scale_mps2_per_count},
-                              {"offset_counts", c.offset_counts},
-                              {"scale_sigma_mps2_per_count", c.scale_sigma},
-                              {"offset_sigma_counts", c.offset_sigma_counts}};
-  if (with_condition) j["condition"] = c.condition;
-  return j;
+TriadCalibration accel_calibration(const std::array<AxisCalibration, 3>& axes, BiasDatum datum) {
+  TriadCalibration t;
+  for (int a = 0; a < 3; ++a) {
+    const AxisCalibration& c = axes[static_cast<std::size_t>(a)];
+    t.bias_counts[a] = c.offset_counts;
+    t.bias_sigma_counts[a] = c.offset_sigma_counts;
+    t.scale_si_per_count[a] = c.scale_mps2_per_count;
+    t.scale_sigma_si_per_count[a] = c.scale_sigma;
+  }
+  t.datum = datum;
+  return t;
 }
 
 ParallelDoubleSolution solve_parallel_double(const ParallelDoubleProblem& pb, const ParallelDoubleOptions& opt) {

@@ -13,10 +13,9 @@
 #include <array>
 #include <vector>
 
-#include <nlohmann/json.hpp>
-
 #include "common/frames.h"
 #include "common/recording.h"
+#include "estimator/estimate.h"
 
 namespace navbench::estimator {
 
@@ -37,9 +36,8 @@ struct AxisCalibration {
   double condition = 0.0;             // condition number of the weighted problem (1)
 };
 
-// One axis's calibration as calibration.json writes it ("accel": {"x": {...}}); with or
-// without the condition number.
-nlohmann::ordered_json axis_calibration_json(const AxisCalibration& c, bool with_condition);
+// The three axes' calibrations as the typed estimate's accelerometer triad.
+TriadCalibration accel_calibration(const std::array<AxisCalibration, 3>& axes, BiasDatum datum);
 
 struct ParallelDoubleProblem {
   double dt_s = 0.0;                  // sample interval (s)

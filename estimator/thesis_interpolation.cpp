@@ -44,19 +44,20 @@ std::vector<Quat> filter_attitudes(const BoardReadings& readings, const std::vec
   return out;
 }
 
-nlohmann::ordered_json calibration_json(const InterpolationSolution& solution, bool free_board) {
-  nlohmann::ordered_json j;
-  const char* names[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    const auto& c = solution.axes[static_cast<std::size_t>(a)];
-    j["accel"][names[a]] = axis_calibration_json(c, false);
-  }
+// A parallel board's offsets hold the mean gravity projection (q carries gravity); a free
+// board's gravity is its own unknown.
+void fill_calibration(const InterpolationSolution& solution, bool free_board, Estimate& estimate) {
+  estimate.calibration.accel = accel_calibration(solution.axes, free_board ? BiasDatum::kZeroInput : BiasDatum::kMeanInput);
   if (free_board) {
-    j["gravity_n_mps2"] = {solution.gravity_n.x(), solution.gravity_n.y(), solution.gravity_n.z()};
-    j["gravity_sigma_n_mps2"] = {solution.gravity_sigma_n.x(), solution.gravity_sigma_n.y(), solution.gravity_sigma_n.z()};
+    estimate.calibration.gravity_n_mps2 = solution.gravity_n;
+    estimate.calibration.gravity_sigma_n_mps2 = solution.gravity_sigma_n;
   }
-  j["solver"] = {{"condition", solution.condition}, {"iterations", solution.iterations}, {"converged", solution.converged}, {"worst_misfit_m", solution.worst_misfit_m}};
-  return j;
+  Diagnostics& d = estimate.diagnostics;
+  d.condition = solution.condition;
+  d.iterations = solution.iterations;
+  d.converged = solution.converged;
+  d.worst_misfit_m = solution.worst_misfit_m;
+  d.cost = solution.cost;
 }
 
 // The parallel board's offset prior: what it reads at rest at the start (q carries gravity).
@@ -154,15 +155,16 @@ Estimate ThesisInterpolation::finish() {
     throw SolveError(fmt::format("{}: {}", name_, e.what()));
   }
   Estimate estimate;
-  estimate.track.samples.reserve(solution.path_n.size());
+  Track& track = estimate.smoothed.emplace();  // through every fix: an interpolation
+  track.samples.reserve(solution.path_n.size());
   for (std::size_t k = 0; k < solution.path_n.size(); ++k) {
     // the attitude at s_k is the one at the end of sample k (the track of a free board has it)
     std::optional<Quat> q_nb;
     if (!pb.q_nb.empty()) q_nb = frame.attitude_to_enu(pb.q_nb[std::min(k, pb.q_nb.size() - 1)]);
-    estimate.track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), q_nb});
+    track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), q_nb});
   }
-  estimate.calibration = calibration_json(solution, free_board_);
-  estimate.calibration["start_heading_deg"] = frame.heading_rad() / kRad;
+  fill_calibration(solution, free_board_, estimate);
+  estimate.diagnostics.start_heading_deg = frame.heading_rad() / kRad;
   return estimate;
 }
 

@@ -15,14 +15,8 @@ constexpr int kAccel[3] = {static_cast<int>(LogColumn::kAccelX), static_cast<int
                            static_cast<int>(LogColumn::kAccelZ)};
 constexpr int kTemperature = static_cast<int>(LogColumn::kTemperature);
 
-nlohmann::ordered_json calibration_json(const ParallelDoubleSolution& solution) {
-  nlohmann::ordered_json j;
-  const char* names[3] = {"x", "y", "z"};
-  for (int a = 0; a < 3; ++a) {
-    const auto& c = solution.axes[static_cast<std::size_t>(a)];
-    j["accel"][names[a]] = axis_calibration_json(c, true);
-  }
-  return j;
+Vec3 axis_conditions(const ParallelDoubleSolution& solution) {
+  return {solution.axes[0].condition, solution.axes[1].condition, solution.axes[2].condition};
 }
 
 }  // namespace
@@ -64,7 +58,9 @@ Estimate ThesisParallelDouble::finish() {
   const auto& logged = samples_.rows();
   const std::size_t static_n = static_start_samples(logged.size(), session_.duration_s, options_.static_start_s, "thesis-parallel-double");
   const StaticMeans at_rest = static_means(BoardReadings(sheet_, Vec3::Zero()), logged, static_n);
-  const StartFrame frame(known.start_n, start_heading_rad(at_rest.f_b, at_rest.b_b, session_, false));
+  const StartFrame frame(known.start_n, options_.known_positions_in_board_frame
+                                            ? 0.0
+                                            : start_heading_rad(at_rest.f_b, at_rest.b_b, session_, false));
   known = in_start_frame(std::move(known), frame);
   pb.v0_n = frame.vector_to_start(session_.v0_n);
   pb.start_n = known.start_n;
@@ -72,12 +68,13 @@ Estimate ThesisParallelDouble::finish() {
 
   const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
   Estimate estimate;
-  estimate.track.samples.reserve(solution.path_n.size());
+  Track& track = estimate.smoothed.emplace();  // through every fix: an interpolation
+  track.samples.reserve(solution.path_n.size());
   for (std::size_t k = 0; k < solution.path_n.size(); ++k)
-    estimate.track.samples.push_back(
-        {from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), std::nullopt});
-  estimate.calibration = calibration_json(solution);
-  estimate.calibration["start_heading_deg"] = frame.heading_rad() * 180.0 / std::numbers::pi;
+    track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), std::nullopt});
+  estimate.calibration.accel = accel_calibration(solution.axes, BiasDatum::kMeanInput);  // gravity is in the offsets
+  estimate.diagnostics.axis_condition = axis_conditions(solution);
+  estimate.diagnostics.start_heading_deg = frame.heading_rad() * 180.0 / std::numbers::pi;
   return estimate;
 }
 

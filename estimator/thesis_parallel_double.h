@@ -17,6 +17,7 @@ struct ThesisParallelDoubleOptions {
   bool gnss_fixes = false;             // use GNSS fixes as known positions too
   double gnss_sigma_m = 2.0;           // assumed GNSS error per coordinate, 1 sigma (m)
   double static_start_s = 1.0;         // the recording starts at rest this long (s): the start heading
+  bool known_positions_in_board_frame = false;  // the fixes are in the board's frame (the seed's own call), not ENU
   template <class V> void visit(V& v) {
     v("solver", solver, "least-squares solver");
     v("temperature_correction", temperature_correction, "apply the seed's eq 4.12 first");
@@ -24,6 +25,8 @@ struct ThesisParallelDoubleOptions {
     v("gnss_fixes", gnss_fixes, "use GNSS fixes as known positions too");
     v("gnss_sigma_m", gnss_sigma_m, "assumed GNSS error per coordinate, 1 sigma (m)", 0.01, 100.0);
     v("static_start_s", static_start_s, "the recording starts at rest for this long (s): the start heading", 0.01, 600.0);
+    v("known_positions_in_board_frame", known_positions_in_board_frame,
+      "the reference points are in the board's frame at the start (the seed's own call), not ENU: no turn");
   }
 };
 

@@ -37,7 +37,8 @@ navbench_test(test_estimator
   estimator/interpolation_pass_test.cpp
   estimator/interpolation_solver_test.cpp
   estimator/mag_calibration_test.cpp
-  estimator/thesis_interpolation_scenario_test.cpp)
+  estimator/thesis_interpolation_scenario_test.cpp
+  estimator/estimate_io_test.cpp)
 target_link_libraries(test_estimator PRIVATE TBB::tbb)  # the pass's tests pick the thread count
 navbench_test(test_bench
   bench/cli_test.cpp
@@ -50,7 +51,8 @@ navbench_test(test_bench
   bench/detection_metrics_test.cpp
   bench/allan_test.cpp
   bench/metamorphic_test.cpp
-  bench/docs_test.cpp)
+  bench/docs_test.cpp
+  bench/calibration_errors_test.cpp)
 add_dependencies(test_bench navbench)
 
 # The layer rules (cmake/NavbenchLayers.cmake): a probe estimator that reaches the truth

@@ -35,7 +35,7 @@ void add_estimate(CLI::App& app, Action& action) {
     std::string in, estimator, out, options;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum, calibration.json");
+  CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum (and estimate_causal.* beside a smoothed track), estimate.json");
   sub->add_option("--in", opt->in, "recording folder (board.log, recording.json, ...), or a simulation's output (its recording/ is used)")->required();
   sub->add_option("--estimator", opt->estimator, "estimator name (navbench list estimators)")->required();
   sub->add_option("--out", opt->out, "output directory")->required();

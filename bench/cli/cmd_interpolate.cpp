@@ -41,6 +41,7 @@ void add_interpolate(CLI::App& app, Action& action) {
       const BoardDatasheet sheet = load_board_datasheet_by_name(opt->board);
       estimator::ThesisParallelDoubleOptions options;
       options.smooth = opt->smooth;
+      options.known_positions_in_board_frame = true;  // the seed's call gives them in the board's frame
       estimator::ThesisParallelDouble method(options);
       method.start(sheet, {opt->board, opt->duration_s, v0});
       BoardLogReader reader(opt->log);
@@ -55,16 +56,16 @@ void add_interpolate(CLI::App& app, Action& action) {
       const auto estimate = method.finish();
       std::cout << fmt::format("{} samples, smooth size {}\n", reader.report().samples, opt->smooth);
       std::cout << fmt::format("{:<4} {:>22} {:>16} {:>12}\n", "axis", "scale (m/s^2/count)", "offset (counts)", "+- (counts)");
-      for (const char* axis : {"x", "y", "z"}) {
-        const auto& c = estimate.calibration["accel"][axis];
-        std::cout << fmt::format("{:<4} {:>22.8f} {:>16.4f} {:>12.4f}\n", axis, c["scale_mps2_per_count"].get<double>(),
-                                 c["offset_counts"].get<double>(), c["offset_sigma_counts"].get<double>());
-      }
-      const auto& last = estimate.track.samples.back();
-      std::cout << fmt::format("path: {} points, ends at ({:.3f}, {:.3f}, {:.3f}) m\n", estimate.track.samples.size(),
-                               last.p_n.x(), last.p_n.y(), last.p_n.z());
+      const estimator::TriadCalibration& c = *estimate.calibration.accel;
+      for (int a = 0; a < 3; ++a)
+        std::cout << fmt::format("{:<4} {:>22.8f} {:>16.4f} {:>12.4f}\n", "xyz"[a], c.scale_si_per_count[a], c.bias_counts[a],
+                                 c.bias_sigma_counts[a]);
+      const Track& path = *estimate.smoothed;
+      const auto& last = path.samples.back();
+      std::cout << fmt::format("path: {} points, ends at ({:.3f}, {:.3f}, {:.3f}) m\n", path.samples.size(), last.p_n.x(),
+                               last.p_n.y(), last.p_n.z());
       if (!opt->out.empty()) {
-        write_track_csv(opt->out, estimate.track);
+        write_track_csv(opt->out, path);
         std::cout << "path written to " << opt->out << "\n";
       }
       return 0;

@@ -13,8 +13,10 @@ using testing::fresh_dir;
 using testing::read_file;
 using testing::run_navbench;
 
-nlohmann::json run_with(const std::string& name, const std::string& command, const std::string& extra = "") {
+nlohmann::json run_with(const std::string& name, const std::string& command, const std::string& extra = "",
+                        std::filesystem::path* out_dir = nullptr) {
   const auto dir = fresh_dir("external_" + name);
+  if (out_dir) *out_dir = dir;
   const auto r = run_navbench("run --scenarios trolley_out_and_back --quiet --out " + dir.string() +
                               " --estimators thesis-parallel-double --estimator-name " + name + " --estimator-cmd '" + command +
                               "' " + extra);
@@ -77,6 +79,41 @@ TEST(ExternalEstimator, SeesTheRecordingAndNoTruthFile) {
   EXPECT_TRUE(std::filesystem::exists(dir / "runs" / "thesis_out_and_back" / "seed1" / "answer" / "truth.csv"));
   const auto results = nlohmann::json::parse(read_file(dir / "results.json"));
   EXPECT_GT(results["runs"][1]["metrics"]["max_error_m"].get<double>(), 1.0);
+}
+
+// An external program may give a smoothed and a causal track and a typed estimate.json:
+// both tracks are scored (track: smoothed | causal), the scoreboard lists NAME:causal, and the
+// calibration it reports is compared with the answer key.
+TEST(ExternalEstimator, BothTracksAndTheTypedCalibrationAreScored) {
+  const std::string json =
+      R"({\"track\": \"smoothed\", \"calibration\": {\"accel\": {\"bias_counts\": [2040, 2040, 1980], )"
+      R"(\"scale_si_per_count\": [0.07, 0.07, 0.07], \"bias_datum\": \"zero_input\"}}, \"diagnostics\": {\"iterations\": 3}})";
+  const std::string command = "for t in $(seq 0 38); do echo \"$t 0 0 0 0 0 0 1\"; done > {out}/estimate.tum; "
+                              "for t in $(seq 0 38); do echo \"$t 0 20 0 0 0 0 1\"; done > {out}/estimate_causal.tum; "
+                              "echo \"" + json + "\" > {out}/estimate.json";
+  std::filesystem::path dir;
+  const auto results = run_with("two-tracks", command, "", &dir);
+  ASSERT_EQ(results["runs"].size(), 3u) << results.dump(2);
+  const auto& smoothed = results["runs"][1];
+  const auto& causal = results["runs"][2];
+  EXPECT_EQ(smoothed["track"], "smoothed");
+  EXPECT_EQ(causal["track"], "causal");
+  EXPECT_EQ(smoothed["estimator"], "two-tracks");
+  EXPECT_EQ(causal["estimator"], "two-tracks");
+  // the causal track stands 20 m north of the smoothed one
+  EXPECT_GT(causal["metrics"]["ate_rmse_m"].get<double>(), smoothed["metrics"]["ate_rmse_m"].get<double>() + 1.0);
+  EXPECT_TRUE(smoothed["metrics"].contains("cal_accel_x_scale_err_pct"));
+  EXPECT_EQ(smoothed["metrics"]["solver_iterations"], 3.0);
+  EXPECT_FALSE(causal["metrics"].contains("cal_accel_x_scale_err_pct"));
+  const std::string scoreboard = read_file(dir / "scoreboard.md");
+  EXPECT_NE(scoreboard.find("| trolley_out_and_back | two-tracks:causal |"), std::string::npos) << scoreboard;
+  EXPECT_NE(scoreboard.find("| trolley_out_and_back | two-tracks |"), std::string::npos);
+}
+
+TEST(ExternalEstimator, MalformedEstimateJsonIsReportedWithTheField) {
+  const std::string command = "for t in $(seq 0 38); do echo \"$t 0 0 0 0 0 0 1\"; done > {out}/estimate.tum; "
+                              "echo \"{\\\"track\\\": \\\"later\\\"}\" > {out}/estimate.json";
+  expect_reported(run_with("bad-json", command), "malformed estimate.json");
 }
 
 }  // namespace

@@ -165,7 +165,7 @@ TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
   EXPECT_NE(r1.output.find("| thesis_out_and_back | thesis-parallel-double | 3 |"), std::string::npos) << r1.output;
   const auto results = nlohmann::json::parse(read_file(one / "results.json"));
   ASSERT_EQ(results["runs"].size(), 3u);
-  EXPECT_EQ(results["runs"][0]["track"], "offline");
+  EXPECT_EQ(results["runs"][0]["track"], "smoothed");
   EXPECT_TRUE(results["runs"][2]["metrics"].contains("ate_rmse_m"));
   EXPECT_TRUE(std::filesystem::exists(one / "scoreboard.md"));
   EXPECT_TRUE(std::filesystem::exists(one / "timing.json"));

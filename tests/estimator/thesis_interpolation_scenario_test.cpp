@@ -27,8 +27,8 @@ ScenarioRun run(const std::string& scenario_name, std::uint64_t seed, const std:
   ScenarioRun out;
   for (const auto& [name, value] : bench::score_dirs(dir / "rec" / "answer", dir / "est"))
     if (name == "max_error_m") out.max_error_m = value;
-  std::ifstream in(dir / "est" / "calibration.json");
-  out.calibration = nlohmann::json::parse(in);
+  std::ifstream in(dir / "est" / "estimate.json");
+  out.calibration = nlohmann::json::parse(in)["calibration"];
   return out;
 }
 
