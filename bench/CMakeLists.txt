@@ -1,6 +1,8 @@
 # navbench_bench: metrics, pipeline and suite runner; the navbench command; benchmarks.
 add_library(navbench_bench
   allan.cpp
+  scenario.cpp
+  scenario_transform.cpp
   calibration_errors.cpp
   detection_metrics.cpp
   metrics.cpp

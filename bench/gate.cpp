@@ -10,7 +10,7 @@
 #include "bench/scoreboard.h"
 #include "common/data_paths.h"
 #include "common/error.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::bench {
 
@@ -92,8 +92,8 @@ std::string baseline_json(const SuiteResult& result, const Baseline& tolerances)
 std::vector<Regression> find_regressions(const SuiteResult& result, const Baseline* baseline) {
   std::vector<Regression> out;
   const auto now = medians(result);
-  std::vector<sim::ScenarioSpec> scenarios;
-  for (const auto& entry : result.plan.scenarios) scenarios.push_back(sim::load_scenario(entry));
+  std::vector<bench::Scenario> scenarios;
+  for (const auto& entry : result.plan.scenarios) scenarios.push_back(bench::load_scenario(entry));
   // a failure of an estimator with an expectation is a regression; other failures are
   // counted (failed_runs) and gated against the baseline's count
   for (const auto& r : result.runs) {

@@ -47,7 +47,7 @@ nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
           {"bandwidth_hz", t.bandwidth_hz}};
 }
 
-nlohmann::ordered_json gnss_json(const sim::ScenarioSpec& scenario, const sensormodel::SensorRecording& rec) {
+nlohmann::ordered_json gnss_json(const bench::Scenario& scenario, const sensormodel::SensorRecording& rec) {
   nlohmann::ordered_json outages = nlohmann::ordered_json::array();
   if (scenario.gnss.enabled)
     for (const auto& o : scenario.gnss.outages) outages.push_back({o.start_s, o.end_s});
@@ -61,7 +61,7 @@ nlohmann::ordered_json gnss_json(const sim::ScenarioSpec& scenario, const sensor
           {"outages", outages}};
 }
 
-nlohmann::ordered_json meta_json(const sim::ScenarioSpec& scenario, std::uint64_t seed,
+nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t seed,
                                  const sensormodel::SensorRecording& rec) {
   const auto& k = rec.key;
   return {{"scenario", scenario.name},
@@ -103,7 +103,7 @@ std::filesystem::path resolve_answer_dir(const std::filesystem::path& dir) {
   throw InputError(dir.string(), 0, "", "holds no truth.csv (nor answer/truth.csv, nor ../answer/truth.csv): not an answer folder");
 }
 
-SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& out) {
+SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t seed, const std::filesystem::path& out) {
   const SimulationDirs dirs = simulation_dirs(out);
   SimulateResult result;
   auto start = std::chrono::steady_clock::now();
@@ -112,7 +112,7 @@ SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t 
 
   start = std::chrono::steady_clock::now();
   const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
-  const auto recording = sensormodel::record(scenario, truth, preset, seed);
+  const auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
   result.sensors_s = seconds_since(start);
   result.samples = static_cast<long>(recording.samples.size());
 

@@ -11,7 +11,7 @@
 #include "common/board_log.h"
 #include "estimator/estimate.h"
 #include "estimator/recording_driver.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::bench {
 
@@ -36,7 +36,7 @@ std::filesystem::path resolve_recording_dir(const std::filesystem::path& dir);
 std::filesystem::path resolve_answer_dir(const std::filesystem::path& dir);
 
 // Simulates the scenario into simulation_dirs(dir).
-SimulateResult simulate_to_dir(const sim::ScenarioSpec& scenario, std::uint64_t seed, const std::filesystem::path& dir);
+SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t seed, const std::filesystem::path& dir);
 
 struct EstimateResult {
   double wall_s = 0.0;

@@ -19,7 +19,7 @@
 #include "common/track_io.h"
 #include "estimator/estimate_io.h"
 #include "common/truth_io.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::bench {
 namespace {
@@ -164,7 +164,7 @@ std::string all_metrics_table(const SuiteResult& result, const std::string& scen
 }
 
 std::string scenario_section(const RunPlan& plan, const std::string& scenario_name, const std::filesystem::path& out_dir) {
-  const auto scenario = sim::load_scenario(scenario_name);
+  const auto scenario = bench::load_scenario(scenario_name);
   const auto dir = out_dir / "runs" / scenario.name / fmt::format("seed{}", scenario.seed);
   std::string html = fmt::format("<h2>{}</h2>\n<p class=\"note\">{} Seed {}.</p>\n", escape(scenario.name), escape(scenario.description),
                                  scenario.seed);
@@ -264,7 +264,7 @@ std::string report_html(const SuiteResult& result, const std::filesystem::path& 
     html += "</ul>\n";
   }
   for (const auto& scenario : result.plan.scenarios)
-    html += scenario_section(result.plan, scenario, out_dir) + all_metrics_table(result, sim::load_scenario(scenario).name);
+    html += scenario_section(result.plan, scenario, out_dir) + all_metrics_table(result, bench::load_scenario(scenario).name);
   return html + kSelfCheck + "\n</body></html>\n";
 }
 

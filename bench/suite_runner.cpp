@@ -20,13 +20,13 @@
 
 #include "bench/pipeline.h"
 #include "common/error.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::bench {
 namespace {
 
 struct Job {
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   std::uint64_t seed = 0;
 };
 
@@ -95,7 +95,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
 std::vector<Job> plan_jobs(const RunPlan& plan) {
   std::vector<Job> jobs;
   for (const auto& name : plan.scenarios) {
-    const sim::ScenarioSpec scenario = sim::load_scenario(name);
+    const bench::Scenario scenario = bench::load_scenario(name);
     for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});
   }
   return jobs;
@@ -115,7 +115,7 @@ nlohmann::ordered_json plan_json(const RunPlan& plan) {
 
 std::vector<std::string> scenario_names(const RunPlan& plan) {
   std::vector<std::string> names;
-  for (const auto& entry : plan.scenarios) names.push_back(sim::load_scenario(entry).name);
+  for (const auto& entry : plan.scenarios) names.push_back(bench::load_scenario(entry).name);
   return names;
 }
 

@@ -50,5 +50,5 @@ endfunction()
 
 function(navbench_check_layers)
   navbench_forbid_links(navbench_estimator FORBIDDEN navbench_truth navbench_sim navbench_sensormodel mujoco::mujoco)
-  # the sensor model reads plain Truth: no simulator (checked once the settings moved out of sim/)
+  navbench_forbid_links(navbench_sensormodel FORBIDDEN navbench_sim mujoco::mujoco)
 endfunction()

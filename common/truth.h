@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "common/frames.h"
+#include "common/geodetic_origin.h"
 #include "common/time.h"
 
 namespace navbench {
@@ -24,6 +25,8 @@ struct TruthSample {
 struct Truth {
   std::vector<TruthSample> samples;  // strictly increasing t_ns
   double gravity_mps2 = 9.80665;     // local gravity magnitude used by the physics (m/s^2)
+  double duration_s = 0.0;           // length of the recording the truth covers (s)
+  GeodeticOrigin origin;             // where the ENU frame is on Earth
 };
 
 // Truth at time t by interpolation between the neighbouring samples: cubic Hermite for

@@ -4,7 +4,8 @@ add_library(navbench_sensormodel
   board_preset.cpp
   gnss_receiver.cpp
   magnetic_disturbance.cpp
+  sensor_spec.cpp
   triad.cpp)
 target_link_libraries(navbench_sensormodel
-  PUBLIC navbench_common navbench_recording navbench_truth navbench_sim
+  PUBLIC navbench_common navbench_recording navbench_truth
   PRIVATE PkgConfig::GeographicLib navbench_warnings)

@@ -10,6 +10,7 @@
 #include "common/csv.h"
 #include "common/recording_io.h"
 #include "common/earth_field.h"
+#include "common/error.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -45,7 +46,7 @@ struct Sampled {
 class BoardSampler {
  public:
   BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT,
-               const sim::MagneticSpec& magnetic, std::uint64_t seed, double dt_s)
+               const MagneticSpec& magnetic, std::uint64_t seed, double dt_s)
       : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
         accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale, seed, "accel", dt_s),
         gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale, seed, "gyro", dt_s),
@@ -102,12 +103,12 @@ class BoardSampler {
   Streams& streams_;
   Triad accel_, gyro_, mag_;
   Vec3 field_n_uT_;
-  const sim::MagneticSpec& magnetic_;
+  const MagneticSpec& magnetic_;
 };
 
-std::vector<ReferencePoint> reference_points(const sim::ScenarioSpec& scenario, const Truth& truth, RandomStream& rng) {
+std::vector<ReferencePoint> reference_points(const UserFacts& user, const Truth& truth, RandomStream& rng) {
   std::vector<ReferencePoint> points;
-  for (const auto& spec : scenario.reference_points) {
+  for (const auto& spec : user.reference_points) {
     ReferencePoint p;
     p.t_ns = from_seconds(spec.t_s);
     p.sigma_m = spec.sigma_m;
@@ -165,19 +166,20 @@ std::string imu_csv(const SensorRecording& rec, const BoardDatasheet& sheet) {
 
 }  // namespace
 
-SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
+SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const Truth& truth, const BoardPreset& preset,
                        std::uint64_t seed) {
+  if (!(truth.duration_s > 0)) throw InputError("sensor model: the truth states no recording duration (Truth::duration_s)");
   Streams streams(seed);
-  const auto& o = scenario.origin;
-  const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, scenario.date_year);
+  const auto& o = truth.origin;
+  const Vec3 field_n_uT = EarthField().field_n_uT(o.lat_deg, o.lon_deg, o.height_m, sensors.date_year);
   // the board's clock: off by a drawn ppm error, each instant jittered
   const ClockErrors& clock = preset.errors.clock;
   RandomStream clock_rate(seed, "clock.rate"), clock_jitter(seed, "clock.jitter");
   const double ppm = clock.rate_ppm_sigma > 0 ? clock.rate_ppm_sigma * clock_rate.normal() : 0.0;
   const double rate_hz = clock.rate_ppm_sigma > 0 ? preset.datasheet.sample_rate_hz * (1.0 + 1e-6 * ppm) : preset.datasheet.sample_rate_hz;
-  BoardSampler sampler(preset, truth, streams, field_n_uT, scenario.magnetic, seed, 1.0 / rate_hz);
+  BoardSampler sampler(preset, truth, streams, field_n_uT, sensors.magnetic, seed, 1.0 / rate_hz);
   SensorRecording out;
-  const auto count = static_cast<long>(std::llround(scenario.duration_s * rate_hz));
+  const auto count = static_cast<long>(std::llround(truth.duration_s * rate_hz));
   auto sample_time = [&](long k) {
     const double jitter = clock.jitter_s > 0 ? clock.jitter_s * clock_jitter.normal() : 0.0;
     return from_seconds((static_cast<double>(k) + 0.5) / rate_hz + jitter);
@@ -193,22 +195,22 @@ SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, co
   }
   const std::string after = format_board_line(sampler.at(sample_time(count)).sample);
   out.tail_fragment = after.substr(0, after.size() / 3);
-  out.reference_points = reference_points(scenario, truth, streams.reference_points);
-  out.gnss = simulate_gnss(scenario, truth, seed);
+  out.reference_points = reference_points(user, truth, streams.reference_points);
+  out.gnss = simulate_gnss(sensors, truth, seed);
   out.session.board = preset.name;
-  out.session.duration_s = scenario.duration_s;
-  out.session.v0_n = scenario.v0_mps;
+  out.session.duration_s = truth.duration_s;
+  out.session.v0_n = user.v0_mps;
   out.session.has_origin = true;
-  out.session.origin_lat_deg = scenario.origin.lat_deg;
-  out.session.origin_lon_deg = scenario.origin.lon_deg;
-  out.session.origin_height_m = scenario.origin.height_m;
-  out.session.start_utc_s = scenario.gnss.start_utc_s;
-  out.session.date_year = scenario.date_year;
+  out.session.origin_lat_deg = truth.origin.lat_deg;
+  out.session.origin_lon_deg = truth.origin.lon_deg;
+  out.session.origin_height_m = truth.origin.height_m;
+  out.session.start_utc_s = sensors.gnss.start_utc_s;
+  out.session.date_year = sensors.date_year;
   out.key = sampler.key();
   out.key.sample_rate_hz = rate_hz;
   out.key.clock_ppm = ppm;
-  damage_lines(scenario.recorder.damaged_line_rate, seed, out);
-  if (scenario.recorder.imu_csv) out.imu_csv_sheet = preset.datasheet;
+  damage_lines(sensors.recorder.damaged_line_rate, seed, out);
+  if (sensors.recorder.imu_csv) out.imu_csv_sheet = preset.datasheet;
   return out;
 }
 

@@ -12,7 +12,8 @@
 #include "sensormodel/gnss_receiver.h"
 #include "sensormodel/magnetic_disturbance.h"
 #include "sensormodel/triad.h"
-#include "sim/scenario.h"
+#include "common/user_facts.h"
+#include "sensormodel/sensor_spec.h"
 
 namespace navbench::sensormodel {
 
@@ -39,7 +40,9 @@ struct SensorRecording {
   std::optional<BoardDatasheet> imu_csv_sheet;  // write imu.csv through this datasheet
 };
 
-SensorRecording record(const sim::ScenarioSpec& scenario, const Truth& truth, const BoardPreset& preset,
+// The recording of `truth` (which says how long and where) by the board and receiver of
+// `sensors`, with the user's facts; every random draw from streams named by source.
+SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const Truth& truth, const BoardPreset& preset,
                        std::uint64_t seed);
 
 // Writes board.log, reference_points.csv, recording.json, (with GNSS) gnss.nmea and (when

@@ -17,14 +17,14 @@ void date_of_year(double decimal_year, int& year, int& month, int& day) {
   day = day_of_year + 1;
 }
 
-GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, std::uint64_t seed) {
+GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uint64_t seed) {
   GnssRecord out;
-  const sim::GnssSpec& g = scenario.gnss;
+  const GnssSpec& g = sensors.gnss;
   if (!g.enabled) return out;
   RandomStream white(seed, "gnss.white"), correlated(seed, "gnss.correlated");
-  const LocalFrame frame(scenario.origin.lat_deg, scenario.origin.lon_deg, scenario.origin.height_m);
+  const LocalFrame frame(truth.origin.lat_deg, truth.origin.lon_deg, truth.origin.height_m);
   int year = 0, month = 0, day = 0;
-  date_of_year(scenario.date_year, year, month, day);
+  date_of_year(sensors.date_year, year, month, day);
   const double period_s = 1.0 / g.rate_hz;
   const double phi = std::exp(-period_s / g.correlation_time_s);
   const Vec3 sigma_gm(g.correlated_sigma_h_m, g.correlated_sigma_h_m, g.correlated_sigma_v_m);
@@ -32,7 +32,7 @@ GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, 
   // the Gauss-Markov state starts in its steady state
   Vec3 gm;
   for (int i = 0; i < 3; ++i) gm[i] = sigma_gm[i] * correlated.normal();
-  const auto epochs = static_cast<long>(std::floor(scenario.duration_s * g.rate_hz + 1e-9));
+  const auto epochs = static_cast<long>(std::floor(truth.duration_s * g.rate_hz + 1e-9));
   for (long k = 0; k <= epochs; ++k) {
     const double t = static_cast<double>(k) * period_s;
     if (k > 0)

@@ -6,7 +6,7 @@
 
 #include "common/gnss.h"
 #include "common/truth.h"
-#include "sim/scenario.h"
+#include "sensormodel/sensor_spec.h"
 
 namespace navbench::sensormodel {
 
@@ -16,7 +16,7 @@ struct GnssRecord {
   std::vector<Vec3> error_n;      // true error of each fix, ENU (m): the answer key
 };
 
-GnssRecord simulate_gnss(const sim::ScenarioSpec& scenario, const Truth& truth, std::uint64_t seed);
+GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uint64_t seed);
 
 // UTC calendar date of a decimal year (day resolution).
 void date_of_year(double decimal_year, int& year, int& month, int& day);

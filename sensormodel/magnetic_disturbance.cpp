@@ -6,7 +6,7 @@
 
 namespace navbench::sensormodel {
 
-Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n, double min_distance_m) {
+Vec3 dipole_field_uT(const DipoleSpec& dipole, const Vec3& p_n, double min_distance_m) {
   const Vec3 r = p_n - dipole.position_m;
   const double distance = std::max(r.norm(), min_distance_m);
   const Vec3 u = r.norm() > 0 ? Vec3(r / r.norm()) : Vec3(Vec3::UnitZ());
@@ -14,7 +14,7 @@ Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n, double min_
   return 0.1 * (3.0 * m.dot(u) * u - m) / (distance * distance * distance);
 }
 
-Vec3 moving_dipole_position(const sim::MovingDipoleSpec& source, double t_s) {
+Vec3 moving_dipole_position(const MovingDipoleSpec& source, double t_s) {
   const double travel = std::max(source.end_s - source.start_s, 1e-9);
   double u = 0.0;
   if (source.repeat_s > 0 && t_s > source.start_s) {
@@ -30,7 +30,7 @@ Vec3 moving_dipole_position(const sim::MovingDipoleSpec& source, double t_s) {
   return source.from_m + u * (source.to_m - source.from_m);
 }
 
-Vec3 disturbance_field_uT(const sim::MagneticSpec& spec, const Vec3& p_n, double t_s, const Quat& q_nb) {
+Vec3 disturbance_field_uT(const MagneticSpec& spec, const Vec3& p_n, double t_s, const Quat& q_nb) {
   Vec3 sum = Vec3::Zero();
   for (const auto& d : spec.dipoles) sum += dipole_field_uT(d, p_n);
   for (const auto& line : spec.structures) {

@@ -8,17 +8,17 @@
 #include <vector>
 
 #include "common/frames.h"
-#include "sim/scenario.h"
+#include "sensormodel/sensor_spec.h"
 
 namespace navbench::sensormodel {
 
 // Dipole field at p_n (uT, ENU); closer than min_distance_m (a source's size: a car, a
 // door frame) the distance is held there.
-Vec3 dipole_field_uT(const sim::DipoleSpec& dipole, const Vec3& p_n, double min_distance_m = 0.05);
+Vec3 dipole_field_uT(const DipoleSpec& dipole, const Vec3& p_n, double min_distance_m = 0.05);
 // Where a moving source is at time t (ENU, m).
-Vec3 moving_dipole_position(const sim::MovingDipoleSpec& source, double t_s);
+Vec3 moving_dipole_position(const MovingDipoleSpec& source, double t_s);
 // Every source's field at the board (position p_n, attitude q_nb, time t), ENU (uT).
-Vec3 disturbance_field_uT(const sim::MagneticSpec& spec, const Vec3& p_n, double t_s = 0.0, const Quat& q_nb = Quat::Identity());
+Vec3 disturbance_field_uT(const MagneticSpec& spec, const Vec3& p_n, double t_s = 0.0, const Quat& q_nb = Quat::Identity());
 
 // Heading change (deg, wrapped to +-180) that a disturbance adds to the Earth field's.
 double heading_error_deg(const Vec3& earth_n_uT, const Vec3& disturbance_n_uT);

@@ -5,8 +5,7 @@ add_library(navbench_sim
   path.cpp
   rk4_stepper.cpp
   route.cpp
-  scenario.cpp
-  scenario_transform.cpp
+  physics_spec.cpp
   simulate.cpp
   walker.cpp
   wander.cpp)

@@ -10,7 +10,7 @@
 #include "common/random_stream.h"
 #include "sim/kinematics.h"
 #include "sim/path.h"
-#include "sim/scenario.h"
+#include "sim/physics_spec.h"
 #include "sim/wander.h"
 
 namespace navbench::sim {

@@ -7,7 +7,7 @@
 #include "common/frames.h"
 #include "sim/kinematics.h"
 #include "sim/route.h"
-#include "sim/scenario.h"
+#include "sim/physics_spec.h"
 
 namespace navbench::sim {
 

@@ -17,8 +17,8 @@ double local_gravity_mps2(const GeodeticOrigin& origin) {
 namespace {
 
 // The trolley is the walker's model without gait, on a stiff mount that follows the floor.
-ScenarioSpec as_walker(const ScenarioSpec& spec) {
-  ScenarioSpec out = spec;
+PhysicsSpec as_walker(const PhysicsSpec& spec) {
+  PhysicsSpec out = spec;
   WalkerSpec& w = out.walker;
   w.bob_m = w.sway_m = w.surge_m = 0.0;
   w.tilt_wander_deg = spec.trolley.floor_tilt_deg;
@@ -31,8 +31,8 @@ ScenarioSpec as_walker(const ScenarioSpec& spec) {
 // The runner is the walker at running cadence with a larger bob and surge: the gait's
 // amplitudes grow with speed up to 1.5 times, so 0.027 m becomes a 4 cm bob (8 cm peak to
 // peak, about 1.2 g at 2.7 Hz), as measured on runners' centre of mass.
-ScenarioSpec as_runner(const ScenarioSpec& spec) {
-  ScenarioSpec out = spec;
+PhysicsSpec as_runner(const PhysicsSpec& spec) {
+  PhysicsSpec out = spec;
   WalkerSpec& w = out.walker;
   w.running = true;
   w.bob_m = std::max(w.bob_m, 0.027);
@@ -41,8 +41,8 @@ ScenarioSpec as_runner(const ScenarioSpec& spec) {
 }
 
 // The car is the trolley's stiff mount on the road, with the body's roll and pitch.
-ScenarioSpec as_car(const ScenarioSpec& spec) {
-  ScenarioSpec out = spec;
+PhysicsSpec as_car(const PhysicsSpec& spec) {
+  PhysicsSpec out = spec;
   WalkerSpec& w = out.walker;
   w.bob_m = w.sway_m = w.surge_m = 0.0;
   w.hold = "flat";
@@ -56,7 +56,9 @@ ScenarioSpec as_car(const ScenarioSpec& spec) {
 
 }  // namespace
 
-Truth simulate(const ScenarioSpec& spec, std::uint64_t seed) {
+namespace {
+
+Truth simulate_platform(const PhysicsSpec& spec, std::uint64_t seed) {
   const double g = local_gravity_mps2(spec.origin);
   if (spec.platform == "walker") return simulate_walker(spec, seed, g);
   if (spec.platform == "trolley") return simulate_walker(as_walker(spec), seed, g);
@@ -65,9 +67,20 @@ Truth simulate(const ScenarioSpec& spec, std::uint64_t seed) {
   throw InputError(spec.file, 0, "platform", "unknown platform '" + spec.platform + "'");
 }
 
+}  // namespace
+
+Truth simulate(const PhysicsSpec& spec, std::uint64_t seed) {
+  Truth truth = simulate_platform(spec, seed);
+  truth.duration_s = spec.duration_s;
+  truth.origin = spec.origin;
+  return truth;
+}
+
 Truth decimate(const Truth& truth, double rate_hz) {
   Truth out;
   out.gravity_mps2 = truth.gravity_mps2;
+  out.duration_s = truth.duration_s;
+  out.origin = truth.origin;
   const TimeNs period_ns = from_seconds(1.0 / rate_hz);
   const TimeNs end_ns = truth.samples.back().t_ns;
   const auto& in = truth.samples;

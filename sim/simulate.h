@@ -3,7 +3,7 @@
 #include <cstdint>
 
 #include "common/truth.h"
-#include "sim/scenario.h"
+#include "sim/physics_spec.h"
 
 namespace navbench::sim {
 
@@ -11,7 +11,7 @@ namespace navbench::sim {
 double local_gravity_mps2(const GeodeticOrigin& origin);
 
 // Truth at every physics step over [0, duration].
-Truth simulate(const ScenarioSpec& spec, std::uint64_t seed);
+Truth simulate(const PhysicsSpec& spec, std::uint64_t seed);
 
 // Every `1 / rate_hz` seconds from 0 to the end (for truth.csv).
 Truth decimate(const Truth& truth, double rate_hz);

@@ -39,7 +39,7 @@ struct JointReference {
 
 class WalkerReference {
  public:
-  WalkerReference(const ScenarioSpec& spec, std::uint64_t seed)
+  WalkerReference(const PhysicsSpec& spec, std::uint64_t seed)
       : path_(spec.path),
         gait_rng_(seed, "walker.gait"),
         wander_rng_(seed, "walker.hand_wander"),
@@ -256,7 +256,7 @@ namespace {
 // profile, integrated exactly over each step; without a profile it stays at its start value.
 class BoardThermal {
  public:
-  explicit BoardThermal(const ScenarioSpec& spec)
+  explicit BoardThermal(const PhysicsSpec& spec)
       : ambient_(spec.ambient), tau_s_(spec.thermal_time_constant_s), temperature_degC_(spec.temperature_degC) {}
   double at(double t_s) {
     if (ambient_.empty()) return temperature_degC_;
@@ -307,7 +307,7 @@ class CachedReference {
 // Reads the board's truth from MuJoCo's sensors (which describe d->time).
 class TruthReader {
  public:
-  TruthReader(const mjModel* m, const ScenarioSpec& spec)
+  TruthReader(const mjModel* m, const PhysicsSpec& spec)
       : acc_(sensor_address(m, "imu_acc")), gyro_(sensor_address(m, "imu_gyro")), pos_(sensor_address(m, "imu_pos")),
         quat_(sensor_address(m, "imu_quat")), vel_(sensor_address(m, "imu_vel")), thermal_(spec),
         z0_m_(spec.path.start.z()), floor_height_m_(spec.floor_height_m) {}
@@ -342,7 +342,7 @@ class TruthReader {
 
 }  // namespace
 
-Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravity_mps2) {
+Truth simulate_walker(const PhysicsSpec& spec, std::uint64_t seed, double gravity_mps2) {
   const TimeNs dt_ns = from_seconds(spec.physics_dt_s);
   const ModelPtr model = load_mjcf_string(walker_mjcf(spec.walker, to_seconds(dt_ns), gravity_mps2), "walker.xml");
   const DataPtr data(mj_makeData(model.get()));

@@ -7,7 +7,7 @@
 #include <string>
 
 #include "common/truth.h"
-#include "sim/scenario.h"
+#include "sim/physics_spec.h"
 
 namespace navbench::sim {
 
@@ -15,6 +15,6 @@ namespace navbench::sim {
 std::string walker_mjcf(const WalkerSpec& spec, double physics_dt_s, double gravity_mps2);
 
 // Runs the physics over [0, duration] and returns truth at every physics step.
-Truth simulate_walker(const ScenarioSpec& spec, std::uint64_t seed, double gravity_mps2);
+Truth simulate_walker(const PhysicsSpec& spec, std::uint64_t seed, double gravity_mps2);
 
 }  // namespace navbench::sim

@@ -21,7 +21,6 @@ navbench_test(test_sim
   sim/path_test.cpp
   sim/rk4_stepper_test.cpp
   sim/route_test.cpp
-  sim/scenario_test.cpp
   sim/walker_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
@@ -52,6 +51,7 @@ navbench_test(test_bench
   bench/allan_test.cpp
   bench/metamorphic_test.cpp
   bench/docs_test.cpp
+  bench/scenario_test.cpp
   bench/calibration_errors_test.cpp)
 add_dependencies(test_bench navbench)
 

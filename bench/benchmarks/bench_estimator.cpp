@@ -16,7 +16,7 @@
 #include "estimator/parallel_double_solver.h"
 #include "estimator/recording_driver.h"
 #include "estimator/registry.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace {
 
@@ -149,7 +149,7 @@ BENCHMARK(BM_InterpolationPass)
 // The disturbance detector on a simulated walk (items: board samples).
 void BM_GyroMagDetector(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "navbench_bench_detector";
-  navbench::bench::simulate_to_dir(navbench::sim::load_scenario("walk_magnetic_disturbances"), 1, dir);
+  navbench::bench::simulate_to_dir(navbench::bench::load_scenario("walk_magnetic_disturbances"), 1, dir);
   long samples = 0;
   for (auto _ : state) {
     auto detector = navbench::estimator::make_estimator("gyro-mag-consistency");

@@ -9,7 +9,7 @@
 #include "common/truth_io.h"
 #include "sensormodel/board_model.h"
 #include "sensormodel/board_preset.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 #include "sim/simulate.h"
 
 namespace {
@@ -24,7 +24,7 @@ const std::vector<std::string> kPlatformScenarios = {
 void BM_PlatformPhysics(benchmark::State& state) {
   const auto& name = kPlatformScenarios[static_cast<std::size_t>(state.range(0))];
   state.SetLabel(name);
-  const auto scenario = navbench::sim::load_scenario(name);
+  const auto scenario = navbench::bench::load_scenario(name);
   for (auto _ : state) {
     const auto truth = navbench::sim::simulate(scenario, 1);
     benchmark::DoNotOptimize(truth.samples.data());
@@ -37,7 +37,7 @@ BENCHMARK(BM_PlatformPhysics)->DenseRange(0, static_cast<int>(kPlatformScenarios
 // truth.tum written) in 0.4 s on one core. Arg 0: the scenario's RK4 at 10 ms; 1: MuJoCo's
 // Euler at 1 ms, the step Euler needs for the same consistency (DESIGN.md), for the ratio.
 void BM_WalkRectangleTenMinutes(benchmark::State& state) {
-  auto scenario = navbench::sim::load_scenario("walk_rectangle");
+  auto scenario = navbench::bench::load_scenario("walk_rectangle");
   scenario.duration_s = 600.0;  // the route goes on past the end: the recording stops mid-lap
   if (state.range(0) == 1) {
     scenario.integrator = "euler";
@@ -57,12 +57,12 @@ BENCHMARK(BM_WalkRectangleTenMinutes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisec
 
 // Arg 0: the seed's board; 1: modern-mems (every error term on, flicker from seven processes).
 void BM_SensorModel(benchmark::State& state) {
-  const auto scenario = navbench::sim::load_scenario("thesis_out_and_back");
+  const auto scenario = navbench::bench::load_scenario("thesis_out_and_back");
   const auto truth = navbench::sim::simulate(scenario, 1);
   const auto preset = navbench::sensormodel::load_board_preset_by_name(state.range(0) == 0 ? "thesis2006" : "modern-mems");
   std::size_t samples = 0;
   for (auto _ : state) {
-    const auto rec = navbench::sensormodel::record(scenario, truth, preset, 1);
+    const auto rec = navbench::sensormodel::record(scenario, scenario, truth, preset, 1);
     samples += rec.samples.size();
     benchmark::DoNotOptimize(rec.samples.data());
   }

@@ -11,7 +11,7 @@
 #include "common/atomic_file.h"
 #include "estimator/mag_calibration.h"
 #include "estimator/static_calibration.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::cli {
 namespace {
@@ -145,7 +145,7 @@ void add_study(CLI::App& app, Action& action) {
       const std::filesystem::path out(opt->out);
       auto simulate = [&](const std::string& name) {
         const auto dir = out / name;
-        bench::simulate_to_dir(sim::load_scenario("study/" + name), opt->seed, dir);
+        bench::simulate_to_dir(bench::load_scenario("study/" + name), opt->seed, dir);
         return bench::simulation_dirs(dir).recording;
       };
       const auto calibration_dir = simulate("gyro_static_calibration");
@@ -160,7 +160,7 @@ void add_study(CLI::App& app, Action& action) {
       std::size_t colour = 1;
       for (const char* name : {"gyro_turn_20s", "gyro_turn_40s"}) {
         const auto dir = simulate(name);
-        const auto scenario = sim::load_scenario(std::string("study/") + name);
+        const auto scenario = bench::load_scenario(std::string("study/") + name);
         const auto angle = estimator::gyro_turn_angle(read_board_log(dir / "board.log"), LogColumn::kGyroZ, scenario.duration_s, offset.counts, sheet);
         std::cout << fmt::format("{:<22} {:>18.2f} {:>18.2f} {:>22.4f} {:>12.4f}\n", name, angle.single_deg, angle.seed_double_deg,
                                  angle.offset_for_90_counts, offset.counts - angle.offset_for_90_counts);

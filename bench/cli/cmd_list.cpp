@@ -7,7 +7,7 @@
 #include "common/yaml_options.h"
 #include "estimator/registry.h"
 #include "sensormodel/board_preset.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::cli {
 
@@ -20,12 +20,12 @@ void add_list(CLI::App& app, Action& action) {
   sub->callback([what, &action] {
     action = [what] {
       if (*what == "scenarios") {
-        for (const auto& name : sim::list_scenarios()) {
-          const auto s = sim::load_scenario(name);
+        for (const auto& name : bench::list_scenarios()) {
+          const auto s = bench::load_scenario(name);
           std::cout << fmt::format("{:<24} {}\n", name, s.description);
         }
       } else if (*what == "scenario-keys") {
-        std::cout << describe_options_markdown(sim::ScenarioSpec{});
+        std::cout << describe_options_markdown(bench::Scenario{});
       } else if (*what == "estimators") {
         for (const auto& e : estimator::list_estimators()) std::cout << fmt::format("{:<24} {}\n", e.name, e.description);
       } else {

@@ -7,7 +7,7 @@
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"
 #include "estimator/registry.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::cli {
 namespace {
@@ -57,7 +57,7 @@ void add_run(CLI::App& app, Action& action) {
     action = [opt, shard_k = shard_k, shard_n = shard_n] {
       bench::SuiteOptions so;
       so.plan.scenarios =
-          !opt->scenarios.empty() ? split_list(opt->scenarios) : sim::load_suite(opt->suite.empty() ? "standard" : opt->suite);
+          !opt->scenarios.empty() ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
       const bool builtin_default = opt->estimators.empty() && opt->estimator_cmd.empty();
       so.plan.estimators = builtin_default ? estimator::default_estimators() : split_list(opt->estimators);
       for (const auto& e : so.plan.estimators) estimator::make_estimator(e);  // unknown names fail before any work
@@ -65,7 +65,7 @@ void add_run(CLI::App& app, Action& action) {
         so.external = bench::ExternalEstimator{opt->estimator_name, opt->estimator_cmd, opt->estimator_timeout_s};
         so.plan.estimators.push_back(opt->estimator_name);
       }
-      for (const auto& s : so.plan.scenarios) sim::load_scenario(s);  // bad scenario files fail before any work
+      for (const auto& s : so.plan.scenarios) bench::load_scenario(s);  // bad scenario files fail before any work
       so.plan.seeds = opt->seeds;
       so.out = opt->out;
       so.threads = opt->threads;

@@ -5,7 +5,7 @@
 
 #include "bench/cli/commands.h"
 #include "bench/pipeline.h"
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::cli {
 
@@ -21,7 +21,7 @@ void add_simulate(CLI::App& app, Action& action) {
   sub->add_option("--out", opt->out, "output directory: recording/ and answer/ are written inside it")->required();
   sub->callback([opt, &action] {
     action = [opt] {
-      const auto scenario = sim::load_scenario(opt->scenario);
+      const auto scenario = bench::load_scenario(opt->scenario);
       const std::uint64_t seed = opt->seed.value_or(scenario.seed);
       const auto r = bench::simulate_to_dir(scenario, seed, opt->out);
       std::cout << fmt::format("{}: {} samples, seed {} -> {} (physics {:.3f} s, sensors {:.3f} s, files {:.3f} s)\n",

@@ -1,6 +1,7 @@
 // The Allan tool against closed forms and against the modern-mems preset's own noise terms,
 // on a simulated 3-hour static recording (several seeds), through the board-log file and
 // the command.
+#include "bench/scenario.h"
 #include "bench/allan.h"
 
 #include <algorithm>
@@ -50,10 +51,11 @@ TEST(Allan, RandomWalkRisesAsRootTauOverThree) {
 // median over three seeds: one Allan plot of 3 h scatters by more at the longest taus).
 TEST(Allan, RecoversTheModernPresetsNoiseFromThreeStaticHours) {
   const auto preset = sensormodel::load_board_preset_by_name("modern-mems");
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.name = "static_3h";
   scenario.duration_s = 3 * 3600.0;
   Truth truth;
+  truth.duration_s = scenario.duration_s;
   for (const double t : {0.0, scenario.duration_s + 1.0}) {
     TruthSample s;
     s.t_ns = from_seconds(t);
@@ -65,7 +67,7 @@ TEST(Allan, RecoversTheModernPresetsNoiseFromThreeStaticHours) {
   std::vector<nlohmann::json> fits;
   for (std::uint64_t seed : {21, 22, 23}) {
     const auto dir = testing::fresh_dir("allan_" + std::to_string(seed));
-    sensormodel::write_recording(dir.string(), sensormodel::record(scenario, truth, preset, seed));
+    sensormodel::write_recording(dir.string(), sensormodel::record(scenario, scenario, truth, preset, seed));
     const auto r = testing::run_navbench("allan --log " + (dir / "board.log").string() + " --board modern-mems --out " + dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(dir / "allan.json");

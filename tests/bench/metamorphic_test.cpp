@@ -13,7 +13,7 @@
 
 #include "bench/pipeline.h"
 #include "estimator/registry.h"
-#include "sim/scenario_transform.h"
+#include "bench/scenario_transform.h"
 #include "tests/bench/test_util.h"
 
 namespace navbench::bench {
@@ -21,17 +21,17 @@ namespace {
 
 struct Variant {
   std::string name;
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
 };
 
 std::vector<Variant> variants_of(const std::string& scenario_name) {
-  const sim::ScenarioSpec east = sim::load_scenario(scenario_name);
+  const bench::Scenario east = bench::load_scenario(scenario_name);
   return {{"east", east},
-          {"north", sim::turned(east, 90.0)},
-          {"west", sim::turned(east, 180.0)},
-          {"south", sim::turned(east, 270.0)},
+          {"north", bench::turned(east, 90.0)},
+          {"west", bench::turned(east, 180.0)},
+          {"south", bench::turned(east, 270.0)},
           // Helsinki: the field dips 75 deg instead of 64 and gravity is 0.1 % stronger
-          {"north at 60.2 N", sim::moved(sim::turned(east, 90.0), 60.17, 24.94)}};
+          {"north at 60.2 N", bench::moved(bench::turned(east, 90.0), 60.17, 24.94)}};
 }
 
 std::vector<std::string> track_estimators() {

@@ -79,7 +79,7 @@ TEST(GyroMagDetector, FindsTheWalksDisturbancesOnUnseenSeeds) {
   std::vector<double> f1, found, false_alarms;
   for (std::uint64_t seed = 101; seed <= 108; ++seed) {
     const auto dir = testing::fresh_dir("detector_" + std::to_string(seed));
-    bench::simulate_to_dir(sim::load_scenario("walk_magnetic_disturbances"), seed, dir / "rec");
+    bench::simulate_to_dir(bench::load_scenario("walk_magnetic_disturbances"), seed, dir / "rec");
     bench::estimate_dir("gyro-mag-consistency", dir / "rec" / "recording", dir / "est");
     const auto m = bench::score_dirs(dir / "rec" / "answer", dir / "est");
     f1.push_back(metric(m, "detection_f1"));

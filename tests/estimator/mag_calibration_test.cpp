@@ -1,5 +1,7 @@
 #include "estimator/mag_calibration.h"
 
+#include "bench/scenario.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -123,11 +125,12 @@ TEST(MagCalibration, CommandCalibratesABoardLogAndReportsDamage) {
 // fit on its board.log finds the answer key's hard iron and the field magnitude.
 TEST(MagCalibration, RecoversTheSensorModelsHardIronFromATumblingBoard) {
   const auto preset = sensormodel::load_board_preset_by_name("modern-mems");
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.name = "tumble";
   scenario.duration_s = 120.0;
   scenario.board = "modern-mems";
   Truth truth;
+  truth.duration_s = scenario.duration_s;
   for (int k = 0; k <= 12000; ++k) {
     const double t = k * 0.01;
     TruthSample s;
@@ -139,7 +142,7 @@ TEST(MagCalibration, RecoversTheSensorModelsHardIronFromATumblingBoard) {
     s.temperature_degC = 25.0;
     truth.samples.push_back(s);
   }
-  const auto rec = sensormodel::record(scenario, truth, preset, 17);
+  const auto rec = sensormodel::record(scenario, scenario, truth, preset, 17);
   const auto dir = testing::fresh_dir("mag_tumble");
   sensormodel::write_recording(dir.string(), rec);
   const auto r = testing::run_navbench("calibrate mag --log " + (dir / "board.log").string() + " --board modern-mems --field-uT " +

@@ -22,7 +22,7 @@ struct ScenarioRun {
 ScenarioRun run(const std::string& scenario_name, std::uint64_t seed, const std::string& estimator) {
   // own prefix: the parallel-double scenario tests use scenario_seed_estimator too, and ctest runs them side by side
   const auto dir = testing::fresh_dir("interp_" + scenario_name + "_" + std::to_string(seed) + "_" + estimator);
-  bench::simulate_to_dir(sim::load_scenario(scenario_name), seed, dir / "rec");
+  bench::simulate_to_dir(bench::load_scenario(scenario_name), seed, dir / "rec");
   bench::estimate_dir(estimator, dir / "rec" / "recording", dir / "est");
   ScenarioRun out;
   for (const auto& [name, value] : bench::score_dirs(dir / "rec" / "answer", dir / "est"))

@@ -12,7 +12,7 @@ namespace {
 
 double max_error(const std::string& scenario_name, std::uint64_t seed, const std::string& estimator = "thesis-parallel-double") {
   const auto dir = testing::fresh_dir(scenario_name + "_" + std::to_string(seed) + "_" + estimator);
-  const auto scenario = sim::load_scenario(scenario_name);
+  const auto scenario = bench::load_scenario(scenario_name);
   bench::simulate_to_dir(scenario, seed, dir / "rec");
   bench::estimate_dir(estimator, dir / "rec" / "recording", dir / "est");
   for (const auto& [name, value] : bench::score_dirs(dir / "rec" / "answer", dir / "est"))

@@ -8,7 +8,7 @@
 
 #include "common/board_log.h"
 
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -16,6 +16,7 @@ namespace {
 Truth flat_truth(double duration_s, double temperature_degC) {
   Truth truth;
   truth.gravity_mps2 = kStandardGravity_mps2;
+  truth.duration_s = duration_s;
   for (int k = 0; k <= static_cast<int>(duration_s * 100); ++k) {
     TruthSample s;
     s.t_ns = from_seconds(k * 0.01);
@@ -29,7 +30,7 @@ Truth flat_truth(double duration_s, double temperature_degC) {
 
 // A flat board at rest for 2 s, at a given temperature, with every random error off.
 SensorRecording flat_at(double temperature_degC) {
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.duration_s = 2.0;
   scenario.board = "thesis2006";
   const Truth truth = flat_truth(2.0, temperature_degC);
@@ -37,7 +38,7 @@ SensorRecording flat_at(double temperature_degC) {
   preset.errors = {};
   preset.errors.gas.mean_counts = {548, 617};
   preset.errors.gas.noise_sigma_counts = 0;
-  return record(scenario, truth, preset, 1);
+  return record(scenario, scenario, truth, preset, 1);
 }
 
 // BOARD.md sec 3, Table 4.2: flat z reads 2120.0754 at 25.88 degC and 2147.5679 at 3.8 degC.
@@ -81,10 +82,10 @@ TEST(BoardModel, SampleCountAndFragments) {
 
 // The recorder's damage: the reader finds exactly the lines the answer key lists.
 TEST(BoardModel, DamagedLinesAreInjectedAndTheReaderReportsExactlyThem) {
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.duration_s = 20.0;
   scenario.recorder.damaged_line_rate = 0.01;
-  const auto rec = record(scenario, flat_truth(20.0, 25.0), load_board_preset_by_name("thesis2006"), 3);
+  const auto rec = record(scenario, scenario, flat_truth(20.0, 25.0), load_board_preset_by_name("thesis2006"), 3);
   ASSERT_GT(rec.key.damaged_lines.size(), 3u);
   const auto dir = std::filesystem::temp_directory_path() / "navbench_test_damage";
   std::filesystem::create_directories(dir);
@@ -123,11 +124,11 @@ TEST(BoardModel, ImuCsvIsTheLogInSiUnits) {
 
 // The clock: a drawn ppm error changes the true rate and so the number of samples.
 TEST(BoardModel, ClockErrorChangesTheRate) {
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.duration_s = 1000.0;
   BoardPreset preset = load_board_preset_by_name("thesis2006");
   preset.errors.clock.rate_ppm_sigma = 500;
-  const auto rec = record(scenario, flat_truth(1000.0, 25.0), preset, 5);
+  const auto rec = record(scenario, scenario, flat_truth(1000.0, 25.0), preset, 5);
   EXPECT_NE(rec.key.clock_ppm, 0.0);
   EXPECT_NEAR(rec.key.sample_rate_hz, 74.447 * (1 + 1e-6 * rec.key.clock_ppm), 1e-9);
   EXPECT_EQ(rec.samples.size(), static_cast<std::size_t>(std::llround(1000.0 * rec.key.sample_rate_hz)));
@@ -136,7 +137,7 @@ TEST(BoardModel, ClockErrorChangesTheRate) {
 // The answer key is what the counts show: misalignment and g-sensitivity alone, noise off,
 // a flat board: accel counts = zero + sensitivity (M f), gyro counts = zero + sensitivity (G f).
 TEST(BoardModel, MisalignmentAndGSensitivityShowAsTheKeySays) {
-  sim::ScenarioSpec scenario;
+  bench::Scenario scenario;
   scenario.duration_s = 1.0;
   scenario.board = "modern-mems";
   BoardPreset preset = load_board_preset_by_name("modern-mems");
@@ -145,7 +146,7 @@ TEST(BoardModel, MisalignmentAndGSensitivityShowAsTheKeySays) {
   preset.errors.accel.misalignment_sigma_rad = 0.02;
   preset.errors.gyro.g_sensitivity = 0.05;
   preset.errors.gas = keep.gas;
-  const auto rec = record(scenario, flat_truth(1.0, 25.0), preset, 9);
+  const auto rec = record(scenario, scenario, flat_truth(1.0, 25.0), preset, 9);
   const Vec3 f_g(0, 0, 1.0);
   const Vec3 accel = rec.key.accel.zero_counts + rec.key.accel.counts_per_unit.cwiseProduct(rec.key.accel.input_matrix * f_g);
   const Vec3 gyro = rec.key.gyro.zero_counts + rec.key.gyro.counts_per_unit.cwiseProduct(rec.key.gyro.g_sensitivity * f_g);

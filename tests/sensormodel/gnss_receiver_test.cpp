@@ -7,9 +7,9 @@
 namespace navbench::sensormodel {
 namespace {
 
-sim::ScenarioSpec receiver_scenario(double duration_s) {
-  sim::ScenarioSpec s;
-  s.duration_s = duration_s;
+// The receiver's settings; the recording's length comes with the truth.
+SensorSpec receiver_scenario() {
+  SensorSpec s;
   s.gnss.enabled = true;
   s.gnss.rate_hz = 1;
   s.gnss.white_sigma_h_m = 0.5;
@@ -21,6 +21,7 @@ sim::ScenarioSpec receiver_scenario(double duration_s) {
 
 Truth resting(double duration_s) {
   Truth t;
+  t.duration_s = duration_s;
   for (int k = 0; k <= static_cast<int>(duration_s * 10); ++k) {
     TruthSample s;
     s.t_ns = from_seconds(k * 0.1);
@@ -32,7 +33,7 @@ Truth resting(double duration_s) {
 // Latency: a receiver 0.4 s late on a board going east at 1.5 m/s reports positions 0.6 m
 // behind, and the answer key says so.
 TEST(GnssReceiver, LatencyPutsTheFixBehindTheBoard) {
-  auto scenario = receiver_scenario(60);
+  auto scenario = receiver_scenario();
   scenario.gnss.white_sigma_h_m = scenario.gnss.white_sigma_v_m = 0;
   scenario.gnss.correlated_sigma_h_m = scenario.gnss.correlated_sigma_v_m = 0;
   scenario.gnss.outages.clear();
@@ -47,7 +48,7 @@ TEST(GnssReceiver, LatencyPutsTheFixBehindTheBoard) {
 }
 
 TEST(GnssReceiver, NoFixesDuringAnOutage) {
-  const auto rec = simulate_gnss(receiver_scenario(300), resting(300), 1);
+  const auto rec = simulate_gnss(receiver_scenario(), resting(300), 1);
   EXPECT_EQ(rec.fixes.size(), 301u - 30u);
   for (TimeNs t : rec.t_ns) EXPECT_FALSE(t >= from_seconds(100) && t < from_seconds(130));
 }
@@ -55,7 +56,7 @@ TEST(GnssReceiver, NoFixesDuringAnOutage) {
 // Statistics over seeds: the per-axis error has the variance of white + Gauss-Markov, and
 // consecutive errors are correlated by exp(-dt / tau) times the Gauss-Markov share.
 TEST(GnssReceiver, ErrorStatisticsMatchTheModel) {
-  auto scenario = receiver_scenario(2000);
+  auto scenario = receiver_scenario();
   scenario.gnss.outages.clear();
   double sum_sq = 0, sum_lag = 0;
   long n = 0;

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 
 #include "sim/path.h"
+#include "bench/scenario.h"
 #include "sim/simulate.h"
 
 namespace navbench::sim {
@@ -15,8 +16,8 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / 3.14159265358979323846;
 
-const ScenarioSpec& thesis() {
-  static const ScenarioSpec spec = load_scenario("thesis_out_and_back");
+const bench::Scenario& thesis() {
+  static const bench::Scenario spec = bench::load_scenario("thesis_out_and_back");
   return spec;
 }
 
@@ -130,7 +131,7 @@ namespace navbench::sim {
 namespace {
 
 TEST(Trolley, BoardStaysParallelWithinTheFloorTilt) {
-  const ScenarioSpec spec = load_scenario("trolley_out_and_back");
+  const bench::Scenario spec = bench::load_scenario("trolley_out_and_back");
   const Truth truth = simulate(spec, 1);
   double worst_tilt = 0, worst_yaw = 0;
   for (const auto& s : truth.samples) {
@@ -156,7 +157,7 @@ namespace {
 // storey heights and the truth's floor index follows them.
 TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
   const char* file = std::getenv("NAVBENCH_STAIRS_FILE");  // for trying physics steps by hand
-  const ScenarioSpec spec = file ? load_scenario_file(file) : load_scenario("stairs_3_floors");
+  const bench::Scenario spec = file ? bench::load_scenario_file(file) : bench::load_scenario("stairs_3_floors");
   const Truth dense = simulate(spec, 1);
   for (const auto& [t, z, floor] : std::vector<std::tuple<double, double, int>>{{23.0, 3, 1}, {41.0, 6, 2}, {57.5, 9, 3}, {90.0, 3, 1}, {114.0, 0, 0}}) {
     const TruthSample s = interpolate_truth(dense, from_seconds(t));
@@ -176,7 +177,7 @@ TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
 // rectangle's first corner keep the truth consistent, and the board faces along the route.
 TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
   for (const char* name : {"walk_circle", "walk_rectangle"}) {
-    ScenarioSpec spec = load_scenario(name);
+    bench::Scenario spec = bench::load_scenario(name);
     spec.duration_s = std::string(name) == "walk_circle" ? 60.0 : 90.0;  // the rectangle's first corner is at 77 s
     const Truth dense = simulate(spec, 2);
     const double worst = double_integration_error_m(decimate(dense, 100.0));
@@ -191,7 +192,7 @@ TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
 // corners), and over the whole walk it passes every side and comes back to the start; it
 // stands only before departing and after arriving.
 TEST(Route, WalkingAWaypointPolygonStaysConsistentAndComesBack) {
-  const ScenarioSpec spec = load_scenario("walk_waypoints");
+  const bench::Scenario spec = bench::load_scenario("walk_waypoints");
   const Truth truth = simulate(spec, 3);
   Truth first_minute = truth;
   std::erase_if(first_minute.samples, [](const TruthSample& s) { return s.t_ns > from_seconds(60.0); });
@@ -215,7 +216,7 @@ TEST(Route, WalkingAWaypointPolygonStaysConsistentAndComesBack) {
 // Two integrators, one physics: the scenario's RK4 at 10 ms and MuJoCo's Euler at a
 // fortieth of that step give the same board motion.
 TEST(Walker, RungeKuttaAtTenMillisecondsAgreesWithFineEuler) {
-  ScenarioSpec rk4 = thesis(), euler = thesis();
+  bench::Scenario rk4 = thesis(), euler = thesis();
   rk4.integrator = "rk4";
   rk4.physics_dt_s = 0.01;
   euler.integrator = "euler";
@@ -259,7 +260,7 @@ double relative_spread(const std::vector<double>& x) {
 // Steps are not all alike: along a straight 100 m walk the step interval changes by a few
 // percent (cadence_variation, 3 % RMS); switched off, every step takes the same time.
 TEST(Walker, CadenceVariesFromStepToStepByAFewPercent) {
-  ScenarioSpec spec = load_scenario("walk_straight_100m");
+  bench::Scenario spec = bench::load_scenario("walk_straight_100m");
   const std::vector<double> varied = step_intervals_s(simulate(spec, 4), 15.0, 70.0);
   spec.walker.cadence_variation = 0.0;
   const std::vector<double> constant = step_intervals_s(simulate(spec, 4), 15.0, 70.0);
@@ -280,7 +281,7 @@ double max_tilt_deg(const Truth& truth, double from_s = 0.0) {
 // Issue 3's platforms, each over 60 s: consistent truth (strapdown of the 100 Hz truth
 // within 5 cm), and what makes each one what it is.
 TEST(Platforms, FreeHoldTiltsTheBoardByTensOfDegreesAndStaysConsistent) {
-  ScenarioSpec spec = load_scenario("walk_figure_eight");
+  bench::Scenario spec = bench::load_scenario("walk_figure_eight");
   spec.duration_s = 60.0;
   const Truth truth = simulate(spec, 3);
   EXPECT_GT(max_tilt_deg(truth), 20.0);
@@ -288,7 +289,7 @@ TEST(Platforms, FreeHoldTiltsTheBoardByTensOfDegreesAndStaysConsistent) {
 }
 
 TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
-  ScenarioSpec spec = thesis();
+  bench::Scenario spec = thesis();
   spec.walker.hold = "swing";
   spec.duration_s = 14.0;
   const Truth truth = simulate(spec, 1);
@@ -297,7 +298,7 @@ TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
 }
 
 TEST(Platforms, RunnerStepsAtRunningCadenceAndStaysConsistent) {
-  ScenarioSpec spec = load_scenario("run_rectangle");
+  bench::Scenario spec = bench::load_scenario("run_rectangle");
   spec.duration_s = 60.0;
   const Truth truth = simulate(spec, 1);
   // running's harmonics need the scenario's 500 Hz truth to integrate back within 5 cm
@@ -316,7 +317,7 @@ TEST(Platforms, RunnerStepsAtRunningCadenceAndStaysConsistent) {
 }
 
 TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
-  ScenarioSpec spec = load_scenario("car_tunnel");
+  bench::Scenario spec = bench::load_scenario("car_tunnel");
   spec.duration_s = 80.0;  // the first corner is at about 55-65 s
   spec.car.road_tilt_deg = 0.0;
   const Truth truth = simulate(spec, 1);
@@ -329,14 +330,14 @@ TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
 // integrates back to its attitude within 0.1 deg.
 TEST(Platforms, AngularRateIntegratesToTheAttitudeOnEveryPlatform) {
   for (const char* name : {"walk_circle", "walk_figure_eight", "run_rectangle", "car_tunnel", "trolley_rectangle"}) {
-    ScenarioSpec spec = load_scenario(name);
+    bench::Scenario spec = bench::load_scenario(name);
     spec.duration_s = std::min(spec.duration_s, 60.0);
     EXPECT_LT(rate_integration_error_deg(simulate(spec, 1)), 0.1) << name;
   }
 }
 
 TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
-  const ScenarioSpec spec = load_scenario("trolley_rectangle");
+  const bench::Scenario spec = bench::load_scenario("trolley_rectangle");
   const Truth truth = simulate(spec, 1);
   EXPECT_LT(max_tilt_deg(truth), 0.3);
   // after the first corner (20 m at 0.8 m/s, from 3 s) the board faces north
@@ -359,7 +360,7 @@ TEST(Truth, DistanceTravelledIsThePathLength) {
 // Thermal lag, closed form: ambient steps from 25 to 5 degC at 10 s; with a 60 s time
 // constant the board is at 5 + 20 / e one time constant later.
 TEST(Truth, BoardTemperatureLagsTheAmbientByItsTimeConstant) {
-  ScenarioSpec spec = thesis();
+  bench::Scenario spec = thesis();
   spec.temperature_degC = 25.0;
   spec.thermal_time_constant_s = 60.0;
   spec.ambient = {{0.0, 25.0}, {10.0, 25.0}, {10.001, 5.0}};
@@ -374,7 +375,7 @@ TEST(Stairs, TurningNeedsAPause) {
   std::ofstream(path) << "duration_s: 30\npath:\n  ramp_s: 1\n  legs:\n    - {to: [5, 0, 0], depart_s: 1, arrive_s: 8}\n"
                          "    - {to: [0, 0, 0], yaw_deg: 180, depart_s: 8.2, arrive_s: 15}\n";
   try {
-    load_scenario_file(path);
+    bench::load_scenario_file(path);
     FAIL();
   } catch (const std::exception& e) {
     EXPECT_NE(std::string(e.what()).find(":6: field 'path.legs': a leg that turns"), std::string::npos) << e.what();

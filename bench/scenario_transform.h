@@ -3,17 +3,17 @@
 // carried to another place on Earth. A correct estimator scores the same on both (within
 // the statistics of the seeds), because nothing it may rely on changes: the physics is the
 // same walk rotated, and only the Earth's field and gravity differ with the place.
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
-namespace navbench::sim {
+namespace navbench::bench {
 
 // The scenario turned by `deg` counter-clockwise (seen from above) about the vertical
 // through the path's start: headings, leg end points, waypoints, the stated start velocity
 // and the magnetic sources (positions and moments) turn with it; board-carried magnets
 // and everything in the board frame stay.
-ScenarioSpec turned(ScenarioSpec scenario, double deg);
+Scenario turned(Scenario scenario, double deg);
 
 // The scenario moved so that its ENU origin is at (lat_deg, lon_deg); heights stay.
-ScenarioSpec moved(ScenarioSpec scenario, double lat_deg, double lon_deg);
+Scenario moved(Scenario scenario, double lat_deg, double lon_deg);
 
-}  // namespace navbench::sim
+}  // namespace navbench::bench

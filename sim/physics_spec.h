@@ -1,28 +1,19 @@
 #pragma once
-// A scenario file (scenarios/NAME.yaml): where, how long, which platform moves along which
-// path, which board records it, and what the user knows (reference points). Every key is
-// declared once in a visit() with its unit; unknown keys are rejected with file and line.
-#include <filesystem>
+// A scenario's physics, owned by the simulator: how long, which platform carries the board
+// along which path, where on Earth, the board's temperature. The scenario loader
+// (bench/scenario.h) reads it from the same file as the sensor settings and the user's facts;
+// every key is declared once in a visit() with its unit.
 #include <limits>
-#include <map>
 #include <string>
 #include <vector>
 
+#include <yaml-cpp/yaml.h>
+
 #include "common/frames.h"
+#include "common/geodetic_origin.h"
 #include "sim/route.h"
 
 namespace navbench::sim {
-
-struct GeodeticOrigin {
-  double lat_deg = 47.3769;  // latitude of the ENU origin (deg), default Zurich
-  double lon_deg = 8.5417;   // longitude (deg)
-  double height_m = 408.0;   // ellipsoidal height (m)
-  template <class V> void visit(V& v) {
-    v("lat_deg", lat_deg, "latitude of the ENU origin (deg)", -90.0, 90.0);
-    v("lon_deg", lon_deg, "longitude of the ENU origin (deg)", -180.0, 180.0);
-    v("height_m", height_m, "ellipsoidal height of the origin (m)", -1000.0, 10000.0);
-  }
-};
 
 // One leg of a path: stand until depart_s, then move along a straight line to `to`,
 // arriving (at rest) at arrive_s, with smooth speed ramps (continuous acceleration).
@@ -136,137 +127,6 @@ struct TrolleySpec {
   }
 };
 
-struct OutageSpec {
-  double start_s = 0.0;  // first second without GNSS (s)
-  double end_s = 0.0;    // GNSS back (s)
-  template <class V> void visit(V& v) {
-    v("start_s", start_s, "start of the outage (s)", 0.0, 1e7);
-    v("end_s", end_s, "end of the outage (s)", 0.0, 1e7);
-  }
-};
-
-// A GNSS receiver: fixes at a fixed rate with white and time-correlated (first-order
-// Gauss-Markov) position errors, none during outages; written as NMEA GGA + RMC.
-struct GnssSpec {
-  bool enabled = false;
-  double rate_hz = 1.0;                // fix rate (Hz)
-  double white_sigma_h_m = 0.5;        // white error per horizontal axis, 1 sigma (m)
-  double white_sigma_v_m = 1.0;        // white vertical error, 1 sigma (m)
-  double correlated_sigma_h_m = 1.5;   // Gauss-Markov error per horizontal axis, steady-state 1 sigma (m)
-  double correlated_sigma_v_m = 3.0;   // Gauss-Markov vertical error, steady-state 1 sigma (m)
-  double correlation_time_s = 60.0;    // Gauss-Markov correlation time (s)
-  double start_utc_s = 36000.0;        // UTC time of day at t = 0 (s)
-  std::vector<OutageSpec> outages;     // intervals without fixes (tunnel, indoors)
-  double latency_s = 0.0;              // a fix tagged t gives the position at t - latency (s)
-  template <class V> void visit(V& v) {
-    v("enabled", enabled, "the scenario has a GNSS receiver");
-    v("latency_s", latency_s, "a fix tagged t gives the position at t - latency (s)", 0.0, 10.0);
-    v("rate_hz", rate_hz, "fix rate (Hz)", 0.01, 100.0);
-    v("white_sigma_h_m", white_sigma_h_m, "white error per horizontal axis, 1 sigma (m)", 0.0, 100.0);
-    v("white_sigma_v_m", white_sigma_v_m, "white vertical error, 1 sigma (m)", 0.0, 100.0);
-    v("correlated_sigma_h_m", correlated_sigma_h_m, "Gauss-Markov error per horizontal axis, 1 sigma (m)", 0.0, 100.0);
-    v("correlated_sigma_v_m", correlated_sigma_v_m, "Gauss-Markov vertical error, 1 sigma (m)", 0.0, 100.0);
-    v("correlation_time_s", correlation_time_s, "Gauss-Markov correlation time (s)", 0.1, 1e6);
-    v("start_utc_s", start_utc_s, "UTC time of day at t = 0 (s)", 0.0, 86399.0);
-    v("outages", outages, "intervals without fixes");
-  }
-};
-
-// A static magnetic dipole near the path (a parked car, a steel door frame, a lamp post).
-struct DipoleSpec {
-  Vec3 position_m = Vec3::Zero();  // ENU (m)
-  Vec3 moment_Am2 = Vec3::Zero();  // magnetic moment, ENU (A m^2)
-  template <class V> void visit(V& v) {
-    v("position_m", position_m, "dipole position, ENU (m)");
-    v("moment_Am2", moment_Am2, "magnetic moment, ENU (A m^2)");
-  }
-};
-
-// An extended steel structure (a beam, rebar in a floor, a rail): dipoles spaced along a
-// line, each with the same moment per metre, so the field is smooth along the structure.
-struct LineSourceSpec {
-  Vec3 from_m = Vec3::Zero();            // one end, ENU (m)
-  Vec3 to_m = Vec3::Zero();              // the other end, ENU (m)
-  Vec3 moment_per_m_Am = Vec3::Zero();   // magnetisation per metre of length, ENU (A m^2 / m)
-  double spacing_m = 0.2;                // distance between the dipoles that make it up (m)
-  template <class V> void visit(V& v) {
-    v("from_m", from_m, "one end of the structure, ENU (m)");
-    v("to_m", to_m, "the other end, ENU (m)");
-    v("moment_per_m_Am", moment_per_m_Am, "magnetic moment per metre of length, ENU (A m^2 per m)");
-    v("spacing_m", spacing_m, "spacing of the dipoles that make it up (m)", 0.01, 10.0);
-  }
-};
-
-// A moving source: a dipole that travels from `from_m` to `to_m` between start_s and end_s
-// (a passing tram or car, an elevator cabin) and stays at the ends otherwise; with
-// repeat_s > 0 it goes back and forth with that period (the elevator).
-struct MovingDipoleSpec {
-  Vec3 from_m = Vec3::Zero();            // position before start_s, ENU (m)
-  Vec3 to_m = Vec3::Zero();              // position after end_s, ENU (m)
-  Vec3 moment_Am2 = Vec3::Zero();        // magnetic moment, ENU (A m^2)
-  double start_s = 0.0;                  // departs (s)
-  double end_s = 10.0;                   // arrives (s)
-  double repeat_s = 0.0;                 // period of a back-and-forth motion (s); 0 = once
-  template <class V> void visit(V& v) {
-    v("from_m", from_m, "position before start_s, ENU (m)");
-    v("to_m", to_m, "position after end_s, ENU (m)");
-    v("moment_Am2", moment_Am2, "magnetic moment, ENU (A m^2)");
-    v("start_s", start_s, "time it departs (s)", 0.0, 1e7);
-    v("end_s", end_s, "time it arrives (s)", 0.0, 1e7);
-    v("repeat_s", repeat_s, "period of a back-and-forth motion (s); 0 = once", 0.0, 1e7);
-  }
-};
-
-// A magnet carried on the board (a phone case clasp, a loudspeaker) between start_s and
-// end_s: a dipole fixed in the board frame, which the magnetometer reads as a constant
-// board-frame offset that turns with the board.
-struct BoardMagnetSpec {
-  Vec3 offset_b_m = Vec3(0.03, 0, 0);    // position relative to the magnetometer, board frame (m)
-  Vec3 moment_b_Am2 = Vec3::Zero();      // magnetic moment, board frame (A m^2)
-  double start_s = 0.0;                  // attached (s)
-  double end_s = 1e7;                    // removed (s)
-  template <class V> void visit(V& v) {
-    v("offset_b_m", offset_b_m, "position relative to the magnetometer, board frame (m)");
-    v("moment_b_Am2", moment_b_Am2, "magnetic moment, board frame (A m^2)");
-    v("start_s", start_s, "time it is attached (s)", 0.0, 1e7);
-    v("end_s", end_s, "time it is removed (s)", 0.0, 1e7);
-  }
-};
-
-struct MagneticSpec {
-  std::vector<DipoleSpec> dipoles;
-  std::vector<LineSourceSpec> structures;
-  std::vector<MovingDipoleSpec> moving;
-  std::vector<BoardMagnetSpec> board_magnets;
-  double label_threshold_deg = 2.0;  // a sample is "disturbed" when the heading error exceeds this (deg)
-  template <class V> void visit(V& v) {
-    v("dipoles", dipoles, "static dipoles (closed-form dipole field)");
-    v("structures", structures, "extended steel structures (lines of dipoles)");
-    v("moving", moving, "moving sources (passing tram, elevator)");
-    v("board_magnets", board_magnets, "magnets carried on the board");
-    v("label_threshold_deg", label_threshold_deg, "heading error that labels a sample disturbed (deg)", 0.01, 180.0);
-  }
-};
-
-struct ReferencePointSpec {
-  double t_s = 0.0;       // time the board is at a known point (s)
-  double sigma_m = 0.02;  // how well the user knows the point, per coordinate (m)
-  template <class V> void visit(V& v) {
-    v("t_s", t_s, "time of the reference point (s)", 0.0, 1e7);
-    v("sigma_m", sigma_m, "position uncertainty per coordinate, 1 sigma (m)", 0.0, 100.0);
-  }
-};
-
-// The recorder that writes the board's lines (the seed's Palm over a serial link).
-struct RecorderSpec {
-  double damaged_line_rate = 0.0;  // fraction of lines garbled on the way (1): truncated, a bad digit, a lost field
-  bool imu_csv = true;             // also write imu.csv: the log in SI units through the datasheet
-  template <class V> void visit(V& v) {
-    v("damaged_line_rate", damaged_line_rate, "fraction of lines garbled on the way (1)", 0.0, 0.5);
-    v("imu_csv", imu_csv, "also write imu.csv (the log in SI units, through the datasheet)");
-  }
-};
-
 // One point of the ambient temperature profile (linear in between, held at the ends).
 struct AmbientPoint {
   double t_s = 0.0;      // (s)
@@ -277,69 +137,43 @@ struct AmbientPoint {
   }
 };
 
-struct ScenarioSpec {
-  std::string name;
-  std::string description;
+struct PhysicsSpec {
   std::string file;               // where it was loaded from (for messages)
-  std::uint64_t seed = 1;         // default seed (--seed overrides)
   double duration_s = 60.0;       // length of the recording (s)
   double physics_dt_s = 0.005;    // physics step (s)
   std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
-  double truth_rate_hz = 100.0;   // rate of truth.csv (s^-1)
+  double truth_rate_hz = 100.0;   // rate of truth.csv (Hz)
   std::string platform = "walker";
-  std::string board = "thesis2006";
   double temperature_degC = 25.88;  // board temperature at the start (degC)
   std::vector<AmbientPoint> ambient;  // ambient profile the board follows with a first-order lag; empty: constant
   double thermal_time_constant_s = 300.0;  // the board's thermal time constant (s)
-  double date_year = 2026.0;        // decimal year of the recording, for the magnetic model (yr)
   GeodeticOrigin origin;
   PathSpec path;
   WalkerSpec walker;
   TrolleySpec trolley;
   CarSpec car;
-  GnssSpec gnss;
-  MagneticSpec magnetic;
-  RecorderSpec recorder;
-  std::vector<ReferencePointSpec> reference_points;
-  Vec3 v0_mps = Vec3::Zero();     // start velocity the user states (m/s)
   double floor_height_m = 3.0;    // storey height: truth's floor index is round((z - z0) / this) (m)
-  // CI gate: estimator -> metric -> largest accepted median over seeds (unit of the metric)
-  std::map<std::string, std::map<std::string, double>> expect;
 
   template <class V> void visit(V& v) {
-    v("name", name, "scenario name");
-    v("description", description, "what the scenario models");
-    v("seed", seed, "default seed of every random stream");
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
     v("integrator", integrator, "rk4 (fourth order, controller at every stage) | euler (MuJoCo's mj_step)");
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
     v("platform", platform, "what carries the board: walker | runner | trolley | car");
-    v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
     v("temperature_degC", temperature_degC, "board temperature at the start (degC)", -40.0, 85.0);
     v("ambient", ambient, "ambient temperature profile [{t_s, degC}]: the board follows it with a first-order lag");
     v("thermal_time_constant_s", thermal_time_constant_s, "the board's thermal time constant (s)", 1.0, 1e6);
-    v("date_year", date_year, "decimal year of the recording, for WMM2025 (valid 2025-2030)", 2025.0, 2030.0);
     v("origin", origin, "geodetic origin of the ENU frame");
     v("path", path, "where the board goes");
     v("walker", walker, "walker platform parameters");
     v("trolley", trolley, "trolley platform parameters");
     v("car", car, "car platform parameters");
-    v("gnss", gnss, "GNSS receiver");
-    v("magnetic", magnetic, "magnetic disturbances");
-    v("recorder", recorder, "the recorder: damaged lines, SI CSV");
-    v("reference_points", reference_points, "times at which the user knows the board position");
-    v("v0_mps", v0_mps, "start velocity the user states, ENU (m/s)");
     v("floor_height_m", floor_height_m, "storey height for the truth's floor index (m)", 1.0, 20.0);
-    v("expect", expect, "CI gate: estimator -> metric -> largest accepted median over seeds", 0.0, 1e9);
   }
 };
 
-// Loads a scenario by name (scenarios/NAME.yaml) or from a file path; validates it.
-ScenarioSpec load_scenario(const std::string& name_or_file);
-ScenarioSpec load_scenario_file(const std::filesystem::path& path);
-std::vector<std::string> list_scenarios();
-// A suite: scenarios/suites/NAME.yaml (`scenarios: [a, b]`) or a file.
-std::vector<std::string> load_suite(const std::string& name_or_file);
+// Checks what the declaration's ranges cannot (platform and hold names, leg and route
+// timing, ambient times); errors name the file, line and key. root: the scenario file's YAML.
+void validate_physics(const PhysicsSpec& physics, const YAML::Node& root);
 
 }  // namespace navbench::sim

@@ -1,11 +1,11 @@
-#include "sim/scenario_transform.h"
+#include "bench/scenario_transform.h"
 
 #include <cmath>
 #include <numbers>
 
-namespace navbench::sim {
+namespace navbench::bench {
 
-ScenarioSpec turned(ScenarioSpec scenario, double deg) {
+Scenario turned(Scenario scenario, double deg) {
   const Mat3 R = Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 pivot = scenario.path.start;
   auto point = [&](Vec3& p) { p = pivot + R * (p - pivot); };
@@ -35,10 +35,10 @@ ScenarioSpec turned(ScenarioSpec scenario, double deg) {
   return scenario;
 }
 
-ScenarioSpec moved(ScenarioSpec scenario, double lat_deg, double lon_deg) {
+Scenario moved(Scenario scenario, double lat_deg, double lon_deg) {
   scenario.origin.lat_deg = lat_deg;
   scenario.origin.lon_deg = lon_deg;
   return scenario;
 }
 
-}  // namespace navbench::sim
+}  // namespace navbench::bench

@@ -1,4 +1,4 @@
-#include "sim/scenario.h"
+#include "bench/scenario.h"
 
 #include <filesystem>
 #include <fstream>
@@ -7,7 +7,7 @@
 
 #include "tests/bench/test_util.h"
 
-namespace navbench::sim {
+namespace navbench::bench {
 namespace {
 
 std::string load_error(const std::string& yaml) {
@@ -53,4 +53,4 @@ TEST(Scenario, PolygonRoutesAndIntegratorsAreChecked) {
 }
 
 }  // namespace
-}  // namespace navbench::sim
+}  // namespace navbench::bench

@@ -1,0 +1,53 @@
+#include "sim/physics_spec.h"
+
+#include <cmath>
+
+#include <fmt/format.h>
+
+#include "common/error.h"
+#include "common/yaml_options.h"
+
+namespace navbench::sim {
+
+void validate_physics(const PhysicsSpec& s, const YAML::Node& root) {
+  auto fail = [&](const char* key, const YAML::Node& node, const std::string& what) {
+    throw_yaml_error(s.file, node ? node : root, key, what);
+  };
+  if (s.platform != "walker" && s.platform != "runner" && s.platform != "trolley" && s.platform != "car")
+    fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker, runner, trolley, car)");
+  if (s.integrator != "rk4" && s.integrator != "euler")
+    fail("integrator", root["integrator"], "unknown integrator '" + s.integrator + "' (known: rk4, euler)");
+  if (s.walker.hold != "flat" && s.walker.hold != "free" && s.walker.hold != "swing")
+    fail("walker.hold", root["walker"]["hold"], "unknown hold '" + s.walker.hold + "' (known: flat, free, swing)");
+  double previous = 0.0;
+  for (std::size_t i = 0; i < s.path.legs.size(); ++i) {
+    const Leg& leg = s.path.legs[i];
+    const YAML::Node node = root["path"]["legs"][i];
+    if (leg.depart_s < previous) fail("path.legs", node, "leg departs before the previous one arrives");
+    if (leg.arrive_s <= leg.depart_s) fail("path.legs", node, "arrive_s must be after depart_s");
+    if (leg.arrive_s - leg.depart_s < 2.0 * s.path.ramp_s)
+      fail("path.legs", node, "leg shorter than two speed ramps (path.ramp_s)");
+    if (leg.arrive_s > s.duration_s) fail("path.legs", node, "leg arrives after the end of the recording");
+    if (!std::isnan(leg.yaw_deg) && leg.depart_s - previous < 0.5)
+      fail("path.legs", node, "a leg that turns (yaw_deg) needs at least 0.5 s standing before it departs");
+    previous = leg.arrive_s;
+  }
+  if (!s.path.route.shape.empty()) {
+    const YAML::Node node = root["path"]["route"];
+    if (!s.path.legs.empty()) fail("path.route", node, "give either legs or a route, not both");
+    if (s.path.route.shape == "polygon" && root["path"]["yaw_deg"])
+      fail("path.yaw_deg", root["path"]["yaw_deg"], "a polygon route starts along its first side: remove yaw_deg");
+    double arrive_s = 0.0;
+    try {
+      arrive_s = Route(s.path.route, s.path.start, 0.0, s.path.ramp_s).arrive_s();
+    } catch (const InputError& e) {
+      fail("path.route", node, e.what());
+    }
+    if (arrive_s > s.duration_s)
+      fail("path.route", node, fmt::format("the route takes until {:.1f} s, after the end of the recording ({} s)", arrive_s, s.duration_s));
+  }
+  for (std::size_t i = 1; i < s.ambient.size(); ++i)
+    if (s.ambient[i].t_s <= s.ambient[i - 1].t_s) fail("ambient", root["ambient"][i], "times must increase");
+}
+
+}  // namespace navbench::sim
