@@ -24,6 +24,25 @@
 
 namespace navbench {
 
+// An enum in an options struct: `constexpr auto enum_names(E)` (found by argument-dependent
+// lookup) returns its {name, value} pairs; the file gives the name.
+template <class T>
+concept NamedEnum = std::is_enum_v<T> && requires(T e) { enum_names(e); };
+
+template <NamedEnum T>
+const char* enum_name(T value) {
+  for (const auto& [name, v] : enum_names(value))
+    if (v == value) return name;
+  return "?";
+}
+
+template <NamedEnum T>
+std::string enum_name_list(T any) {
+  std::string list;
+  for (const auto& [name, v] : enum_names(any)) list += (list.empty() ? "" : ", ") + std::string(name);
+  return list;
+}
+
 [[noreturn]] void throw_yaml_error(const std::string& file, const YAML::Node& node, const std::string& key,
                                    const std::string& what);
 
@@ -70,7 +89,15 @@ class YamlLoader {
   template <class T>
   void read(const YAML::Node& node, const std::string& key, T& value, double min, double max) const {
     try {
-      if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
+      if constexpr (NamedEnum<T>) {
+        const auto text = node.as<std::string>();
+        for (const auto& [name, v] : enum_names(value))
+          if (text == name) {
+            value = v;
+            return;
+          }
+        throw_yaml_error(file_, node, key, "unknown value '" + text + "' (known: " + enum_name_list(value) + ")");
+      } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
         value = node.as<T>();
       } else if constexpr (std::is_arithmetic_v<T>) {
         value = node.as<T>();
@@ -165,6 +192,7 @@ class MarkdownDescriber {
     const std::string path = prefix_ + key;
     std::string cell;
     for (const char* c = doc; *c; ++c) cell += *c == '|' ? std::string("\\|") : std::string(1, *c);
+    if constexpr (NamedEnum<T>) cell += "; one of: " + enum_name_list(value);
     if constexpr (!std::is_same_v<T, Vec3> && requires { value.visit(*this); }) {
       text_ += "| `" + path + "` | " + cell + " |\n";
       MarkdownDescriber nested(path + ".");

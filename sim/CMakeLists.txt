@@ -1,13 +1,19 @@
 # navbench_sim: scenarios and MuJoCo-driven platforms -> Truth.
 add_library(navbench_sim
+  car.cpp
+  carrier.cpp
   gait.cpp
   mujoco_model.cpp
   path.cpp
+  pedestrian.cpp
+  platform.cpp
+  platform_path.cpp
   rk4_stepper.cpp
   route.cpp
   physics_spec.cpp
   simulate.cpp
-  walker.cpp
+  trolley.cpp
+  truth_recorder.cpp
   wander.cpp)
 target_link_libraries(navbench_sim
   PUBLIC navbench_common navbench_truth mujoco::mujoco

@@ -26,11 +26,11 @@ double running_cadence_hz(double speed_mps, double leg_length_m) {
 
 }  // namespace
 
-Gait::Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng)
+Gait::Gait(const WalkerSpec& spec, bool running, const LegPath& path, RandomStream& rng)
     : spec_(spec) {
   double phase = rng.uniform(0.0, kTwoPi);
   for (int leg = 0; leg < path.leg_count(); ++leg) {
-    const double f = (spec.running ? running_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)
+    const double f = (running ? running_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)
                                    : walking_cadence_hz(path.cruise_speed(leg), spec.leg_length_m)) *
                      (1.0 + spec.cadence_jitter * rng.normal());
     cadence_hz_.push_back(f);

@@ -21,7 +21,8 @@ struct GaitOffset {
 
 class Gait {
  public:
-  Gait(const WalkerSpec& spec, const LegPath& path, RandomStream& rng);
+  // running: running cadence (2.6-3.2 Hz) instead of walking
+  Gait(const WalkerSpec& spec, bool running, const LegPath& path, RandomStream& rng);
   GaitOffset at(double t_s, const PathState& state) const;
   // sin of the stride phase (once per two steps), faded with the speed: the arm swing (1)
   Kin stride(double t_s, const PathState& state) const;

@@ -13,12 +13,8 @@ void validate_physics(const PhysicsSpec& s, const YAML::Node& root) {
   auto fail = [&](const char* key, const YAML::Node& node, const std::string& what) {
     throw_yaml_error(s.file, node ? node : root, key, what);
   };
-  if (s.platform != "walker" && s.platform != "runner" && s.platform != "trolley" && s.platform != "car")
-    fail("platform", root["platform"], "unknown platform '" + s.platform + "' (known: walker, runner, trolley, car)");
   if (s.integrator != "rk4" && s.integrator != "euler")
     fail("integrator", root["integrator"], "unknown integrator '" + s.integrator + "' (known: rk4, euler)");
-  if (s.walker.hold != "flat" && s.walker.hold != "free" && s.walker.hold != "swing")
-    fail("walker.hold", root["walker"]["hold"], "unknown hold '" + s.walker.hold + "' (known: flat, free, swing)");
   double previous = 0.0;
   for (std::size_t i = 0; i < s.path.legs.size(); ++i) {
     const Leg& leg = s.path.legs[i];

@@ -3,7 +3,9 @@
 // along which path, where on Earth, the board's temperature. The scenario loader
 // (bench/scenario.h) reads it from the same file as the sensor settings and the user's facts;
 // every key is declared once in a visit() with its unit.
+#include <array>
 #include <limits>
+#include <utility>
 #include <string>
 #include <vector>
 
@@ -47,6 +49,23 @@ struct PathSpec {
   }
 };
 
+// How a hand holds the board.
+enum class Hold {
+  kFlat,   // level, with a slow wander of tilt_wander_deg
+  kFree,   // turned and tilted by tens of degrees (free_tilt_deg, free_yaw_deg), as a person looking at a phone
+  kSwing,  // the arm swings it forward and back once per stride (swing_deg, swing_m)
+};
+constexpr std::array<std::pair<const char*, Hold>, 3> enum_names(Hold) {
+  return {{{"flat", Hold::kFlat}, {"free", Hold::kFree}, {"swing", Hold::kSwing}}};
+}
+
+// What carries the board (one file each: sim/pedestrian.h for the walker and the runner,
+// sim/trolley.h, sim/car.h).
+enum class Platform { kWalker, kRunner, kTrolley, kCar };
+constexpr std::array<std::pair<const char*, Platform>, 4> enum_names(Platform) {
+  return {{{"walker", Platform::kWalker}, {"runner", Platform::kRunner}, {"trolley", Platform::kTrolley}, {"car", Platform::kCar}}};
+}
+
 // The walker: a torso tracking the path with gait oscillations, the board in the hand on a
 // compliant wrist (torso accelerations tilt it; a hand holds it level on average).
 struct WalkerSpec {
@@ -64,15 +83,13 @@ struct WalkerSpec {
   double board_lever_m = 0.04;        // wrist-to-board-centre distance (m)
   double vibration_rms_mps2 = 0.0;    // vertical vibration of the carrier while moving, 8-20 Hz (m/s^2 RMS)
   double still_until_s = 0.0;         // the board rests until then; the hand's wander fades in over 2 s (s)
-  std::string hold = "flat";          // flat (held level), free (turned and tilted), swing (arm swinging)
+  Hold hold = Hold::kFlat;            // how the hand holds the board
   double free_tilt_deg = 20.0;        // free hold: roll/pitch wander, RMS per axis (deg)
   double free_yaw_deg = 25.0;         // free hold: yaw wander, RMS (deg)
   double swing_deg = 30.0;            // swing hold: pitch amplitude of the arm swing, once per stride (deg)
   double swing_m = 0.25;              // swing hold: forward-backward amplitude of the hand (m)
-  bool running = false;               // running cadence (2.6-3.2 Hz) instead of walking (set by platform: runner)
-  double body_tilt_deg_per_g = 0.0;   // a vehicle's body roll/pitch per g of lateral/longitudinal acceleration (deg/g)
   template <class V> void visit(V& v) {
-    v("hold", hold, "how the board is held: flat | free | swing");
+    v("hold", hold, "how the board is held: level, turned and tilted freely, or swung with the arm");
     v("free_tilt_deg", free_tilt_deg, "free hold: roll/pitch wander, RMS per axis (deg)", 0.0, 80.0);
     v("free_yaw_deg", free_yaw_deg, "free hold: yaw wander, RMS (deg)", 0.0, 90.0);
     v("swing_deg", swing_deg, "swing hold: pitch amplitude of the arm swing (deg)", 0.0, 90.0);
@@ -143,7 +160,7 @@ struct PhysicsSpec {
   double physics_dt_s = 0.005;    // physics step (s)
   std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
   double truth_rate_hz = 100.0;   // rate of truth.csv (Hz)
-  std::string platform = "walker";
+  Platform platform = Platform::kWalker;  // what carries the board
   double temperature_degC = 25.88;  // board temperature at the start (degC)
   std::vector<AmbientPoint> ambient;  // ambient profile the board follows with a first-order lag; empty: constant
   double thermal_time_constant_s = 300.0;  // the board's thermal time constant (s)
@@ -159,7 +176,7 @@ struct PhysicsSpec {
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
     v("integrator", integrator, "rk4 (fourth order, controller at every stage) | euler (MuJoCo's mj_step)");
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
-    v("platform", platform, "what carries the board: walker | runner | trolley | car");
+    v("platform", platform, "what carries the board (sim/pedestrian.h, sim/trolley.h, sim/car.h)");
     v("temperature_degC", temperature_degC, "board temperature at the start (degC)", -40.0, 85.0);
     v("ambient", ambient, "ambient temperature profile [{t_s, degC}]: the board follows it with a first-order lag");
     v("thermal_time_constant_s", thermal_time_constant_s, "the board's thermal time constant (s)", 1.0, 1e6);

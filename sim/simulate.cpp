@@ -6,7 +6,8 @@
 
 #include "common/error.h"
 #include "common/normal_gravity.h"
-#include "sim/walker.h"
+#include "sim/carrier.h"
+#include "sim/platform.h"
 
 namespace navbench::sim {
 
@@ -14,63 +15,9 @@ double local_gravity_mps2(const GeodeticOrigin& origin) {
   return normal_gravity_mps2(origin.lat_deg, origin.height_m);
 }
 
-namespace {
-
-// The trolley is the walker's model without gait, on a stiff mount that follows the floor.
-PhysicsSpec as_walker(const PhysicsSpec& spec) {
-  PhysicsSpec out = spec;
-  WalkerSpec& w = out.walker;
-  w.bob_m = w.sway_m = w.surge_m = 0.0;
-  w.tilt_wander_deg = spec.trolley.floor_tilt_deg;
-  w.yaw_wander_deg = spec.trolley.heading_wander_deg;
-  w.wrist_natural_hz = spec.trolley.mount_natural_hz;
-  w.vibration_rms_mps2 = spec.trolley.vibration_rms_mps2;
-  return out;
-}
-
-// The runner is the walker at running cadence with a larger bob and surge: the gait's
-// amplitudes grow with speed up to 1.5 times, so 0.027 m becomes a 4 cm bob (8 cm peak to
-// peak, about 1.2 g at 2.7 Hz), as measured on runners' centre of mass.
-PhysicsSpec as_runner(const PhysicsSpec& spec) {
-  PhysicsSpec out = spec;
-  WalkerSpec& w = out.walker;
-  w.running = true;
-  w.bob_m = std::max(w.bob_m, 0.027);
-  w.surge_m = std::max(w.surge_m, 0.02);
-  return out;
-}
-
-// The car is the trolley's stiff mount on the road, with the body's roll and pitch.
-PhysicsSpec as_car(const PhysicsSpec& spec) {
-  PhysicsSpec out = spec;
-  WalkerSpec& w = out.walker;
-  w.bob_m = w.sway_m = w.surge_m = 0.0;
-  w.hold = "flat";
-  w.tilt_wander_deg = spec.car.road_tilt_deg;
-  w.yaw_wander_deg = 0.0;
-  w.wrist_natural_hz = spec.car.mount_natural_hz;
-  w.vibration_rms_mps2 = spec.car.vibration_rms_mps2;
-  w.body_tilt_deg_per_g = spec.car.body_tilt_deg_per_g;
-  return out;
-}
-
-}  // namespace
-
-namespace {
-
-Truth simulate_platform(const PhysicsSpec& spec, std::uint64_t seed) {
-  const double g = local_gravity_mps2(spec.origin);
-  if (spec.platform == "walker") return simulate_walker(spec, seed, g);
-  if (spec.platform == "trolley") return simulate_walker(as_walker(spec), seed, g);
-  if (spec.platform == "runner") return simulate_walker(as_runner(spec), seed, g);
-  if (spec.platform == "car") return simulate_walker(as_car(spec), seed, g);
-  throw InputError(spec.file, 0, "platform", "unknown platform '" + spec.platform + "'");
-}
-
-}  // namespace
-
 Truth simulate(const PhysicsSpec& spec, std::uint64_t seed) {
-  Truth truth = simulate_platform(spec, seed);
+  const auto platform = make_platform(spec, seed);
+  Truth truth = simulate_carrier(spec, *platform, local_gravity_mps2(spec.origin));
   truth.duration_s = spec.duration_s;
   truth.origin = spec.origin;
   return truth;

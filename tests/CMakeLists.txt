@@ -21,7 +21,7 @@ navbench_test(test_sim
   sim/path_test.cpp
   sim/rk4_stepper_test.cpp
   sim/route_test.cpp
-  sim/walker_test.cpp)
+  sim/carrier_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/gnss_receiver_test.cpp

@@ -38,7 +38,8 @@ TEST(Scenario, InconsistentLegsAreRejected) {
   EXPECT_NE(e.find(":4: field 'path.legs': arrive_s must be after depart_s"), std::string::npos) << e;
   const std::string late = load_error("duration_s: 10\npath:\n  legs:\n    - {to: [1, 0, 0], depart_s: 1, arrive_s: 20}\n");
   EXPECT_NE(late.find("after the end of the recording"), std::string::npos) << late;
-  EXPECT_NE(load_error("platform: hovercraft\n").find("unknown platform 'hovercraft'"), std::string::npos);
+  EXPECT_NE(load_error("platform: hovercraft\n").find("field 'platform': unknown value 'hovercraft' (known: walker, runner, trolley, car)"), std::string::npos);
+  EXPECT_NE(load_error("walker: {hold: loose}\n").find("field 'walker.hold': unknown value 'loose' (known: flat, free, swing)"), std::string::npos);
   EXPECT_NE(load_error("duration_s: [1\n").find("navbench_bad_scenario.yaml:"), std::string::npos);
 }
 

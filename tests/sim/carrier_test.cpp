@@ -1,4 +1,4 @@
-#include "sim/walker.h"
+#include "sim/carrier.h"
 
 #include <cmath>
 #include <filesystem>
@@ -290,7 +290,7 @@ TEST(Platforms, FreeHoldTiltsTheBoardByTensOfDegreesAndStaysConsistent) {
 
 TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
   bench::Scenario spec = thesis();
-  spec.walker.hold = "swing";
+  spec.walker.hold = Hold::kSwing;
   spec.duration_s = 14.0;
   const Truth truth = simulate(spec, 1);
   EXPECT_GT(max_tilt_deg(truth, 5.0), 20.0);
