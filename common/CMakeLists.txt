@@ -11,6 +11,7 @@ add_library(navbench_common
   atomic_file.cpp
   csv.cpp
   random_stream.cpp
+  sample_clock.cpp
   board_datasheet.cpp
   yaml_options.cpp
   data_paths.cpp

@@ -19,9 +19,7 @@ double BoardDatasheet::degC_to_temperature_counts(double degC) const {
   return (v_out + temperature.ground_offset_V) / adc.volts_per_count();
 }
 
-double BoardDatasheet::accel_counts_per_mps2() const { return accel.counts_per_unit / kStandardGravity_mps2; }
 
-double BoardDatasheet::gyro_counts_per_rads() const { return gyro.counts_per_unit * 180.0 / std::numbers::pi; }
 
 std::filesystem::path board_preset_path(const std::string& name) {
   return boards_dir() / (name + ".yaml");

@@ -36,8 +36,12 @@ struct TemperatureSensorDatasheet {
   }
 };
 
+constexpr double kStandardGravity_mps2 = 9.80665;
+
 // An analog inertial or magnetic triad read through the ADC.
 // counts = zero_counts + axis_sign * sensitivity * value, then the seed's temperature model.
+// to_unit / to_si are the one conversion of counts into the sensitivity's unit and into SI
+// through the nominal zero, polarity and sensitivity; every reader of the log uses them.
 struct TriadDatasheet {
   Vec3 zero_counts = Vec3::Constant(2048);  // output at zero input (counts)
   double counts_per_unit = 1.0;             // nominal sensitivity (counts per unit, see sensor)
@@ -45,6 +49,19 @@ struct TriadDatasheet {
   double temp_coeff_per_count = 0.0;        // seed eq 4.7: a_corr = (1 + c (T - T_cal)) a (1/count)
   double temp_cal_counts = 0.0;             // T_cal of eq 4.7, raw temperature counts
   double range = 1e9;                       // measurement range +- (unit of the sensor)
+  // the SI value of one unit of the sensitivity: 9.80665 m/s^2 (g), pi/180 rad/s (deg/s),
+  // 1 uT (uT); not in the file: BoardDatasheet sets it per triad
+  double si_per_unit = 1.0;
+
+  double to_unit(double counts, int axis) const {
+    return (counts - zero_counts[axis]) * axis_sign[axis] / counts_per_unit;
+  }
+  double to_si(double counts, int axis) const { return to_unit(counts, axis) * si_per_unit; }
+  // counts per SI unit (counts per m/s^2, per rad/s, per uT)
+  double counts_per_si() const { return counts_per_unit / si_per_unit; }
+  // SI values of three counts relative to `zero` (the nominal zero, or one measured at rest)
+  Vec3 to_si(const Vec3& counts, const Vec3& zero) const { return (counts - zero).cwiseProduct(axis_sign) / counts_per_si(); }
+  Vec3 to_si(const Vec3& counts) const { return to_si(counts, zero_counts); }
   template <class V> void visit(V& v) {
     v("zero_counts", zero_counts, "output at zero input, x y z (counts)");
     v("counts_per_unit", counts_per_unit, "nominal sensitivity (counts per g, deg/s or uT)", 1e-9, 1e9);
@@ -60,9 +77,9 @@ struct BoardDatasheet {
   double sample_rate_hz = 74.4;  // nominal sample rate (Hz)
   AdcDatasheet adc;
   TemperatureSensorDatasheet temperature;
-  TriadDatasheet accel;  // counts_per_unit in counts per standard g (9.80665 m/s^2)
-  TriadDatasheet gyro;   // counts_per_unit in counts per deg/s
-  TriadDatasheet mag;    // counts_per_unit in counts per uT
+  TriadDatasheet accel = in_unit(kStandardGravity_mps2);  // counts_per_unit in counts per standard g
+  TriadDatasheet gyro = in_unit(0.017453292519943295);   // counts_per_unit in counts per deg/s (pi / 180 rad/s)
+  TriadDatasheet mag = in_unit(1.0);                     // counts_per_unit in counts per uT
   template <class V> void visit(V& v) {
     v("sample_rate_hz", sample_rate_hz, "nominal sample rate (Hz)", 0.1, 1e5);
     v("adc", adc, "analog-to-digital converter");
@@ -76,12 +93,17 @@ struct BoardDatasheet {
   double temperature_counts_to_degC(double counts) const;
   double degC_to_temperature_counts(double degC) const;
   // Accelerometer sensitivity in counts per m/s^2.
-  double accel_counts_per_mps2() const;
+  double accel_counts_per_mps2() const { return accel.counts_per_si(); }
   // Gyro sensitivity in counts per rad/s.
-  double gyro_counts_per_rads() const;
-};
+  double gyro_counts_per_rads() const { return gyro.counts_per_si(); }
 
-constexpr double kStandardGravity_mps2 = 9.80665;
+ private:
+  static TriadDatasheet in_unit(double si_per_unit) {
+    TriadDatasheet t;
+    t.si_per_unit = si_per_unit;
+    return t;
+  }
+};
 
 // Reads the `datasheet` section of a board preset file (sensormodel/boards/NAME.yaml).
 BoardDatasheet load_board_datasheet(const std::filesystem::path& preset_file);

@@ -91,6 +91,23 @@ std::optional<BoardSample> parse_board_line(std::string_view line, std::string* 
   return sample;
 }
 
+std::size_t count_board_log_slots(const std::filesystem::path& path) {
+  std::ifstream in(path, std::ios::binary);
+  if (!in) throw InputError(path.string(), 0, "", "cannot open board log");
+  // lines as std::getline counts them: every '\n', and bytes after the last one
+  std::size_t lines = 0;
+  char last = '\n';
+  std::vector<char> buffer(1 << 16);
+  while (in) {
+    in.read(buffer.data(), static_cast<std::streamsize>(buffer.size()));
+    const auto n = static_cast<std::size_t>(in.gcount());
+    for (std::size_t i = 0; i < n; ++i) lines += buffer[i] == '\n';
+    if (n > 0) last = buffer[n - 1];
+  }
+  if (last != '\n') ++lines;
+  return lines >= 2 ? lines - 2 : 0;
+}
+
 BoardLogReader::BoardLogReader(const std::filesystem::path& path, int bits)
     : file_(path.string()), in_(path, std::ios::binary), bits_(bits) {
   if (!in_) throw InputError(file_, 0, "", "cannot open board log");

@@ -45,6 +45,11 @@ struct LogSlot {
   BoardSample sample;
 };
 
+// The number of time slots BoardLogReader delivers for the file (every line but the cut
+// first and last), counted without parsing: the recording driver needs N for the sample
+// clock before it streams the log.
+std::size_t count_board_log_slots(const std::filesystem::path& path);
+
 // Streams a board log in bounded memory (one line of look-ahead to drop the last line).
 class BoardLogReader {
  public:

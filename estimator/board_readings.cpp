@@ -1,5 +1,7 @@
 #include "estimator/board_readings.h"
 
+#include "common/sample_clock.h"
+
 #include <fmt/format.h>
 
 #include "common/error.h"
@@ -32,18 +34,17 @@ Vec3 BoardReadings::raw_accel_counts(const CountRow& row) const {
 Vec3 BoardReadings::accel_counts(const CountRow& row) const { return corrected(raw_accel_counts(row), row, sheet_->accel); }
 
 Vec3 BoardReadings::omega_b(const CountRow& row) const {
-  return (gyro_counts(row) - gyro_zero_).cwiseProduct(sheet_->gyro.axis_sign) / sheet_->gyro_counts_per_rads();
+  return sheet_->gyro.to_si(gyro_counts(row), gyro_zero_);
 }
 
 // Accelerometer and magnetometer in SI from raw counts against the datasheet zero: the
 // filters that use them need directions good to a degree, which eq 4.12 does not change.
 Vec3 BoardReadings::f_b(const CountRow& row) const {
-  return (raw_accel_counts(row) - sheet_->accel.zero_counts).cwiseProduct(sheet_->accel.axis_sign) / sheet_->accel_counts_per_mps2();
+  return sheet_->accel.to_si(raw_accel_counts(row));
 }
 
 Vec3 BoardReadings::b_b(const CountRow& row) const {
-  const Vec3 raw = triad(row, LogColumn::kMagX, LogColumn::kMagY, LogColumn::kMagZ);
-  return (raw - sheet_->mag.zero_counts).cwiseProduct(sheet_->mag.axis_sign) / sheet_->mag.counts_per_unit;
+  return sheet_->mag.to_si(triad(row, LogColumn::kMagX, LogColumn::kMagY, LogColumn::kMagZ));
 }
 
 StaticMeans static_means(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_samples) {
@@ -58,8 +59,7 @@ StaticMeans static_means(const BoardReadings& readings, const std::vector<CountR
 }
 
 std::size_t static_start_samples(std::size_t n, double duration_s, double seconds, const char* who) {
-  const double dt = duration_s / static_cast<double>(n);
-  const auto count = static_cast<std::size_t>(seconds / dt);
+  const std::size_t count = SampleClock(duration_s, n).samples_in(seconds);
   if (count < 10 || count >= n)
     throw SolveError(fmt::format("{}: the static start ({} s) is shorter than 10 samples or the whole recording", who, seconds));
   return count;

@@ -1,5 +1,7 @@
 #include "estimator/gyro_mag_detector.h"
 
+#include "common/sample_clock.h"
+
 #include <cmath>
 #include <numbers>
 
@@ -22,7 +24,8 @@ void GyroMagDetector::feed_sample(const LogSlot& slot) {
 Estimate GyroMagDetector::finish() {
   const std::size_t n = counts_.size();
   if (n == 0) throw SolveError("gyro-mag-consistency: the board log holds no sample");
-  const double dt = session_.duration_s / static_cast<double>(n);
+  const SampleClock clock(session_.duration_s, n);
+  const double dt = clock.dt_s();
   const std::size_t static_n = static_start_samples(n, session_.duration_s, options_.static_start_s, "gyro-mag-consistency");
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, counts_, static_n));
 
@@ -56,7 +59,7 @@ Estimate GyroMagDetector::finish() {
       flagged_for_s = 0.0;
     }
     filter.update(readings.omega_b(row), readings.f_b(row), flagged ? std::nullopt : std::optional<double>(innovation), dt);
-    estimate.detections.push_back({from_seconds((static_cast<double>(k) + 0.5) * dt), score, flagged});
+    estimate.detections.push_back({clock.sample_time_ns(k), score, flagged});
   }
   return estimate;
 }

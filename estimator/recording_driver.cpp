@@ -1,6 +1,10 @@
 #include "estimator/recording_driver.h"
 
 #include <algorithm>
+
+#include "common/sample_clock.h"
+
+#include <algorithm>
 #include <limits>
 
 #include <cmath>
@@ -48,8 +52,9 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
 
   estimator.start(sheet, session);
   BoardLogReader reader(dir / "board.log", sheet.adc.bits);
-  // nominal time of slot k, to interleave the reference points in time order
-  const double period_s = 1.0 / sheet.sample_rate_hz;
+  // the time of slot k on the log's one clock, to interleave the reference points and fixes
+  const std::size_t slots = count_board_log_slots(dir / "board.log");
+  const SampleClock clock(session.duration_s, std::max<std::size_t>(slots, 1));  // no slot: the loop below does not run
   std::size_t next_reference = 0, next_fix = 0;
   auto feed_until = [&](TimeNs t_ns) {
     while (next_reference < references.size() && references[next_reference].t_ns <= t_ns)
@@ -63,7 +68,8 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
   report_reading();
   long k = 0;
   while (auto slot = reader.next()) {
-    feed_until(from_seconds((static_cast<double>(k++) + 0.5) * period_s));
+    feed_until(clock.sample_time_ns(static_cast<std::size_t>(k)));
+    ++k;
     estimator.feed_sample(*slot);
     if (k % 65536 == 0) report_reading();
   }

@@ -1,5 +1,7 @@
 #include "estimator/static_calibration.h"
 
+#include "common/sample_clock.h"
+
 #include <cmath>
 
 #include "common/error.h"
@@ -51,7 +53,8 @@ TemperatureCoefficient temperature_coefficient(const ChannelMean& a1, const Chan
 TurnAngle gyro_turn_angle(const BoardLog& log, LogColumn gyro, double duration_s, double offset_counts, const BoardDatasheet& sheet) {
   const auto n = static_cast<double>(log.slots.size());
   if (n < 2) throw SolveError("gyro angle: the log holds fewer than two samples");
-  const double dt = duration_s / n, sensitivity = sheet.gyro.counts_per_unit;
+  // the seed's angle is in the sensitivity's unit (deg): counts over counts per deg/s
+  const double dt = SampleClock(duration_s, log.slots.size()).dt_s(), sensitivity = sheet.gyro.counts_per_unit;
   TurnAngle out;
   double rate_sum = 0.0;        // sum of (g - offset) dt / sensitivity: the angle (deg)
   double double_sum = 0.0;      // sum over k of that: the seed's double integral (deg, mislabelled)

@@ -5,6 +5,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/sample_clock.h"
 #include "common/normal_gravity.h"
 #include "estimator/board_readings.h"
 #include "estimator/known_positions.h"
@@ -118,7 +119,7 @@ Estimate ThesisInterpolation::finish() {
   const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   InterpolationProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
-  pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
+  pb.dt_s = SampleClock(session_.duration_s, samples_.rows().size()).dt_s() * options_.smooth;
   pb.free_board = free_board_;
   pb.integration = integration_;
   pb.travel_axis_b = options_.travel_axis_b;

@@ -4,6 +4,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/sample_clock.h"
 #include "estimator/board_readings.h"
 #include "estimator/known_positions.h"
 #include "estimator/temperature_correction.h"
@@ -40,7 +41,7 @@ Estimate ThesisParallelDouble::finish() {
   const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   ParallelDoubleProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
-  pb.dt_s = session_.duration_s / static_cast<double>(samples_.rows().size()) * options_.smooth;
+  pb.dt_s = SampleClock(session_.duration_s, samples_.rows().size()).dt_s() * options_.smooth;
   pb.nominal_offset_counts = sheet_.accel.zero_counts;
   pb.nominal_scale_mps2_per_count = 1.0 / sheet_.accel_counts_per_mps2();
   pb.counts.reserve(rows.size());

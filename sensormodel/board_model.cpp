@@ -10,6 +10,7 @@
 #include "common/csv.h"
 #include "common/recording_io.h"
 #include "common/earth_field.h"
+#include "common/sample_clock.h"
 #include "common/error.h"
 
 namespace navbench::sensormodel {
@@ -146,19 +147,16 @@ std::string imu_csv(const SensorRecording& rec, const BoardDatasheet& sheet) {
   std::string text = "# navbench imu.csv: the board log in SI units through the datasheet (nominal zero and sensitivity)\n";
   text += csv_line({"t_s", "f_x_mps2", "f_y_mps2", "f_z_mps2", "omega_x_rads", "omega_y_rads", "omega_z_rads", "b_x_uT", "b_y_uT",
                     "b_z_uT", "temperature_degC", "valid"});
-  const double dt = rec.session.duration_s / static_cast<double>(rec.samples.size());
-  auto si = [](const BoardSample& s, LogColumn c, int axis, const TriadDatasheet& t, double per_unit) {
-    return (s[c] - t.zero_counts[axis]) * t.axis_sign[axis] / t.counts_per_unit * per_unit;
-  };
-  const double g = kStandardGravity_mps2, rad = std::numbers::pi / 180.0;
+  const SampleClock clock(rec.session.duration_s, rec.samples.size());
+  auto si = [](const BoardSample& s, LogColumn c, int axis, const TriadDatasheet& t) { return t.to_si(s[c], axis); };
   for (std::size_t k = 0; k < rec.samples.size(); ++k) {
     const BoardSample& s = rec.samples[k];
     const bool valid = !rec.damaged.count(k);
-    text += csv_line({csv_number((static_cast<double>(k) + 0.5) * dt), csv_number(si(s, LogColumn::kAccelX, 0, sheet.accel, g)),
-                      csv_number(si(s, LogColumn::kAccelY, 1, sheet.accel, g)), csv_number(si(s, LogColumn::kAccelZ, 2, sheet.accel, g)),
-                      csv_number(si(s, LogColumn::kGyroX, 0, sheet.gyro, rad)), csv_number(si(s, LogColumn::kGyroY, 1, sheet.gyro, rad)),
-                      csv_number(si(s, LogColumn::kGyroZ, 2, sheet.gyro, rad)), csv_number(si(s, LogColumn::kMagX, 0, sheet.mag, 1.0)),
-                      csv_number(si(s, LogColumn::kMagY, 1, sheet.mag, 1.0)), csv_number(si(s, LogColumn::kMagZ, 2, sheet.mag, 1.0)),
+    text += csv_line({csv_number(clock.sample_time_s(k)), csv_number(si(s, LogColumn::kAccelX, 0, sheet.accel)),
+                      csv_number(si(s, LogColumn::kAccelY, 1, sheet.accel)), csv_number(si(s, LogColumn::kAccelZ, 2, sheet.accel)),
+                      csv_number(si(s, LogColumn::kGyroX, 0, sheet.gyro)), csv_number(si(s, LogColumn::kGyroY, 1, sheet.gyro)),
+                      csv_number(si(s, LogColumn::kGyroZ, 2, sheet.gyro)), csv_number(si(s, LogColumn::kMagX, 0, sheet.mag)),
+                      csv_number(si(s, LogColumn::kMagY, 1, sheet.mag)), csv_number(si(s, LogColumn::kMagZ, 2, sheet.mag)),
                       csv_number(sheet.temperature_counts_to_degC(s[LogColumn::kTemperature])), valid ? "1" : "0"});
   }
   return text;

@@ -12,6 +12,7 @@ endfunction()
 navbench_test(test_common
   common/board_log_test.cpp
   common/board_datasheet_test.cpp
+  common/sample_clock_test.cpp
   common/csv_track_test.cpp
   common/earth_field_test.cpp
   common/gnss_test.cpp

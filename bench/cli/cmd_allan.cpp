@@ -59,7 +59,7 @@ int allan(const std::string& file, const std::string& board, const std::string& 
     rate.reserve(log.slots.size());
     double last = 0;
     for (const auto& slot : log.slots) {
-      if (slot.valid) last = (slot.sample[c.column] - t.zero_counts[c.axis]) * t.axis_sign[c.axis] / t.counts_per_unit;
+      if (slot.valid) last = t.to_unit(slot.sample[c.column], c.axis);
       rate.push_back(last);
     }
     const auto points = bench::overlapping_allan(rate, dt);

@@ -27,3 +27,30 @@ TEST(BoardDatasheet, UnknownPresetIsAnError) {
 
 }  // namespace
 }  // namespace navbench
+
+namespace navbench {
+namespace {
+
+// The one counts <-> SI conversion against its definition, counts = zero + sign * S * value
+// (S per g, deg/s or uT), on every triad of both presets.
+TEST(BoardDatasheet, CountsToSiInvertsTheDatasheetModel) {
+  for (const char* name : {"thesis2006", "modern-mems"}) {
+    const BoardDatasheet sheet = load_board_datasheet_by_name(name);
+    const std::pair<const TriadDatasheet*, double> triads[] = {
+        {&sheet.accel, 9.80665}, {&sheet.gyro, 3.14159265358979323846 / 180.0}, {&sheet.mag, 1.0}};
+    for (const auto& [t, si_per_unit] : triads) {
+      for (int axis = 0; axis < 3; ++axis) {
+        const double value_unit = 0.37;  // g, deg/s or uT
+        const double counts = t->zero_counts[axis] + t->axis_sign[axis] * t->counts_per_unit * value_unit;
+        EXPECT_NEAR(t->to_unit(counts, axis), value_unit, 1e-12) << name;
+        EXPECT_NEAR(t->to_si(counts, axis), value_unit * si_per_unit, 1e-12) << name;
+      }
+      const Vec3 counts = t->zero_counts + t->axis_sign * t->counts_per_unit * 0.5;
+      EXPECT_NEAR((t->to_si(counts) - Vec3::Constant(0.5 * si_per_unit)).norm(), 0.0, 1e-12) << name;
+      EXPECT_NEAR(t->counts_per_si(), t->counts_per_unit / si_per_unit, 1e-9) << name;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace navbench
