@@ -35,6 +35,8 @@ nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
   return {{"zero_counts", vec_json(t.zero_counts)},
           {"counts_per_unit", vec_json(t.counts_per_unit)},
           {"noise_sigma_counts", t.noise_sigma_counts},
+          {"misalignment", mat_json(t.misalignment)},
+          {"soft_iron", mat_json(t.soft_iron)},
           {"input_matrix", mat_json(t.input_matrix)},
           {"input_offset", vec_json(t.input_offset)},
           {"g_sensitivity", mat_json(t.g_sensitivity)},

@@ -40,17 +40,22 @@ Triad::Triad(const TriadDatasheet& sheet, const TriadErrors& errors, RandomStrea
     truth_.counts_per_unit[i] = sheet.axis_sign[i] * sheet.counts_per_unit * (1.0 + errors.scale_error_sigma * scale.normal());
   }
   truth_.noise_sigma_counts = errors.noise_sigma_counts;
-  RandomStream geometry(seed, name + ".geometry");
-  const Mat3 misalignment = perturbed_identity(geometry, errors.misalignment_sigma_rad, false, true);
-  const Mat3 soft_iron = perturbed_identity(geometry, errors.soft_iron_sigma, true, false);
-  truth_.input_matrix = misalignment * soft_iron;
-  if (errors.hard_iron_sigma > 0) truth_.input_offset = errors.hard_iron_sigma * normal3(geometry);
+  // each manufacturing error from its own stream (NAME.misalignment, NAME.soft_iron, ...), so
+  // that enabling one term leaves every other term's draws as they were
+  auto stream = [&](const char* term) { return RandomStream(seed, name + "." + term); };
+  RandomStream misalignment = stream("misalignment"), soft_iron = stream("soft_iron"), hard_iron = stream("hard_iron"),
+               g_sensitivity = stream("g_sensitivity"), nonlinearity = stream("nonlinearity"),
+               bias_temp = stream("bias_temp_coeff"), scale_temp = stream("scale_temp_coeff");
+  truth_.misalignment = perturbed_identity(misalignment, errors.misalignment_sigma_rad, false, true);
+  truth_.soft_iron = perturbed_identity(soft_iron, errors.soft_iron_sigma, true, false);
+  truth_.input_matrix = truth_.misalignment * truth_.soft_iron;
+  if (errors.hard_iron_sigma > 0) truth_.input_offset = errors.hard_iron_sigma * normal3(hard_iron);
   if (errors.g_sensitivity > 0)
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) truth_.g_sensitivity(r, c) = errors.g_sensitivity * geometry.normal();
-  if (errors.nonlinearity_rel > 0 && sheet.range > 0) truth_.nonlinearity = errors.nonlinearity_rel / sheet.range * normal3(geometry);
-  if (errors.bias_temp_coeff > 0) truth_.bias_temp_coeff = errors.bias_temp_coeff * normal3(geometry);
-  if (errors.scale_temp_coeff > 0) truth_.scale_temp_coeff = errors.scale_temp_coeff * normal3(geometry);
+      for (int c = 0; c < 3; ++c) truth_.g_sensitivity(r, c) = errors.g_sensitivity * g_sensitivity.normal();
+  if (errors.nonlinearity_rel > 0 && sheet.range > 0) truth_.nonlinearity = errors.nonlinearity_rel / sheet.range * normal3(nonlinearity);
+  if (errors.bias_temp_coeff > 0) truth_.bias_temp_coeff = errors.bias_temp_coeff * normal3(bias_temp);
+  if (errors.scale_temp_coeff > 0) truth_.scale_temp_coeff = errors.scale_temp_coeff * normal3(scale_temp);
   truth_.noise_density = errors.noise_density;
   truth_.bias_instability = errors.bias_instability;
   truth_.random_walk = errors.random_walk;

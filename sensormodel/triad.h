@@ -24,6 +24,8 @@ struct TriadTruth {
   Vec3 zero_counts = Vec3::Zero();      // realised output at zero input (counts)
   Vec3 counts_per_unit = Vec3::Zero();  // realised signed sensitivity (counts per unit)
   double noise_sigma_counts = 0.0;      // white noise (counts)
+  Mat3 misalignment = Mat3::Identity(); // axis misalignment, I + off-diagonal terms (1)
+  Mat3 soft_iron = Mat3::Identity();    // magnetometer soft iron, symmetric (1)
   Mat3 input_matrix = Mat3::Identity(); // misalignment x soft iron: sensed = M input (1)
   Vec3 input_offset = Vec3::Zero();     // hard iron (input units)
   Mat3 g_sensitivity = Mat3::Zero();    // gyro: added rate per specific force (deg/s per g)

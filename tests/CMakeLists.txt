@@ -26,6 +26,7 @@ navbench_test(test_sim
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/gnss_receiver_test.cpp
+  sensormodel/triad_test.cpp
   sensormodel/magnetic_disturbance_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp

@@ -155,7 +155,9 @@ TEST(BoardModel, MisalignmentAndGSensitivityShowAsTheKeySays) {
   EXPECT_NEAR(s[LogColumn::kAccelY], accel.y(), 0.5);
   EXPECT_NEAR(s[LogColumn::kGyroX], gyro.x(), 0.5);
   EXPECT_NEAR(s[LogColumn::kGyroZ], gyro.z(), 0.5);
-  EXPECT_GT(std::abs(accel.x() - 32768), 50.0);  // 0.02 rad of 8192 counts: visible
+  EXPECT_NEAR(s[LogColumn::kAccelZ], accel.z(), 0.5);
+  // the largest of six 0.02 rad draws, on 8192 counts per g: visible in the counts
+  EXPECT_GT((rec.key.accel.misalignment - Mat3::Identity()).cwiseAbs().maxCoeff() * 8192, 50.0);
 }
 
 TEST(BoardModel, UnknownPresetKeyIsRejected) {
