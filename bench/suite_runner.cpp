@@ -1,5 +1,7 @@
 #include "bench/suite_runner.h"
 
+#include "bench/scenario_transform.h"
+
 #include <algorithm>
 #include <atomic>
 #include <chrono>
@@ -95,7 +97,9 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
 std::vector<Job> plan_jobs(const RunPlan& plan) {
   std::vector<Job> jobs;
   for (const auto& name : plan.scenarios) {
-    const bench::Scenario scenario = bench::load_scenario(name);
+    bench::Scenario scenario = bench::load_scenario(name);
+    if (plan.move_to) scenario = moved(std::move(scenario), plan.move_to->first, plan.move_to->second);
+    if (plan.turn_deg != 0.0) scenario = turned(std::move(scenario), plan.turn_deg);
     for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});
   }
   return jobs;
@@ -108,7 +112,10 @@ long peak_memory_kb() {
 }
 
 nlohmann::ordered_json plan_json(const RunPlan& plan) {
-  return {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
+  nlohmann::ordered_json j = {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
+  if (plan.turn_deg != 0.0) j["turn_deg"] = plan.turn_deg;  // only when set: untransformed runs' files stay as they were
+  if (plan.move_to) j["move_to"] = {plan.move_to->first, plan.move_to->second};
+  return j;
 }
 
 }  // namespace
@@ -185,8 +192,12 @@ SuiteResult read_results_json(const std::filesystem::path& path) {
   try {
     const auto j = nlohmann::ordered_json::parse(in);  // ordered: metrics keep their order
     const auto& plan = j.at("plan");
-    result.plan = {plan.at("scenarios").get<std::vector<std::string>>(), plan.at("estimators").get<std::vector<std::string>>(),
-                   plan.at("seeds").get<int>()};
+    result.plan.scenarios = plan.at("scenarios").get<std::vector<std::string>>();
+    result.plan.estimators = plan.at("estimators").get<std::vector<std::string>>();
+    result.plan.seeds = plan.at("seeds").get<int>();
+    result.plan.turn_deg = plan.value("turn_deg", 0.0);
+    if (plan.contains("move_to"))
+      result.plan.move_to = std::pair{plan.at("move_to").at(0).get<double>(), plan.at("move_to").at(1).get<double>()};
     for (const auto& r : j.at("runs")) {
       RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
                     r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string()), r.value("track", std::string("smoothed"))};
@@ -205,7 +216,8 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   if (shards.empty()) throw InputError("merge: no results to merge");
   const RunPlan& plan = shards.front().plan;
   auto same_plan = [&](const RunPlan& p) {
-    return p.scenarios == plan.scenarios && p.estimators == plan.estimators && p.seeds == plan.seeds;
+    return p.scenarios == plan.scenarios && p.estimators == plan.estimators && p.seeds == plan.seeds &&
+           p.turn_deg == plan.turn_deg && p.move_to == plan.move_to;
   };
   std::map<std::tuple<std::size_t, std::uint64_t, std::size_t, std::string>, RunResult> ordered;
   auto index_of = [](const std::vector<std::string>& list, const std::string& name) {

@@ -7,6 +7,7 @@
 #include <filesystem>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "bench/external_estimator.h"
@@ -19,6 +20,11 @@ struct RunPlan {
   std::vector<std::string> scenarios;
   std::vector<std::string> estimators;  // built-in names and the external estimator's name
   int seeds = 1;                        // seeds per scenario: scenario seed, seed + 1, ...
+  // Every scenario turned by this much about its start (deg, counter-clockwise) and, when
+  // set, moved to this (latitude, longitude) (deg): the metamorphic check of an estimator,
+  // gated against the unturned baseline (scenario_transform.h). Recorded in results.json.
+  double turn_deg = 0.0;
+  std::optional<std::pair<double, double>> move_to;
 };
 
 struct SuiteOptions {

@@ -1,5 +1,8 @@
 #include <iostream>
+#include <cmath>
 #include <memory>
+#include <optional>
+#include <utility>
 
 #include <fmt/format.h>
 
@@ -24,12 +27,30 @@ std::pair<int, int> parse_shard(const std::string& text) {
   throw CLI::ValidationError("--shard", "expected K/N with 1 <= K <= N, got '" + text + "'");
 }
 
+// "LAT,LON" in degrees, both numbers parsed whole and in range.
+std::pair<double, double> parse_lat_lon(const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    if (comma != std::string::npos) {
+      std::size_t used_lat = 0, used_lon = 0;
+      const std::string lat_text = text.substr(0, comma), lon_text = text.substr(comma + 1);
+      const double lat = std::stod(lat_text, &used_lat), lon = std::stod(lon_text, &used_lon);
+      if (used_lat == lat_text.size() && used_lon == lon_text.size() && std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0)
+        return {lat, lon};
+    }
+  } catch (const std::exception&) {
+  }
+  throw CLI::ValidationError("--move-to", "expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), got '" + text + "'");
+}
+
 }  // namespace
 
 void add_run(CLI::App& app, Action& action) {
   struct Options {
     std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
+    double turn_deg = 0.0;
+    std::string move_to;
     double estimator_timeout_s = 300;
     bool quiet = false, check = false, update_baseline = false, timing = false;
   };
@@ -52,9 +73,16 @@ void add_run(CLI::App& app, Action& action) {
   sub->add_option("--baseline", opt->baseline, "baseline file (default: bench/baseline.json)");
   sub->add_flag("--timing", opt->timing, "print where the time went");
   sub->add_flag("--quiet", opt->quiet, "no progress bar");
+  sub->add_option("--turn-deg", opt->turn_deg,
+                  "turn every scenario by this much about its start (deg, counter-clockwise): with --check, an estimator must "
+                  "score as it does unturned")
+      ->check(CLI::Range(-360.0, 360.0));
+  sub->add_option("--move-to", opt->move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
   sub->callback([opt, &action] {
     const auto [shard_k, shard_n] = opt->shard.empty() ? std::pair{1, 1} : parse_shard(opt->shard);
-    action = [opt, shard_k = shard_k, shard_n = shard_n] {
+    const std::optional<std::pair<double, double>> move_to =
+        opt->move_to.empty() ? std::nullopt : std::optional(parse_lat_lon(opt->move_to));
+    action = [opt, shard_k = shard_k, shard_n = shard_n, move_to] {
       bench::SuiteOptions so;
       so.plan.scenarios =
           !opt->scenarios.empty() ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
@@ -67,6 +95,8 @@ void add_run(CLI::App& app, Action& action) {
       }
       for (const auto& s : so.plan.scenarios) bench::load_scenario(s);  // bad scenario files fail before any work
       so.plan.seeds = opt->seeds;
+      so.plan.turn_deg = opt->turn_deg;
+      so.plan.move_to = move_to;
       so.out = opt->out;
       so.threads = opt->threads;
       so.quiet = opt->quiet;

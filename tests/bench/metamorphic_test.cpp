@@ -10,8 +10,10 @@
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "bench/pipeline.h"
+#include "common/truth_io.h"
 #include "estimator/registry.h"
 #include "bench/scenario_transform.h"
 #include "tests/bench/test_util.h"
@@ -129,6 +131,32 @@ void expect_heading_and_place_invariant(const std::string& scenario_name) {
 TEST(Metamorphic, SeedsWalkScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("thesis_out_and_back"); }
 TEST(Metamorphic, TrolleyScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("trolley_out_and_back"); }
 TEST(Metamorphic, StraightWalkScoresTheSameAtAnyHeadingAndLatitude) { expect_heading_and_place_invariant("walk_straight_100m"); }
+
+// The same check from the command line, for anyone's estimator: `run --turn-deg D --move-to
+// LAT,LON` simulates every scenario turned and moved, records that in results.json, and
+// --check then holds the scores to the unturned baseline.
+TEST(Metamorphic, RunTurnsAndMovesEveryScenarioAndRecordsIt) {
+  const auto dir = testing::fresh_dir("run_turned");
+  const auto r = testing::run_navbench("run --scenarios trolley_out_and_back --estimators thesis-parallel-double --seeds 2 --quiet "
+                                       "--turn-deg 90 --move-to -33.87,151.21 --out " + dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto results = nlohmann::json::parse(testing::read_file(dir / "results.json"));
+  EXPECT_EQ(results["plan"]["turn_deg"], 90.0);
+  EXPECT_EQ(results["plan"]["move_to"], nlohmann::json({-33.87, 151.21}));
+  // the trolley now goes north: the truth reaches y = 10 m with x near 0
+  double max_y = 0, max_x = 0;
+  for (const auto& s : read_truth_csv(dir / "runs/trolley_out_and_back/seed1/answer/truth.csv").samples) {
+    max_y = std::max(max_y, s.p_n.y());
+    max_x = std::max(max_x, std::abs(s.p_n.x()));
+  }
+  EXPECT_NEAR(max_y, 10.0, 0.05);
+  EXPECT_LT(max_x, 0.5);
+  const auto session = nlohmann::json::parse(testing::read_file(dir / "runs/trolley_out_and_back/seed1/recording/recording.json"));
+  EXPECT_EQ(session["origin"]["lat_deg"], -33.87);
+  // and the estimator still finds the way (the scores stay like the unturned ones; the suite's gate holds them)
+  EXPECT_LT(results["runs"][0]["metrics"]["max_error_m"].get<double>(), 0.5);
+  EXPECT_NE(testing::run_navbench("run --scenarios trolley_out_and_back --move-to 95,0 --out " + dir.string()).exit_code, 0);
+}
 
 }  // namespace
 }  // namespace navbench::bench
