@@ -1,8 +1,7 @@
 #include "bench/suite_runner.h"
 
-#include "bench/scenario_transform.h"
-
 #include <algorithm>
+#include <cctype>
 #include <atomic>
 #include <chrono>
 #include <cmath>
@@ -11,6 +10,7 @@
 #include <limits>
 #include <map>
 #include <mutex>
+#include <set>
 #include <thread>
 #include <tuple>
 
@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "bench/pipeline.h"
+#include "bench/scenario_transform.h"
 #include "common/error.h"
 #include "bench/scenario.h"
 
@@ -94,10 +95,37 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
   }
 }
 
+// A name that becomes a folder of the run: letters, digits, '.', '_', '-', not "." or "..".
+bool safe_path_component(const std::string& name) {
+  if (name.empty() || name == "." || name == "..") return false;
+  return std::all_of(name.begin(), name.end(), [](char c) { return std::isalnum(static_cast<unsigned char>(c)) || c == '.' || c == '_' || c == '-'; });
+}
+
+// Runs are kept and scored by scenario and estimator name: both must be unique in the plan
+// and safe as folder names (a name like ../../x would write outside --out).
+void check_plan_names(const RunPlan& plan, const std::vector<bench::Scenario>& scenarios) {
+  std::map<std::string, std::string> scenario_files;
+  for (const auto& s : scenarios) {
+    if (!safe_path_component(s.name))
+      throw InputError(s.file, 0, "name", "'" + s.name + "' cannot name the run's folder (letters, digits, '.', '_', '-')");
+    if (const auto [it, fresh] = scenario_files.emplace(s.name, s.file); !fresh)
+      throw InputError(s.file, 0, "name", fmt::format("scenario '{}' is in the plan twice (also {}): runs are kept by name", s.name, it->second));
+  }
+  std::set<std::string> estimators;
+  for (const auto& e : plan.estimators) {
+    if (!safe_path_component(e))
+      throw InputError(fmt::format("estimator name '{}' cannot name the run's folder (letters, digits, '.', '_', '-')", e));
+    if (!estimators.insert(e).second)
+      throw InputError(fmt::format("estimator '{}' is in the plan twice (an external --estimator-name must differ from the built-in ones)", e));
+  }
+}
+
 std::vector<Job> plan_jobs(const RunPlan& plan) {
   std::vector<Job> jobs;
-  for (const auto& name : plan.scenarios) {
-    bench::Scenario scenario = bench::load_scenario(name);
+  std::vector<bench::Scenario> loaded;
+  for (const auto& name : plan.scenarios) loaded.push_back(bench::load_scenario(name));
+  check_plan_names(plan, loaded);
+  for (bench::Scenario scenario : loaded) {
     if (plan.move_to) scenario = moved(std::move(scenario), plan.move_to->first, plan.move_to->second);
     if (plan.turn_deg != 0.0) scenario = turned(std::move(scenario), plan.turn_deg);
     for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});

@@ -1,5 +1,6 @@
 #include "common/atomic_file.h"
 
+#include <atomic>
 #include <cstdio>
 #include <system_error>
 
@@ -13,9 +14,12 @@ namespace {
 
 constexpr std::size_t kFlushBytes = 1 << 20;
 
+// Unique per writer: the process id and a process-wide count, so that two writers of one
+// file (two threads, or two jobs of a run) never share a temporary.
 std::filesystem::path temporary_beside(const std::filesystem::path& path) {
+  static std::atomic<unsigned long> next{0};
   if (path.has_parent_path()) std::filesystem::create_directories(path.parent_path());
-  return path.string() + fmt::format(".tmp{}", ::getpid());
+  return path.string() + fmt::format(".tmp{}.{}", ::getpid(), next++);
 }
 
 }  // namespace

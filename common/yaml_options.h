@@ -9,6 +9,7 @@
 // load_options() fills it from a YAML mapping, rejects unknown keys and out-of-range or
 // mistyped values with "file:line: key 'a.b': reason", and leaves absent keys at their
 // defaults. The same visit function prints documentation (describe_options).
+#include <cmath>
 #include <concepts>
 #include <filesystem>
 #include <limits>
@@ -101,12 +102,15 @@ class YamlLoader {
         value = node.as<T>();
       } else if constexpr (std::is_arithmetic_v<T>) {
         value = node.as<T>();
-        if (static_cast<double>(value) < min || static_cast<double>(value) > max)
-          throw_yaml_error(file_, node, key,
-                           fmt::format("value {} outside [{}, {}]", static_cast<double>(value), min, max));
+        const double x = static_cast<double>(value);
+        if (!std::isfinite(x)) throw_yaml_error(file_, node, key, fmt::format("value {} is not a finite number", x));
+        if (!(x >= min && x <= max)) throw_yaml_error(file_, node, key, fmt::format("value {} outside [{}, {}]", x, min, max));
       } else if constexpr (std::is_same_v<T, Vec3>) {
         if (!node.IsSequence() || node.size() != 3) throw_yaml_error(file_, node, key, "expected [x, y, z]");
-        for (int i = 0; i < 3; ++i) value[i] = node[static_cast<std::size_t>(i)].as<double>();
+        for (int i = 0; i < 3; ++i) {
+          value[i] = node[static_cast<std::size_t>(i)].as<double>();
+          if (!std::isfinite(value[i])) throw_yaml_error(file_, node, key, fmt::format("component {} is not a finite number", i));
+        }
       } else if constexpr (std::is_same_v<T, std::vector<double>> || std::is_same_v<T, std::vector<std::string>>) {
         if (!node.IsSequence()) throw_yaml_error(file_, node, key, "expected a list");
         value = node.as<T>();

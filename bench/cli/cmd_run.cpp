@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "bench/cli/commands.h"
+#include "common/error.h"
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"
 #include "estimator/registry.h"
@@ -58,7 +59,7 @@ void add_run(CLI::App& app, Action& action) {
   CLI::App* sub = app.add_subcommand("run", "Simulate, estimate and score scenarios x seeds x estimators; write results.json, "
                                             "scoreboard.md, timing.json, report.html");
   auto* suite = sub->add_option("--suite", opt->suite, "suite name (scenarios/suites/NAME.yaml) or file (default: standard)");
-  sub->add_option("--scenarios", opt->scenarios, "comma-separated scenario names (instead of --suite)")->excludes(suite);
+  auto* scenarios = sub->add_option("--scenarios", opt->scenarios, "comma-separated scenario names (instead of --suite)")->excludes(suite);
   sub->add_option("--estimators", opt->estimators, "comma-separated built-in estimators (default: the default estimators)");
   sub->add_option("--estimator-cmd", opt->estimator_cmd, "also score an external program: 'PROGRAM {in} {out}'");
   sub->add_option("--estimator-name", opt->estimator_name, "scoreboard name of the external program");
@@ -78,18 +79,24 @@ void add_run(CLI::App& app, Action& action) {
                   "score as it does unturned")
       ->check(CLI::Range(-360.0, 360.0));
   sub->add_option("--move-to", opt->move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
-  sub->callback([opt, &action] {
+  sub->callback([opt, &action, scenarios] {
     const auto [shard_k, shard_n] = opt->shard.empty() ? std::pair{1, 1} : parse_shard(opt->shard);
     const std::optional<std::pair<double, double>> move_to =
         opt->move_to.empty() ? std::nullopt : std::optional(parse_lat_lon(opt->move_to));
-    action = [opt, shard_k = shard_k, shard_n = shard_n, move_to] {
+    const bool scenarios_given = scenarios->count() > 0;
+    action = [opt, shard_k = shard_k, shard_n = shard_n, move_to, scenarios_given] {
       bench::SuiteOptions so;
-      so.plan.scenarios =
-          !opt->scenarios.empty() ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
+      if (scenarios_given && split_list(opt->scenarios).empty())
+        throw InputError("--scenarios names no scenario (give NAME[,NAME...], or --suite)");
+      so.plan.scenarios = scenarios_given ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
       const bool builtin_default = opt->estimators.empty() && opt->estimator_cmd.empty();
       so.plan.estimators = builtin_default ? estimator::default_estimators() : split_list(opt->estimators);
       for (const auto& e : so.plan.estimators) estimator::make_estimator(e);  // unknown names fail before any work
       if (!opt->estimator_cmd.empty()) {
+        for (const auto& builtin : estimator::list_estimators())
+          if (builtin.name == opt->estimator_name)
+            throw InputError("--estimator-name '" + opt->estimator_name +
+                             "' is a built-in estimator's name: the external program's results would pass for its");
         so.external = bench::ExternalEstimator{opt->estimator_name, opt->estimator_cmd, opt->estimator_timeout_s};
         so.plan.estimators.push_back(opt->estimator_name);
       }

@@ -17,7 +17,7 @@ void add_simulate(CLI::App& app, Action& action) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("simulate", "Simulate a scenario: OUT/recording (board.log, imu.csv, recording.json, reference_points.csv, gnss.nmea) and OUT/answer (truth.csv, truth.tum, meta.json, disturbance.csv)");
   sub->add_option("--scenario", opt->scenario, "scenario name (scenarios/NAME.yaml) or YAML file")->required();
-  sub->add_option("--seed", opt->seed, "seed of every random stream (default: the scenario's)");
+  sub->add_option("--seed", opt->seed, "seed of every random stream (default: the scenario's)")->check(seed_validator());
   sub->add_option("--out", opt->out, "output directory: recording/ and answer/ are written inside it")->required();
   sub->callback([opt, &action] {
     action = [opt] {

@@ -28,4 +28,8 @@ void add_allan(CLI::App& app, Action& action);
 Vec3 parse_vec3(const std::string& text, const std::string& option);
 std::vector<std::string> split_list(const std::string& text);
 
+// A seed is a whole number 0 .. 2^64 - 1 written in digits: "-1" (which an unsigned parse
+// wraps to 2^64 - 1) and "3x" are refused with the option's name.
+const CLI::Validator& seed_validator();
+
 }  // namespace navbench::cli

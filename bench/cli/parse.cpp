@@ -1,4 +1,5 @@
 #include <charconv>
+#include <cstdint>
 
 #include "bench/cli/commands.h"
 
@@ -15,6 +16,19 @@ std::vector<std::string> split_list(const std::string& text) {
     start = comma + 1;
   }
   return out;
+}
+
+const CLI::Validator& seed_validator() {
+  static const CLI::Validator validator(
+      [](std::string& text) -> std::string {
+        std::uint64_t value = 0;
+        const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+        if (text.empty() || ec != std::errc() || end != text.data() + text.size())
+          return "a seed is a whole number from 0 to 18446744073709551615 in digits, got '" + text + "'";
+        return {};
+      },
+      "SEED");
+  return validator;
 }
 
 Vec3 parse_vec3(const std::string& text, const std::string& option) {

@@ -37,6 +37,31 @@ TEST(Cli, ListsScenariosEstimatorsAndBoards) {
   EXPECT_EQ(run_navbench("list planets").exit_code, 2);
 }
 
+// Numbers parsed whole, names that are safe and unique: each refused with a message that
+// names the option or the field, before any work is done.
+TEST(Cli, BadSeedsNamesAndListsAreRefused) {
+  const auto dir = testing::fresh_dir("cli_refused");
+  const std::string out = " --out " + dir.string();
+  const auto negative = run_navbench("simulate --scenario thesis_out_and_back --seed -1" + out);
+  EXPECT_EQ(negative.exit_code, 2);
+  EXPECT_NE(negative.output.find("--seed: a seed is a whole number"), std::string::npos) << negative.output;
+  EXPECT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 3x" + out).exit_code, 2);
+  const auto empty = run_navbench("run --scenarios , --quiet" + out);
+  EXPECT_EQ(empty.exit_code, 1);
+  EXPECT_NE(empty.output.find("--scenarios names no scenario"), std::string::npos) << empty.output;
+  const auto twice = run_navbench("run --scenarios thesis_out_and_back,thesis_out_and_back --estimators thesis-parallel-double --quiet" + out);
+  EXPECT_EQ(twice.exit_code, 1);
+  EXPECT_NE(twice.output.find("is in the plan twice"), std::string::npos) << twice.output;
+  const auto escape = run_navbench("run --scenarios thesis_out_and_back --estimator-cmd true --estimator-name ../../x --quiet" + out);
+  EXPECT_EQ(escape.exit_code, 1);
+  EXPECT_NE(escape.output.find("cannot name the run's folder"), std::string::npos) << escape.output;
+  const auto impostor =
+      run_navbench("run --scenarios thesis_out_and_back --estimator-cmd true --estimator-name thesis-parallel-double --quiet" + out);
+  EXPECT_EQ(impostor.exit_code, 1);
+  EXPECT_NE(impostor.output.find("is a built-in estimator's name"), std::string::npos) << impostor.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "results.json"));  // nothing ran
+}
+
 TEST(Cli, BadInputIsAClearErrorNotACrash) {
   const auto r = run_navbench("simulate --scenario no_such_scenario --out /tmp/navbench_none");
   EXPECT_EQ(r.exit_code, 1) << r.output;

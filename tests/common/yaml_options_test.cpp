@@ -1,5 +1,8 @@
 #include "common/yaml_options.h"
 
+#include <array>
+#include <utility>
+
 #include <gtest/gtest.h>
 
 namespace navbench {
@@ -55,6 +58,35 @@ TEST(YamlOptions, OutOfRangeAndWrongTypeAreRejected) {
   EXPECT_NE(error_of("count: 700\n").find("opts.yaml:1: field 'count': value 700 outside"), std::string::npos);
   EXPECT_NE(error_of("count: seven\n").find("wrong type"), std::string::npos);
   EXPECT_NE(error_of("where: [1, 2]\n").find("expected [x, y, z]"), std::string::npos);
+}
+
+// NaN passes every comparison, so a range check alone would let it through
+TEST(YamlOptions, NonFiniteNumbersAreRejected) {
+  EXPECT_NE(error_of("inner: {gain: .nan}").find("opts.yaml:1: field 'inner.gain': value nan is not a finite number"), std::string::npos)
+      << error_of("inner: {gain: .nan}");
+  EXPECT_NE(error_of("inner: {gain: .inf}").find("not a finite number"), std::string::npos);
+  EXPECT_NE(error_of("where: [0, .nan, 1]").find("field 'where': component 1 is not a finite number"), std::string::npos);
+}
+
+// Named enums: read by name, an unknown name lists the known ones
+enum class Colour { kRed, kBlue };
+constexpr std::array<std::pair<const char*, Colour>, 2> enum_names(Colour) { return {{{"red", Colour::kRed}, {"blue", Colour::kBlue}}}; }
+struct Paint {
+  Colour colour = Colour::kRed;
+  template <class V> void visit(V& v) { v("colour", colour, "the colour"); }
+};
+
+TEST(YamlOptions, NamedEnumsAreReadByName) {
+  Paint p;
+  load_options(YAML::Load("colour: blue"), "p.yaml", "", p);
+  EXPECT_EQ(p.colour, Colour::kBlue);
+  try {
+    load_options(YAML::Load("colour: green"), "p.yaml", "", p);
+    ADD_FAILURE();
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("field 'colour': unknown value 'green' (known: red, blue)"), std::string::npos) << e.what();
+  }
+  EXPECT_NE(describe_options_markdown(Paint{}).find("the colour; one of: red, blue"), std::string::npos);
 }
 
 TEST(YamlOptions, DescribeListsEveryKey) {
