@@ -117,6 +117,21 @@ double rpe_rmse_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth, 
   return pairs ? std::sqrt(sum_sq / static_cast<double>(pairs)) : std::numeric_limits<double>::quiet_NaN();
 }
 
+double track_coverage(const Track& track, const Truth& truth, double max_gap_s) {
+  if (truth.samples.empty() || track.samples.empty()) return 0.0;
+  const TimeNs gap_ns = from_seconds(max_gap_s);
+  std::size_t covered = 0, j = 0;
+  for (const auto& s : truth.samples) {
+    // the track samples are in time order: the nearest one is at j or j - 1
+    while (j < track.samples.size() && track.samples[j].t_ns < s.t_ns) ++j;
+    TimeNs nearest = std::numeric_limits<TimeNs>::max();
+    if (j < track.samples.size()) nearest = track.samples[j].t_ns - s.t_ns;
+    if (j > 0) nearest = std::min(nearest, s.t_ns - track.samples[j - 1].t_ns);
+    covered += nearest <= gap_ns;
+  }
+  return static_cast<double>(covered) / static_cast<double>(truth.samples.size());
+}
+
 Metrics position_metrics(const Track& track, const Truth& truth) {
   if (track.samples.empty()) throw InputError("estimate holds no track samples");
   // the truth at the estimate's times, once, for every metric below

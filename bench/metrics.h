@@ -29,6 +29,13 @@ PositionErrors position_errors(const Track& track, const Truth& truth);
 // the truth travels less than 5 m).
 Metrics position_metrics(const Track& track, const Truth& truth);
 
+// The share of the truth's time (its samples) that has a track sample within
+// max_gap_s of it (1). A track that covers too little of the recording (one row, or times
+// that miss the truth) would score as well as its few samples happen to lie, so scoring
+// refuses it (kMinTrackCoverage).
+double track_coverage(const Track& track, const Truth& truth, double max_gap_s = 1.0);
+constexpr double kMinTrackCoverage = 0.9;
+
 // vertical_rmse_m: RMSE of the up error; floor_correct_pct: where the truth changes floor,
 // the share of estimate samples whose floor (round((z - z_start) / floor height)) is right. With attitude in every estimate sample, the BROAD
 // orientation errors (../shared/data/README.md): q_err = q_est * conj(q_true) (earth frame),

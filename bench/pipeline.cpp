@@ -220,7 +220,15 @@ std::filesystem::path track_file(const std::filesystem::path& dir, const std::st
   return {};
 }
 
-Metrics track_metrics(const Track& track, const Truth& truth, const nlohmann::json& meta, const std::filesystem::path& answer_dir) {
+Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, const nlohmann::json& meta,
+                      const std::filesystem::path& answer_dir) {
+  const Track track = read_track(file);
+  const double coverage = track_coverage(track, truth);
+  if (coverage < kMinTrackCoverage)
+    throw InputError(file.string(), 0, "",
+                     fmt::format("the track covers {:.0f} % of the recording's time (a sample within 1 s of each truth "
+                                 "sample); at least {:.0f} % is needed to be scored",
+                                 100.0 * coverage, 100.0 * kMinTrackCoverage));
   Metrics metrics = position_metrics(track, truth);
   for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
   for (auto& m : outage_metrics(track, truth, read_outages(answer_dir / "meta.json"))) metrics.push_back(std::move(m));
@@ -245,10 +253,10 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
   if (!primary.empty()) {
     const Truth truth = read_truth_csv(answer_dir / "truth.csv");
     const auto meta = read_json_or_null(answer_dir / "meta.json");
-    scores[0].metrics = track_metrics(read_track(primary), truth, meta, answer_dir);
+    scores[0].metrics = track_metrics(primary, truth, meta, answer_dir);
     for (auto& m : calibration_metrics(file.calibration, meta, truth)) scores[0].metrics.push_back(std::move(m));
     for (auto& m : solver_metrics(file.diagnostics)) scores[0].metrics.push_back(std::move(m));
-    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(read_track(causal), truth, meta, answer_dir)});
+    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(causal, truth, meta, answer_dir)});
   }
   const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

@@ -116,5 +116,12 @@ TEST(ExternalEstimator, MalformedEstimateJsonIsReportedWithTheField) {
   expect_reported(run_with("bad-json", command), "malformed estimate.json");
 }
 
+// A track of one row (or of times the truth does not have) is a failed run, not a score:
+// at one point it would score as well as that point happens to lie.
+TEST(ExternalEstimator, ATrackThatCoversTooLittleIsAFailedRun) {
+  expect_reported(run_with("one-row", "echo \"0 0 0 0 0 0 0 1\" > {out}/estimate.tum"), "the track covers 3 % of the recording");
+  expect_reported(run_with("late", "echo \"500 0 0 0 0 0 0 1\" > {out}/estimate.tum"), "the track covers 0 % of the recording");
+}
+
 }  // namespace
 }  // namespace navbench

@@ -108,5 +108,25 @@ TEST(Scoreboard, PercentilesAreNearestRank) {
   EXPECT_DOUBLE_EQ(percentile({1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, 90), 9);
 }
 
+// Coverage against hand-counted cases: a truth at 10 Hz over 10 s (101 samples)
+TEST(Metrics, TrackCoverageCountsTheTruthSamplesNearATrackSample) {
+  Truth truth;
+  for (int k = 0; k <= 100; ++k) {
+    TruthSample s;
+    s.t_ns = from_seconds(0.1 * k);
+    truth.samples.push_back(s);
+  }
+  auto track_at = [](std::initializer_list<double> times) {
+    Track t;
+    for (double x : times) t.samples.push_back({from_seconds(x), Vec3::Zero(), std::nullopt});
+    return t;
+  };
+  EXPECT_DOUBLE_EQ(track_coverage(track_at({0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10}), truth), 1.0);  // 1 Hz covers all
+  EXPECT_NEAR(track_coverage(track_at({0}), truth), 11.0 / 101.0, 1e-12);  // one row: 0 .. 1 s
+  EXPECT_NEAR(track_coverage(track_at({0, 10}), truth), 22.0 / 101.0, 1e-12);  // the two ends only
+  EXPECT_DOUBLE_EQ(track_coverage(track_at({50, 60}), truth), 0.0);  // after the recording
+  EXPECT_LT(track_coverage(track_at({0, 1, 2, 3, 4, 5}), truth), kMinTrackCoverage);  // half of it
+}
+
 }  // namespace
 }  // namespace navbench::bench
