@@ -1,6 +1,10 @@
 #include "common/recording_io.h"
 
+#include <cmath>
 #include <fstream>
+#include <utility>
+
+#include <fmt/format.h>
 
 #include <nlohmann/json.hpp>
 
@@ -26,6 +30,9 @@ std::vector<ReferencePoint> read_reference_points(const std::filesystem::path& p
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     auto at = [&](int c) { return row[static_cast<std::size_t>(c)]; };
+    for (const auto& [c, name] : {std::pair{t, "t_s"}, std::pair{e, "p_e_m"}, std::pair{n, "p_n_m"}, std::pair{u, "p_u_m"}, std::pair{s, "sigma_m"}})
+      if (!std::isfinite(at(c))) throw InputError(table.file, table.row_lines[r], name, "not a finite number");
+    if (!(at(t) >= 0.0 && at(t) < 1e9)) throw InputError(table.file, table.row_lines[r], "t_s", "must be in [0, 1e9) s");
     ReferencePoint p{from_seconds(at(t)), {at(e), at(n), at(u)}, at(s)};
     if (!(p.sigma_m >= 0.0)) throw InputError(table.file, table.row_lines[r], "sigma_m", "must be >= 0");
     points.push_back(p);
@@ -55,25 +62,40 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
   } catch (const nlohmann::json::parse_error& e) {
     throw InputError(file, 0, "", e.what());
   }
+  // each field read on its own, so that a wrong type or value names the field
+  auto number = [&](const nlohmann::json& parent, const char* key, const std::string& field, double lo, double hi) {
+    if (!parent.contains(key)) throw InputError(file, 0, field, "missing");
+    const auto& v = parent[key];
+    if (!v.is_number()) throw InputError(file, 0, field, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || x < lo || x > hi) throw InputError(file, 0, field, fmt::format("{} is outside [{}, {}]", x, lo, hi));
+    return x;
+  };
+  if (!j.is_object()) throw InputError(file, 0, "", "expected a JSON object");
   SessionInfo info;
-  try {
-    info.board = j.at("board").get<std::string>();
-    info.duration_s = j.at("duration_s").get<double>();
-    const auto v0 = j.at("v0_mps").get<std::vector<double>>();
-    if (v0.size() != 3) throw InputError(file, 0, "v0_mps", "needs 3 values");
-    info.v0_n = {v0[0], v0[1], v0[2]};
-    if (j.contains("origin")) {
-      info.has_origin = true;
-      info.origin_lat_deg = j["origin"].at("lat_deg").get<double>();
-      info.origin_lon_deg = j["origin"].at("lon_deg").get<double>();
-      info.origin_height_m = j["origin"].at("height_m").get<double>();
-      info.start_utc_s = j.value("start_utc_s", 0.0);
-      info.date_year = j.value("date_year", info.date_year);
-    }
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(file, 0, "", e.what());
+  if (!j.contains("board") || !j["board"].is_string()) throw InputError(file, 0, "board", "expected the board preset's name");
+  info.board = j["board"].get<std::string>();
+  info.duration_s = number(j, "duration_s", "duration_s", 1e-3, 1e7);
+  if (!j.contains("v0_mps") || !j["v0_mps"].is_array() || j["v0_mps"].size() != 3)
+    throw InputError(file, 0, "v0_mps", "expected [east, north, up] (m/s)");
+  for (std::size_t i = 0; i < 3; ++i) {
+    const auto& v = j["v0_mps"][i];
+    const std::string field = fmt::format("v0_mps[{}]", i);
+    if (!v.is_number()) throw InputError(file, 0, field, "expected a number");
+    const double x = v.get<double>();
+    if (!std::isfinite(x) || std::abs(x) > 1e3) throw InputError(file, 0, field, fmt::format("{} is outside [-1000, 1000] m/s", x));
+    info.v0_n[static_cast<int>(i)] = x;
   }
-  if (!(info.duration_s > 0)) throw InputError(file, 0, "duration_s", "must be > 0");
+  if (j.contains("origin")) {
+    const auto& o = j["origin"];
+    if (!o.is_object()) throw InputError(file, 0, "origin", "expected {lat_deg, lon_deg, height_m}");
+    info.has_origin = true;
+    info.origin_lat_deg = number(o, "lat_deg", "origin.lat_deg", -90.0, 90.0);
+    info.origin_lon_deg = number(o, "lon_deg", "origin.lon_deg", -180.0, 180.0);
+    info.origin_height_m = number(o, "height_m", "origin.height_m", -1e4, 1e5);
+    if (j.contains("start_utc_s")) info.start_utc_s = number(j, "start_utc_s", "start_utc_s", 0.0, 86400.0);
+    if (j.contains("date_year")) info.date_year = number(j, "date_year", "date_year", 1900.0, 2100.0);
+  }
   return info;
 }
 

@@ -38,6 +38,19 @@ std::vector<GnssPosition> read_gnss(const std::filesystem::path& file, const Ses
   return fixes;
 }
 
+// The log has no timestamps, so its length must agree with the stated duration at the
+// board's rate: a log cut short (or run on) would otherwise be read as a slower (or faster)
+// board without a word. 2 % covers every clock error the presets model.
+void check_sample_count(std::size_t slots, const SessionInfo& session, const BoardDatasheet& sheet, const std::filesystem::path& dir) {
+  if (slots == 0) return;  // the estimators say that the log holds no sample
+  const double rate_hz = static_cast<double>(slots) / session.duration_s;
+  if (std::abs(rate_hz / sheet.sample_rate_hz - 1.0) > kSampleRateTolerance)
+    throw InputError((dir / "board.log").string(), 0, "",
+                     fmt::format("{} samples over the {} s that recording.json states make {:.3f} Hz, but the {} board samples at "
+                                 "{} Hz: the log is cut or joined, or the duration is wrong",
+                                 slots, session.duration_s, rate_hz, session.board, sheet.sample_rate_hz));
+}
+
 }  // namespace
 
 DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& dir, const ProgressReport& progress) {
@@ -46,6 +59,11 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
   std::vector<ReferencePoint> references;
   if (std::filesystem::exists(dir / "reference_points.csv")) references = read_reference_points(dir / "reference_points.csv");
   std::sort(references.begin(), references.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
+  for (const auto& r : references)
+    if (to_seconds(r.t_ns) > session.duration_s + 1e-6)
+      throw InputError((dir / "reference_points.csv").string(), 0, "t_s",
+                       fmt::format("a reference point at t = {:.3f} s lies after the end of the recording ({} s, recording.json)",
+                                   to_seconds(r.t_ns), session.duration_s));
 
   DriverResult result;
   const std::vector<GnssPosition> gnss = read_gnss(dir / "gnss.nmea", session, result);
@@ -54,6 +72,7 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
   BoardLogReader reader(dir / "board.log", sheet.adc.bits);
   // the time of slot k on the log's one clock, to interleave the reference points and fixes
   const std::size_t slots = count_board_log_slots(dir / "board.log");
+  check_sample_count(slots, session, sheet, dir);
   const SampleClock clock(session.duration_s, std::max<std::size_t>(slots, 1));  // no slot: the loop below does not run
   std::size_t next_reference = 0, next_fix = 0;
   auto feed_until = [&](TimeNs t_ns) {

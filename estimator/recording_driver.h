@@ -24,6 +24,9 @@ struct DriverResult {
 // finish, 0 as it starts).
 using ProgressReport = std::function<void(std::string_view stage, double fraction)>;
 
+// How far the log's rate (samples over the stated duration) may be from the datasheet's (1).
+constexpr double kSampleRateTolerance = 0.02;
+
 DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path& recording_dir,
                               const ProgressReport& progress = {});
 

@@ -116,6 +116,9 @@ TEST(Pipeline, EstimateReportsItsProgressStageByStage) {
   std::string longer;
   for (int i = 0; i < 25; ++i) longer += log;
   write_file_atomic(rec / "recording/board.log", longer);
+  auto session = nlohmann::json::parse(read_file(rec / "recording/recording.json"));  // 25 times as long, the same rate
+  session["duration_s"] = 25 * session["duration_s"].get<double>();
+  write_file_atomic(rec / "recording/recording.json", session.dump());
   std::vector<std::pair<std::string, double>> reports;
   bench::estimate_dir("thesis-parallel-double", rec / "recording", est, {},
                       [&](std::string_view stage, double fraction) { reports.emplace_back(std::string(stage), fraction); });
@@ -193,6 +196,44 @@ TEST(Pipeline, InterpolateIsTheSeedsCall) {
   EXPECT_NE(r.output.find("smooth size 10"), std::string::npos) << r.output;
   EXPECT_NE(r.output.find("offset (counts)"), std::string::npos) << r.output;
   EXPECT_TRUE(std::filesystem::exists(rec / "path.csv"));
+}
+
+// Silent wrong answers that are now errors: a log cut to half its lines (read as a 37 Hz
+// board before), a reference point after the end, a recording.json with an impossible
+// latitude or a non-finite v0; each names the file and the field.
+TEST(Pipeline, InconsistentRecordingsAreRefusedWithTheFileAndField) {
+  const auto sim = fresh_dir("inconsistent");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + sim.string()).exit_code, 0);
+  const auto rec = sim / "recording";
+  const std::string log = read_file(rec / "board.log"), session = read_file(rec / "recording.json"),
+                    points = read_file(rec / "reference_points.csv");
+  auto estimate_error = [&] {
+    const auto r = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double-gnss --out " + (sim / "est").string());
+    EXPECT_EQ(r.exit_code, 1) << r.output;
+    return r.output;
+  };
+  write_file_atomic(rec / "board.log", log.substr(0, log.size() / 2));
+  EXPECT_NE(estimate_error().find("make 37."), std::string::npos);
+  write_file_atomic(rec / "board.log", log);
+
+  write_file_atomic(rec / "reference_points.csv", points + "500,0,0,0,0.02\n");
+  EXPECT_NE(estimate_error().find("reference_points.csv: field 't_s': a reference point at t = 500.000 s lies after the end"), std::string::npos);
+  write_file_atomic(rec / "reference_points.csv", points + "nan,0,0,0,0.02\n");
+  EXPECT_NE(estimate_error().find("field 't_s': not a finite number"), std::string::npos);
+  write_file_atomic(rec / "reference_points.csv", points);
+
+  auto j = nlohmann::json::parse(session);
+  j["origin"]["lat_deg"] = 200;
+  write_file_atomic(rec / "recording.json", j.dump());
+  EXPECT_NE(estimate_error().find("recording.json: field 'origin.lat_deg': 200 is outside [-90, 90]"), std::string::npos);
+  j = nlohmann::json::parse(session);
+  j["v0_mps"] = {1e308, 0, 0};
+  write_file_atomic(rec / "recording.json", j.dump());
+  EXPECT_NE(estimate_error().find("field 'v0_mps[0]'"), std::string::npos);
+  j = nlohmann::json::parse(session);
+  j["duration_s"] = "38";
+  write_file_atomic(rec / "recording.json", j.dump());
+  EXPECT_NE(estimate_error().find("field 'duration_s': expected a number"), std::string::npos);
 }
 
 }  // namespace
