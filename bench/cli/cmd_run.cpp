@@ -1,5 +1,6 @@
 #include <iostream>
 #include <cmath>
+#include <filesystem>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -8,6 +9,7 @@
 
 #include "bench/cli/commands.h"
 #include "common/error.h"
+#include "bench/gate.h"
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"
 #include "estimator/registry.h"
@@ -53,7 +55,7 @@ void add_run(CLI::App& app, Action& action) {
     double turn_deg = 0.0;
     std::string move_to;
     double estimator_timeout_s = 300;
-    bool quiet = false, check = false, update_baseline = false, timing = false;
+    bool quiet = false, check = false, update_baseline = false, timing = false, seeds_mismatch_ok = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("run", "Simulate, estimate and score scenarios x seeds x estimators; write results.json, "
@@ -65,7 +67,10 @@ void add_run(CLI::App& app, Action& action) {
   sub->add_option("--estimator-name", opt->estimator_name, "scoreboard name of the external program");
   sub->add_option("--estimator-timeout", opt->estimator_timeout_s, "time limit of the external program per run (s)")
       ->check(CLI::PositiveNumber);
-  sub->add_option("--seeds", opt->seeds, "seeds per scenario")->check(CLI::Range(1, 100000));
+  auto* seeds = sub->add_option("--seeds", opt->seeds, "seeds per scenario (with --check: the baseline's count unless given)")
+                    ->check(CLI::Range(1, 100000));
+  sub->add_flag("--seeds-mismatch-ok", opt->seeds_mismatch_ok,
+                "with --check, gate even when --seeds differs from the baseline's seed count (medians over other seeds differ by chance)");
   sub->add_option("--threads", opt->threads, "worker threads, and the most threads an estimator's pass uses (default: all cores)")->check(CLI::Range(0, 1024));
   sub->add_option("--shard", opt->shard, "run only shard K of N (K/N), for job arrays; join with navbench merge");
   sub->add_option("--out", opt->out, "output directory");
@@ -79,12 +84,12 @@ void add_run(CLI::App& app, Action& action) {
                   "score as it does unturned")
       ->check(CLI::Range(-360.0, 360.0));
   sub->add_option("--move-to", opt->move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
-  sub->callback([opt, &action, scenarios] {
+  sub->callback([opt, &action, scenarios, seeds] {
     const auto [shard_k, shard_n] = opt->shard.empty() ? std::pair{1, 1} : parse_shard(opt->shard);
     const std::optional<std::pair<double, double>> move_to =
         opt->move_to.empty() ? std::nullopt : std::optional(parse_lat_lon(opt->move_to));
-    const bool scenarios_given = scenarios->count() > 0;
-    action = [opt, shard_k = shard_k, shard_n = shard_n, move_to, scenarios_given] {
+    const bool scenarios_given = scenarios->count() > 0, seeds_given = seeds->count() > 0;
+    action = [opt, shard_k = shard_k, shard_n = shard_n, move_to, scenarios_given, seeds_given] {
       bench::SuiteOptions so;
       if (scenarios_given && split_list(opt->scenarios).empty())
         throw InputError("--scenarios names no scenario (give NAME[,NAME...], or --suite)");
@@ -102,6 +107,19 @@ void add_run(CLI::App& app, Action& action) {
       }
       for (const auto& s : so.plan.scenarios) bench::load_scenario(s);  // bad scenario files fail before any work
       so.plan.seeds = opt->seeds;
+      if (opt->check && !opt->update_baseline) {
+        // the baseline is read before any work: a bad file, or medians over another number
+        // of seeds (which differ by chance), is said at once, not after the whole run
+        const auto path = opt->baseline.empty() ? bench::default_baseline_path() : std::filesystem::path(opt->baseline);
+        const bench::Baseline baseline = bench::read_baseline(path);
+        if (!seeds_given && baseline.seeds > 0) so.plan.seeds = baseline.seeds;
+        if (seeds_given && baseline.seeds > 0 && baseline.seeds != opt->seeds && !opt->seeds_mismatch_ok)
+          throw InputError(path.string(), 0, "seeds",
+                           fmt::format("the baseline's medians are over {} seeds and --seeds is {}: medians over another number "
+                                       "of seeds differ by chance. Leave --seeds out (the baseline's count is used), give --seeds {}, "
+                                       "or --seeds-mismatch-ok to gate anyway",
+                                       baseline.seeds, opt->seeds, baseline.seeds));
+      }
       so.plan.turn_deg = opt->turn_deg;
       so.plan.move_to = move_to;
       so.out = opt->out;

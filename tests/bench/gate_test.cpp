@@ -3,6 +3,7 @@
 #include <fstream>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 
 #include "tests/bench/test_util.h"
 
@@ -89,6 +90,26 @@ TEST(Gate, StandardSuiteHoldsTheProjectBaseline) {
   const auto r = run_navbench("run --suite standard --seeds 10 --quiet --check --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no regressions"), std::string::npos) << r.output;
+}
+
+// --check gates against medians over the baseline's number of seeds: without --seeds it
+// takes that count, with another one it says so before running anything (unless told
+// --seeds-mismatch-ok), and a missing baseline is reported before the run too.
+TEST(Gate, CheckUsesTheBaselinesSeedCountAndRefusesAnother) {
+  const auto dir = fresh_dir("gate_seeds");
+  const std::string common = "run --scenarios trolley_out_and_back --estimators thesis-parallel-double --quiet --check";
+  const auto other = run_navbench(common + " --seeds 3 --out " + (dir / "a").string());
+  EXPECT_EQ(other.exit_code, 1);
+  EXPECT_NE(other.output.find("the baseline's medians are over 10 seeds and --seeds is 3"), std::string::npos) << other.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "a" / "results.json"));  // refused before any work
+  const auto ok = run_navbench(common + " --seeds 3 --seeds-mismatch-ok --out " + (dir / "b").string());
+  EXPECT_NE(ok.output.find("warning: the baseline was made with 10 seeds, this run has 3"), std::string::npos) << ok.output;
+  const auto implied = run_navbench(common + " --out " + (dir / "c").string());
+  EXPECT_EQ(implied.exit_code, 0) << implied.output;
+  EXPECT_EQ(nlohmann::json::parse(testing::read_file(dir / "c" / "results.json"))["plan"]["seeds"], 10);
+  const auto missing = run_navbench(common + " --baseline " + (dir / "none.json").string() + " --out " + (dir / "d").string());
+  EXPECT_EQ(missing.exit_code, 1);
+  EXPECT_FALSE(std::filesystem::exists(dir / "d" / "results.json")) << missing.output;
 }
 
 }  // namespace
