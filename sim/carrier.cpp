@@ -19,7 +19,6 @@ namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTorsoTrackingHz = 4.0;  // bandwidth of the torso's tracking loop (Hz)
-const Vec3 kHandOffset_m(0.35, -0.15, -0.25);  // mount relative to the torso centre (m); sim/platform_path.cpp too
 
 constexpr int kWristDofs = kMountDofs;
 constexpr int kDofs = kTorsoDofs + kWristDofs;
@@ -137,8 +136,8 @@ std::string carrier_mjcf(const Mount& spec, double physics_dt_s, double gravity_
   // (a tenth of the physics' cost); the inertias are those of a 70 kg torso box and the board
   const Vec3 box = box_inertia(70.0, Vec3(0.15, 0.2, 0.3)), board = box_inertia(spec.board_mass_kg, Vec3(0.05, 0.03, 0.01));
   return fmt::format(fmt::runtime(walker_mjcf_template()),
-                     fmt::arg("dt", physics_dt_s), fmt::arg("gz", -gravity_mps2), fmt::arg("hx", kHandOffset_m.x()),
-                     fmt::arg("hy", kHandOffset_m.y()), fmt::arg("hz", kHandOffset_m.z()), fmt::arg("lever", lever),
+                     fmt::arg("dt", physics_dt_s), fmt::arg("gz", -gravity_mps2), fmt::arg("hx", mount_offset_m().x()),
+                     fmt::arg("hy", mount_offset_m().y()), fmt::arg("hz", mount_offset_m().z()), fmt::arg("lever", lever),
                      fmt::arg("mass", spec.board_mass_kg), fmt::arg("ti_x", box.x()), fmt::arg("ti_y", box.y()),
                      fmt::arg("ti_z", box.z()), fmt::arg("bi_x", board.x()), fmt::arg("bi_y", board.y()), fmt::arg("bi_z", board.z()));
 }

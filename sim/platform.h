@@ -8,6 +8,7 @@
 #include <cstdint>
 #include <memory>
 
+#include "common/frames.h"
 #include "sim/kinematics.h"
 #include "sim/physics_spec.h"
 
@@ -15,6 +16,14 @@ namespace navbench::sim {
 
 constexpr int kTorsoDofs = 4;  // slide x, y, z, hinge yaw
 constexpr int kMountDofs = 3;  // hinge yaw, pitch, roll
+
+// Where the board's mount sits relative to the torso centre, torso frame (m): the hand, or
+// the holder. The carrier model places its hinges there and the platforms offset the torso
+// by it (plus the lever), so the board goes where the path says.
+inline const Vec3& mount_offset_m() {
+  static const Vec3 offset(0.35, -0.15, -0.25);
+  return offset;
+}
 
 // Reference for every joint: position, velocity, acceleration.
 struct CarrierReference {

@@ -7,7 +7,6 @@ namespace navbench::sim {
 namespace {
 
 constexpr double kDegToRad = std::numbers::pi / 180.0;
-const Vec3 kHandOffset_m(0.35, -0.15, -0.25);  // mount relative to the torso centre (m)
 
 }  // namespace
 
@@ -23,7 +22,7 @@ PlatformPath::PlatformPath(const PathSpec& path, double board_lever_m, double vi
       // position RMS of a vibration whose acceleration RMS is given, at the band's centre
       vibration_(vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
       still_until_s_(still_until_s),
-      board_offset_b_(kHandOffset_m + Vec3(board_lever_m, 0, 0)) {}
+      board_offset_b_(mount_offset_m() + Vec3(board_lever_m, 0, 0)) {}
 
 PlatformPath::Frame PlatformPath::frame(double t_s) const {
   Frame f;
