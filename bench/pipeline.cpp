@@ -221,7 +221,7 @@ std::filesystem::path track_file(const std::filesystem::path& dir, const std::st
 }
 
 Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, const nlohmann::json& meta,
-                      const std::filesystem::path& answer_dir) {
+                      const std::vector<Interval>& outages) {
   const Track track = read_track(file);
   const double coverage = track_coverage(track, truth);
   if (coverage < kMinTrackCoverage)
@@ -231,7 +231,7 @@ Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, con
                                  100.0 * coverage, 100.0 * kMinTrackCoverage));
   Metrics metrics = position_metrics(track, truth);
   for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
-  for (auto& m : outage_metrics(track, truth, read_outages(answer_dir / "meta.json"))) metrics.push_back(std::move(m));
+  for (auto& m : outage_metrics(track, truth, outages)) metrics.push_back(std::move(m));
   return metrics;
 }
 
@@ -253,10 +253,11 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
   if (!primary.empty()) {
     const Truth truth = read_truth_csv(answer_dir / "truth.csv");
     const auto meta = read_json_or_null(answer_dir / "meta.json");
-    scores[0].metrics = track_metrics(primary, truth, meta, answer_dir);
+    const auto outages = read_outages(answer_dir / "meta.json");  // once for every track
+    scores[0].metrics = track_metrics(primary, truth, meta, outages);
     for (auto& m : calibration_metrics(file.calibration, meta, truth)) scores[0].metrics.push_back(std::move(m));
     for (auto& m : solver_metrics(file.diagnostics)) scores[0].metrics.push_back(std::move(m));
-    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(causal, truth, meta, answer_dir)});
+    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(causal, truth, meta, outages)});
   }
   const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

@@ -93,7 +93,6 @@ class Reader {
 nlohmann::ordered_json estimate_json(const Estimate& estimate) {
   nlohmann::ordered_json j;
   j["track"] = estimate.primary_track() ? nlohmann::ordered_json(track_kind_name(estimate.primary_kind())) : nlohmann::ordered_json(nullptr);
-  j["has_causal_track_file"] = estimate.causal && estimate.smoothed;
   nlohmann::ordered_json cal = nlohmann::ordered_json::object();
   const Calibration& c = estimate.calibration;
   if (c.accel) cal["accel"] = triad_json(*c.accel);
@@ -117,14 +116,13 @@ nlohmann::ordered_json estimate_json(const Estimate& estimate) {
 
 EstimateFile parse_estimate_json(const nlohmann::json& j, const std::string& file) {
   const Reader r(file);
-  r.only_keys(j, "", {"track", "has_causal_track_file", "calibration", "diagnostics"});
+  r.only_keys(j, "", {"track", "calibration", "diagnostics"});
   EstimateFile out;
   if (j.contains("track") && !j["track"].is_null()) {
     if (j["track"] == "causal") out.primary = TrackKind::kCausal;
     else if (j["track"] == "smoothed") out.primary = TrackKind::kSmoothed;
     else r.fail("track", "expected \"causal\" or \"smoothed\"");
   }
-  if (j.contains("has_causal_track_file") && !j["has_causal_track_file"].is_boolean()) r.fail("has_causal_track_file", "expected true or false");
   if (j.contains("calibration")) {
     const auto& c = j["calibration"];
     r.only_keys(c, "calibration", {"accel", "gyro", "mag", "gravity_n_mps2", "gravity_sigma_n_mps2"});
