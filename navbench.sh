@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # navbench.sh: one-step set-up, build and run on a fresh Debian machine.
 #   ./navbench.sh suite [navbench run options]   build (Release) and run the standard suite
-#                                                (10 seeds, gated on bench/baseline.json);
+#                                                (10 seeds, gated on bench/baseline.json), then
+#                                                the real-data suites (../shared/data);
 #                                                options given replace those defaults
 #   ./navbench.sh test                           build (Release) and run the tests
 # Missing Debian packages (cmake/packages.txt) are installed with apt-get first.
@@ -41,7 +42,10 @@ case "$cmd" in
     if (($#)); then
       "$build/bench/navbench" run "$@"
     else
-      "$build/bench/navbench" run --suite standard --seeds 10 --check --out "$here/results"
+      # the real recordings (BROAD, x-io) run after the synthetic suite when they are there
+      real=()
+      [[ -d "$here/../shared/data/broad" ]] && real=(--real-data "$here/../shared/data")
+      "$build/bench/navbench" run --suite standard --seeds 10 --check --out "$here/results" "${real[@]}"
     fi
     ;;
   test)

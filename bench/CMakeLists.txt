@@ -13,10 +13,15 @@ add_library(navbench_bench
   gate.cpp
   outputs.cpp
   report.cpp
-  svg_plot.cpp)
+  svg_plot.cpp
+  html.cpp
+  realdata/broad_import.cpp
+  realdata/xio_import.cpp
+  realdata/orientation_metrics.cpp
+  realdata/real_suite.cpp)
 target_link_libraries(navbench_bench
   PUBLIC navbench_common navbench_recording navbench_truth navbench_sim navbench_sensormodel navbench_estimator Threads::Threads
-  PRIVATE navbench_warnings TBB::tbb)
+  PRIVATE navbench_warnings TBB::tbb HDF5::HDF5)
 
 add_executable(navbench
   cli/main.cpp
@@ -30,7 +35,8 @@ add_executable(navbench
   cli/cmd_convert_wmm.cpp
   cli/cmd_plot.cpp
   cli/cmd_allan.cpp
-  cli/cmd_calibrate.cpp)
+  cli/cmd_calibrate.cpp
+  cli/cmd_import.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 
 if(NAVBENCH_BUILD_BENCHMARKS)

@@ -16,7 +16,7 @@ int write_outputs(const SuiteResult& result, const OutputOptions& o) {
   write_file_atomic(o.out / "results.json", results_json(result));
   write_file_atomic(o.out / "scoreboard.md", "# navbench scoreboard\n\n" + board + "\n");
   if (o.with_timing_file) write_file_atomic(o.out / "timing.json", timing_json(result, o.threads));
-  write_file_atomic(o.out / "report.html", report_html(result, o.out));
+  write_file_atomic(o.out / "report.html", report_html(result, o.out, o.extra_sections));
   std::cout << board << "\n";
   if (o.timing) std::cout << "\n" << timing_table(result);
   std::cout << fmt::format("\n{} runs; results: {}, scoreboard: {}, report: {}\n", result.runs.size(),

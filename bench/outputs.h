@@ -3,6 +3,8 @@
 // results.json, scoreboard.md, timing.json (run only), report.html, and the CI gate.
 #include <filesystem>
 #include <optional>
+#include <string>
+#include <vector>
 
 #include "bench/suite_runner.h"
 
@@ -16,6 +18,7 @@ struct OutputOptions {
   bool timing = false;            // print where the time went
   int threads = 0;
   bool with_timing_file = true;   // merge has no timings
+  std::vector<std::string> extra_sections;  // HTML appended to the report (the real-data suites)
 };
 
 // Writes the outputs, prints the scoreboard (and the check), returns the exit code.

@@ -13,6 +13,7 @@
 #include "bench/pipeline.h"
 #include "bench/scoreboard.h"
 #include "bench/svg_plot.h"
+#include "bench/html.h"
 #include "common/board_datasheet.h"
 #include "common/recording_io.h"
 #include "bench/calibration_errors.h"
@@ -42,23 +43,6 @@ window.addEventListener('load', function () {
 });
 </script>)";
 
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) out += c == '<' ? "&lt;" : c == '>' ? "&gt;" : c == '&' ? "&amp;" : std::string(1, c);
-  return out;
-}
-
-std::string html_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows) {
-  std::string t = "<table><tr>";
-  for (const auto& h : header) t += "<th>" + escape(h) + "</th>";
-  t += "</tr>\n";
-  for (const auto& row : rows) {
-    t += "<tr>";
-    for (std::size_t i = 0; i < row.size(); ++i) t += (i < 2 ? "<td>" : "<td class=\"n\">") + escape(row[i]) + "</td>";
-    t += "</tr>\n";
-  }
-  return t + "</table>\n";
-}
 
 nlohmann::json read_json(const std::filesystem::path& path) {
   std::ifstream in(path);
@@ -250,7 +234,7 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
 
 }  // namespace
 
-std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir) {
+std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir, const std::vector<std::string>& extra_sections) {
   const ScoreTable table = score_table(result);
   std::string html = std::string("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>navbench report</title>\n<style>") +
                      kStyle + "</style></head>\n<body>\n<h1>navbench report</h1>\n";
@@ -265,6 +249,7 @@ std::string report_html(const SuiteResult& result, const std::filesystem::path& 
   }
   for (const auto& scenario : result.plan.scenarios)
     html += scenario_section(result.plan, scenario, out_dir) + all_metrics_table(result, bench::load_scenario(scenario).name);
+  for (const auto& section : extra_sections) html += section;
   return html + kSelfCheck + "\n</body></html>\n";
 }
 

@@ -7,11 +7,14 @@
 // data-plots-ok), which the report test reads through headless Chromium.
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "bench/suite_runner.h"
 
 namespace navbench::bench {
 
-std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir);
+// extra_sections: HTML appended after the scenarios (the real-data suites).
+std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir,
+                        const std::vector<std::string>& extra_sections = {});
 
 }  // namespace navbench::bench

@@ -20,3 +20,5 @@ endif()
 
 # Where the source tree's data lives (scenarios, board presets, data/), for the built tools.
 set(NAVBENCH_SOURCE_DIR "${CMAKE_CURRENT_SOURCE_DIR}")
+# BROAD's trials are HDF5 files (libhdf5-dev; the C++ API reads them).
+find_package(HDF5 REQUIRED COMPONENTS CXX)

@@ -27,6 +27,7 @@ add_library(navbench_recording
   board_log.cpp
   gnss.cpp
   recording_io.cpp
+  imu_io.cpp
   track_io.cpp)
 target_link_libraries(navbench_recording
   PUBLIC navbench_common
@@ -34,7 +35,8 @@ target_link_libraries(navbench_recording
 
 add_library(navbench_truth
   truth.cpp
-  truth_io.cpp)
+  truth_io.cpp
+  orientation_truth_io.cpp)
 target_link_libraries(navbench_truth
   PUBLIC navbench_common
   PRIVATE navbench_warnings)

@@ -15,7 +15,15 @@ add_library(navbench_estimator
   estimate_io.cpp
   static_calibration.cpp
   registry.cpp
-  thesis_parallel_double.cpp)
+  thesis_parallel_double.cpp
+  attitude/attitude_core.cpp
+  attitude/gyro_bias_estimator.cpp
+  attitude/madgwick_reference.cpp
+  attitude/magnetic_reference.cpp
+  imu_registry.cpp
+  attitude/rest_detector.cpp
+  zupt/stance_detector.cpp
+  zupt/zupt_ins.cpp)
 target_link_libraries(navbench_estimator
   PUBLIC navbench_common navbench_recording
   PRIVATE navbench_warnings TBB::tbb)

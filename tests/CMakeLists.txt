@@ -39,7 +39,9 @@ navbench_test(test_estimator
   estimator/interpolation_solver_test.cpp
   estimator/mag_calibration_test.cpp
   estimator/thesis_interpolation_scenario_test.cpp
-  estimator/estimate_io_test.cpp)
+  estimator/estimate_io_test.cpp
+  estimator/attitude/attitude_core_test.cpp
+  estimator/attitude/madgwick_reference_test.cpp)
 target_link_libraries(test_estimator PRIVATE TBB::tbb)  # the pass's tests pick the thread count
 navbench_test(test_bench
   bench/cli_test.cpp
@@ -54,7 +56,10 @@ navbench_test(test_bench
   bench/metamorphic_test.cpp
   bench/docs_test.cpp
   bench/scenario_test.cpp
-  bench/calibration_errors_test.cpp)
+  bench/calibration_errors_test.cpp
+  bench/realdata/orientation_metrics_test.cpp
+  bench/realdata/real_data_test.cpp)
+target_link_libraries(test_bench PRIVATE HDF5::HDF5)  # the importer test writes a broken file
 add_dependencies(test_bench navbench)
 
 # The layer rules (cmake/NavbenchLayers.cmake): a probe estimator that reaches the truth

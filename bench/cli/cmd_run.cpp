@@ -8,12 +8,14 @@
 #include <fmt/format.h>
 
 #include "bench/cli/commands.h"
+#include "common/data_paths.h"
 #include "common/error.h"
 #include "bench/gate.h"
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"
 #include "estimator/registry.h"
 #include "bench/scenario.h"
+#include "bench/realdata/real_suite.h"
 
 namespace navbench::cli {
 namespace {
@@ -46,6 +48,31 @@ std::pair<double, double> parse_lat_lon(const std::string& text) {
   throw CLI::ValidationError("--move-to", "expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), got '" + text + "'");
 }
 
+std::filesystem::path default_real_data() { return project_root().parent_path() / "shared" / "data"; }
+
+template <class Options>
+realdata::RealSuiteResult run_real_suite_into(const Options& opt, const std::string& suite, const std::filesystem::path& out) {
+  realdata::RealSuiteOptions ro;
+  ro.data_dir = opt.real_data.empty() ? default_real_data() : std::filesystem::path(opt.real_data);
+  ro.out = out;
+  ro.threads = opt.threads;
+  ro.quiet = opt.quiet;
+  if (!opt.estimators.empty()) ro.estimators = split_list(opt.estimators);
+  auto result = realdata::run_real_suite(suite, ro);
+  realdata::write_real_outputs(result, out);
+  return result;
+}
+
+// --suite broad|xio: the real recordings alone; --check fails when a self-check fails.
+template <class Options>
+int run_real_data_suite(const Options& opt, const std::string& suite) {
+  const auto result = run_real_suite_into(opt, suite, opt.out);
+  std::cout << realdata::real_suite_table(result);
+  std::cout << fmt::format("\nresults: {}, table: {}, report: {}\n", (std::filesystem::path(opt.out) / "results.json").string(),
+                           (std::filesystem::path(opt.out) / "table.md").string(), (std::filesystem::path(opt.out) / "report.html").string());
+  return opt.check && !result.problems.empty() ? 1 : 0;
+}
+
 }  // namespace
 
 void add_run(CLI::App& app, Action& action) {
@@ -53,14 +80,19 @@ void add_run(CLI::App& app, Action& action) {
     std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
     double turn_deg = 0.0;
-    std::string move_to;
+    std::string move_to, real_data;
     double estimator_timeout_s = 300;
     bool quiet = false, check = false, update_baseline = false, timing = false, seeds_mismatch_ok = false;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("run", "Simulate, estimate and score scenarios x seeds x estimators; write results.json, "
                                             "scoreboard.md, timing.json, report.html");
-  auto* suite = sub->add_option("--suite", opt->suite, "suite name (scenarios/suites/NAME.yaml) or file (default: standard)");
+  auto* suite = sub->add_option("--suite", opt->suite,
+                                "suite name (scenarios/suites/NAME.yaml) or file (default: standard); the real-data suites: broad, xio");
+  sub->add_option("--real-data", opt->real_data,
+                  "folder of the real recordings (holds broad/ and xio-gait/): the data of --suite broad|xio (default: ../shared/data "
+                  "beside the source tree); with a synthetic suite, both real suites run after it into OUT/broad and OUT/xio and "
+                  "join the report");
   auto* scenarios = sub->add_option("--scenarios", opt->scenarios, "comma-separated scenario names (instead of --suite)")->excludes(suite);
   sub->add_option("--estimators", opt->estimators, "comma-separated built-in estimators (default: the default estimators)");
   sub->add_option("--estimator-cmd", opt->estimator_cmd, "also score an external program: 'PROGRAM {in} {out}'");
@@ -90,6 +122,7 @@ void add_run(CLI::App& app, Action& action) {
         opt->move_to.empty() ? std::nullopt : std::optional(parse_lat_lon(opt->move_to));
     const bool scenarios_given = scenarios->count() > 0, seeds_given = seeds->count() > 0;
     action = [opt, shard_k = shard_k, shard_n = shard_n, move_to, scenarios_given, seeds_given] {
+      if (realdata::is_real_suite(opt->suite)) return run_real_data_suite(*opt, opt->suite);
       bench::SuiteOptions so;
       if (scenarios_given && split_list(opt->scenarios).empty())
         throw InputError("--scenarios names no scenario (give NAME[,NAME...], or --suite)");
@@ -128,7 +161,17 @@ void add_run(CLI::App& app, Action& action) {
       so.shard_index = shard_k;
       so.shard_count = shard_n;
       const auto result = bench::run_suite(so);
-      return bench::write_outputs(result, {so.out, opt->check, opt->update_baseline, opt->baseline, opt->timing, so.threads, true});
+      std::vector<realdata::RealSuiteResult> real;
+      if (!opt->real_data.empty())
+        for (const auto& suite_name : realdata::real_suites()) real.push_back(run_real_suite_into(*opt, suite_name, so.out / suite_name));
+      bench::OutputOptions oo{so.out, opt->check, opt->update_baseline, opt->baseline, opt->timing, so.threads, true, {}};
+      for (const auto& r : real) oo.extra_sections.push_back(realdata::real_report_page(r));
+      int code = bench::write_outputs(result, oo);
+      for (const auto& r : real) {
+        std::cout << realdata::real_suite_table(r);
+        if (opt->check && !r.problems.empty()) code = 1;
+      }
+      return code;
     };
   });
 }
@@ -152,7 +195,7 @@ void add_merge(CLI::App& app, Action& action) {
         const std::filesystem::path p(input);
         shards.push_back(bench::read_results_json(std::filesystem::is_directory(p) ? p / "results.json" : p));
       }
-      return bench::write_outputs(bench::merge_results(shards), {opt->out, opt->check, false, opt->baseline, false, 0, false});
+      return bench::write_outputs(bench::merge_results(shards), {opt->out, opt->check, false, opt->baseline, false, 0, false, {}});
     };
   });
 }

@@ -34,6 +34,7 @@ int main(int argc, char** argv) {
   navbench::cli::add_calibrate(app, action);
   navbench::cli::add_allan(app, action);
   navbench::cli::add_study(app, action);
+  navbench::cli::add_import(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -1,0 +1,81 @@
+#pragma once
+// The attitude core every navbench orientation estimate is built on: the orientation
+// filters, and the aided INS's attitude. Its structure follows the VQF paper (Laidig and
+// Seel, Information Fusion 91, 2023), written anew here:
+//  - the gyro (bias removed) is integrated alone into a strapdown attitude;
+//  - the accelerometer is low-passed in that strapdown frame, where the sensor's rotation is
+//    already taken out, so the filter removes accelerations and not turns; the levelling
+//    rotation that brings the filtered vector upright is applied in full;
+//  - the magnetometer only ever turns the heading (inclination stays the accelerometer's),
+//    through a first-order filter on the heading offset, paused while the field's norm or
+//    dip say it is disturbed (magnetic_reference.h);
+//  - the gyro bias is estimated at rest and, through the levelling corrections, in motion
+//    (gyro_bias_estimator.h).
+// Frames: n is ENU with north the horizontal direction of the field (magnetic north: no
+// declination is known for imported data); b is the sensor frame.
+#include <optional>
+
+#include "common/frames.h"
+#include "estimator/attitude/butterworth_lowpass.h"
+#include "estimator/attitude/gyro_bias_estimator.h"
+#include "estimator/attitude/magnetic_reference.h"
+#include "estimator/attitude/rest_detector.h"
+
+namespace navbench::estimator {
+
+struct AttitudeCoreOptions {
+  double accel_tau_s = 3.0;         // time constant of the accelerometer low-pass: the inclination correction (s)
+  double mag_tau_s = 9.0;           // time constant of the heading correction (s)
+  bool use_magnetometer = true;     // 9D (true) or 6D (false: heading from the gyro after the first sample)
+  bool reject_disturbances = true;  // pause the heading correction while the field is disturbed
+  double max_rejection_s = 60.0;    // after this much paused time, correct again at reduced gain (s)
+  double rejection_factor = 2.0;    // the gain divisor then, and how much faster the pause budget refills (1)
+  RestDetectorOptions rest;
+  GyroBiasOptions bias;
+  MagneticReferenceOptions field;
+
+  template <class V> void visit(V& v) {
+    v("accel_tau_s", accel_tau_s, "time constant of the accelerometer low-pass: the inclination correction (s)", 0.01, 1e4);
+    v("mag_tau_s", mag_tau_s, "time constant of the heading correction (s)", 0.01, 1e6);
+    v("use_magnetometer", use_magnetometer, "9D (true) or 6D (false: heading from the gyro after the first sample)");
+    v("reject_disturbances", reject_disturbances, "pause the heading correction while the field is disturbed");
+    v("max_rejection_s", max_rejection_s, "after this much paused time, correct again at reduced gain (s)", 0.0, 1e6);
+    v("rejection_factor", rejection_factor, "the gain divisor then, and how much faster the pause budget refills (1)", 1.0, 1e3);
+    v("rest", rest, "rest detection");
+    v("bias", bias, "gyro bias estimation");
+    v("field", field, "magnetic disturbance detection");
+  }
+};
+
+class AttitudeCore {
+ public:
+  AttitudeCore(const AttitudeCoreOptions& options, double dt_s);
+  // One sample: rate (rad/s), specific force (m/s^2), field (any unit; nullptr: none), and
+  // the time since the previous sample (s).
+  void update(const Vec3& omega_b_rads, const Vec3& f_b_mps2, const Vec3* b_b, double dt_s);
+  Quat q_nb() const;     // with the heading correction (9D)
+  Quat q_nb_6d() const;  // levelled, heading from the gyro alone
+  bool at_rest() const { return rest_.at_rest(); }
+  bool field_disturbed() const { return field_.disturbed(); }
+  const Vec3& gyro_bias_b_rads() const { return bias_.bias_b_rads(); }
+  double gyro_bias_sigma_dps() const { return bias_.sigma_dps(); }
+
+ private:
+  void level(const Vec3& f_b_mps2, double dt_s);
+  void correct_heading(const Vec3& b_b, double dt_s);
+
+  AttitudeCoreOptions options_;
+  RestDetector rest_;
+  GyroBiasEstimator bias_;
+  MagneticReference field_;
+  ButterworthLowpass<3> accel_lp_;
+  double k_mag_;
+  Quat q_strapdown_ = Quat::Identity();  // gyro integration: sensor to strapdown frame
+  Quat q_level_ = Quat::Identity();      // strapdown frame to the levelled frame
+  double heading_offset_rad_ = 0.0;      // levelled frame to ENU, about up
+  double rejected_s_ = 0.0;
+  long heading_samples_ = 0;             // magnetometer samples so far (fast start: gain >= 1/N)
+  bool heading_started_ = false;
+};
+
+}  // namespace navbench::estimator

@@ -1,0 +1,111 @@
+#include "estimator/imu_registry.h"
+
+#include <optional>
+
+#include "common/error.h"
+#include "common/yaml_options.h"
+#include "estimator/attitude/attitude_core.h"
+#include "estimator/attitude/madgwick_reference.h"
+#include "estimator/zupt/zupt_ins.h"
+
+namespace navbench::estimator {
+namespace {
+
+// Both filters: one track sample per valid input sample; damaged samples are skipped.
+class MadgwickEstimator final : public ImuEstimator {
+ public:
+  explicit MadgwickEstimator(const MadgwickOptions& options) : options_(options) {}
+  void start(const ImuSession& session) override {
+    if (!session.has_magnetometer) throw SolveError("Madgwick's MARG filter needs a magnetometer; this recording has none");
+    filter_.emplace(options_, session.sample_rate_hz);
+  }
+  void feed(const ImuSample& s) override {
+    if (!s.valid || !s.b_b_uT) return;
+    if (!started_) {
+      filter_->initialise(s.f_b_mps2, *s.b_b_uT);
+      started_ = true;
+    }
+    filter_->update(s.omega_b_rads, s.f_b_mps2, *s.b_b_uT);
+    track_.samples.push_back({s.t_ns, Vec3::Zero(), filter_->q_nb_enu()});
+  }
+  Estimate finish() override {
+    Estimate e;
+    e.causal = std::move(track_);
+    return e;
+  }
+
+ private:
+  MadgwickOptions options_;
+  std::optional<MadgwickReference> filter_;
+  bool started_ = false;
+  Track track_;
+};
+
+class AttitudeCoreEstimator final : public ImuEstimator {
+ public:
+  explicit AttitudeCoreEstimator(const AttitudeCoreOptions& options) : options_(options) {}
+  void start(const ImuSession& session) override {
+    dt_s_ = 1.0 / session.sample_rate_hz;
+    core_.emplace(options_, dt_s_);
+  }
+  void feed(const ImuSample& s) override {
+    if (!s.valid) return;
+    const double dt_s = last_t_ns_ ? to_seconds(s.t_ns - *last_t_ns_) : dt_s_;
+    last_t_ns_ = s.t_ns;
+    core_->update(s.omega_b_rads, s.f_b_mps2, s.b_b_uT ? &*s.b_b_uT : nullptr, dt_s);
+    track_.samples.push_back({s.t_ns, Vec3::Zero(), core_->q_nb()});
+  }
+  Estimate finish() override {
+    Estimate e;
+    e.causal = std::move(track_);
+    return e;
+  }
+
+ private:
+  AttitudeCoreOptions options_;
+  std::optional<AttitudeCore> core_;
+  std::optional<TimeNs> last_t_ns_;
+  double dt_s_ = 0.0;
+  Track track_;
+};
+
+}  // namespace
+
+Estimate run_imu_estimator(ImuEstimator& estimator, const ImuRecording& recording) {
+  estimator.start(recording.session);
+  for (const ImuSample& s : recording.samples) estimator.feed(s);
+  return estimator.finish();
+}
+
+std::vector<ImuEstimatorInfo> list_imu_estimators() {
+  return {{"madgwick-reference", "Madgwick's gradient-descent AHRS as in its original C release (float, its _2bx/_2bz slip), beta 0.12", true},
+          {"madgwick-corrected", "the same with the reference field as the paper has it (2bx, 2bz)", true},
+          {"attitude-9d", "navbench's attitude core: gyro strapdown, accelerometer levelling in the strapdown frame, heading from the magnetometer paused while the field is disturbed, gyro bias at rest and in motion", true},
+          {"attitude-6d", "the same core without the magnetometer after the first sample (heading from the gyro)", false},
+          {"zupt-ins", "foot-mounted INS: strapdown, 15-state error-state Kalman filter, zero-velocity updates at stance (SHOE detector)", false}};
+}
+
+std::unique_ptr<ImuEstimator> make_imu_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
+  if (name == "madgwick-reference" || name == "madgwick-corrected") {
+    MadgwickOptions opt;
+    opt.corrected_field = name == "madgwick-corrected";
+    load_options(options, file, name, opt);
+    return std::make_unique<MadgwickEstimator>(opt);
+  }
+  if (name == "attitude-9d" || name == "attitude-6d") {
+    AttitudeCoreOptions opt;
+    opt.use_magnetometer = name == "attitude-9d";
+    load_options(options, file, name, opt);
+    return std::make_unique<AttitudeCoreEstimator>(opt);
+  }
+  if (name == "zupt-ins") {
+    ZuptInsOptions opt;
+    load_options(options, file, name, opt);
+    return std::make_unique<ZuptIns>(opt);
+  }
+  std::string known;
+  for (const auto& e : list_imu_estimators()) known += (known.empty() ? "" : ", ") + e.name;
+  throw InputError(fmt::format("unknown IMU estimator '{}' (known: {})", name, known));
+}
+
+}  // namespace navbench::estimator
