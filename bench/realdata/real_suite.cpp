@@ -38,6 +38,9 @@ constexpr const char* kInclination = "broad_inclination_rmse_deg";
 // The reference must reproduce the published TAGP totals to this (deg): an independent run
 // of the original code matched them to three decimals.
 constexpr double kReproductionTolerance_deg = 0.05;
+// What the best open orientation filters reach on these trials (the figure, after the
+// VQF paper's results on BROAD) (deg).
+constexpr double kBestOpenFilters_deg = 2.6;
 
 std::vector<fs::path> files_with_extension(const fs::path& dir, const std::string& ext) {
   if (!fs::is_directory(dir)) throw InputError(dir.string() + ": no such directory (the real data; see --real-data)");
@@ -185,6 +188,20 @@ RealSuiteResult run_broad(const RealSuiteOptions& options) {
       result.problems.push_back(fmt::format("{}: madgwick-reference total {:.3f} deg, published {:.3f} deg (tolerance {} deg)", run.trial,
                                             ours, published, kReproductionTolerance_deg));
   }
+  // the targets of navbench's own filter: below the published Madgwick on every trial, and a
+  // mean total within what the best open filters reach (about 2.6 deg)
+  double sum = 0;
+  int count = 0;
+  for (const auto& run : result.runs) {
+    if (run.estimator != "attitude-9d" || !run.metrics.count(kTotal)) continue;
+    sum += run.metrics.at(kTotal), ++count;
+    const double published = result.published.count(run.trial) ? result.published[run.trial].front().metrics.at(kTotal) : 1e9;
+    if (run.metrics.at(kTotal) >= published)
+      result.notes.push_back(fmt::format("{}: attitude-9d total {:.2f} deg, not below the published Madgwick's {:.2f} deg", run.trial,
+                                         run.metrics.at(kTotal), published));
+  }
+  if (count > 0 && sum / count > kBestOpenFilters_deg)
+    result.notes.push_back(fmt::format("attitude-9d mean total {:.2f} deg, above {:.1f} deg", sum / count, kBestOpenFilters_deg));
   result.html = "<div class=\"plots\">\n" + sections + "</div>\n";
   return result;
 }

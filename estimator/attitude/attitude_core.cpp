@@ -1,5 +1,6 @@
 #include "estimator/attitude/attitude_core.h"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -62,7 +63,8 @@ void AttitudeCore::correct_heading(const Vec3& b_b, double dt_s) {
     if (field_.disturbed()) {
       if (rejected_s_ <= options_.max_rejection_s) {
         rejected_s_ += dt_s;
-        k = 0.0;
+        // a field just over the edge keeps some of the gain, one twice as far off none
+        k *= options_.disturbed_gain * std::clamp(2.0 - field_.deviation(), 0.0, 1.0);
       } else {
         k /= options_.rejection_factor;
       }

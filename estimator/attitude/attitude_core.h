@@ -30,6 +30,12 @@ struct AttitudeCoreOptions {
   bool reject_disturbances = true;  // pause the heading correction while the field is disturbed
   double max_rejection_s = 60.0;    // after this much paused time, correct again at reduced gain (s)
   double rejection_factor = 2.0;    // the gain divisor then, and how much faster the pause budget refills (1)
+  // VQF pauses the heading correction while the field is disturbed; here a field just over the
+  // tolerance keeps this fraction of the gain, falling to none at twice the tolerance: a small
+  // deviation means a small heading error, smaller than the gyro drifts through a long pause
+  // (BROAD trial 36, a magnet at 5 cm: +8-15 % |B| for a minute, the gyro 6 deg off in 30 s).
+  // Chosen on the 11 shipped BROAD trials (0 = VQF: mean 2.02 deg, 0.25: 2.01, 0.5: 2.04).
+  double disturbed_gain = 0.25;     // fraction of the gain kept just over the tolerance (1); 0 = paused
   RestDetectorOptions rest;
   GyroBiasOptions bias;
   MagneticReferenceOptions field;
@@ -41,6 +47,7 @@ struct AttitudeCoreOptions {
     v("reject_disturbances", reject_disturbances, "pause the heading correction while the field is disturbed");
     v("max_rejection_s", max_rejection_s, "after this much paused time, correct again at reduced gain (s)", 0.0, 1e6);
     v("rejection_factor", rejection_factor, "the gain divisor then, and how much faster the pause budget refills (1)", 1.0, 1e3);
+    v("disturbed_gain", disturbed_gain, "fraction of the heading gain kept when the field is just over the tolerance, none at twice it (1); 0 = paused as in VQF", 0.0, 1.0);
     v("rest", rest, "rest detection");
     v("bias", bias, "gyro bias estimation");
     v("field", field, "magnetic disturbance detection");

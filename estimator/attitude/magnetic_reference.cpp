@@ -35,6 +35,9 @@ void MagneticReference::update(const Vec3& field_n, double rate_rads) {
   auto near = [&](double ref_norm, double ref_dip) {
     return std::abs(norm - ref_norm) < options_.norm_tolerance * ref_norm && std::abs(dip - ref_dip) < options_.dip_tolerance_deg * kRadPerDeg;
   };
+  deviation_ = ref_norm_ > 0 ? std::max(std::abs(norm - ref_norm_) / (options_.norm_tolerance * ref_norm_),
+                                        std::abs(dip - ref_dip_) / (options_.dip_tolerance_deg * kRadPerDeg))
+                             : 0.0;
   if (near(ref_norm_, ref_dip_)) {
     undisturbed_s_ += dt_s_;
     if (undisturbed_s_ >= options_.min_undisturbed_s) {

@@ -41,6 +41,9 @@ class MagneticReference {
   // Starts with this field as the accepted reference (the first sample at rest).
   void accept(const Vec3& field_n);
   bool disturbed() const { return disturbed_; }
+  // How far the field is from the reference, in tolerances: the larger of the norm's and the
+  // dip's deviation over their tolerances (1 = on the edge).
+  double deviation() const { return deviation_; }
   double reference_norm() const { return ref_norm_; }
 
  private:
@@ -50,6 +53,7 @@ class MagneticReference {
   double ref_norm_ = 0.0, ref_dip_ = 0.0, undisturbed_s_ = 0.0;
   double candidate_norm_ = -1.0, candidate_dip_ = 0.0, candidate_s_ = 0.0;
   bool disturbed_ = true;
+  double deviation_ = 0.0;
 };
 
 }  // namespace navbench::estimator

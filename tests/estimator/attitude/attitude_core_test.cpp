@@ -67,5 +67,21 @@ TEST(AttitudeCore, TheMagnetometerTurnsAWrongHeadingBack) {
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 0.5);
 }
 
+// A magnet near the sensor: the field turns 40 deg and grows by 50 % while the sensor does
+// not move. The norm test pauses the heading correction, so the heading stays.
+TEST(AttitudeCore, AStrongDisturbanceDoesNotTurnTheHeading) {
+  AttitudeCore core({}, kDt);
+  const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);
+  for (int i = 0; i < 1000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);
+  const Vec3 disturbed = 1.5 * (Quat(Eigen::AngleAxisd(40 * kDeg, Vec3::UnitZ())) * b_b);
+  for (int i = 0; i < 2000; ++i) core.update(Vec3::Zero(), f_b, &disturbed, kDt);
+  EXPECT_TRUE(core.field_disturbed());
+  EXPECT_LT(std::abs(heading_deg(core.q_nb())), 1.0);
+  // undisturbed again: trusted again, still north
+  for (int i = 0; i < 200; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);
+  EXPECT_FALSE(core.field_disturbed());
+  EXPECT_LT(std::abs(heading_deg(core.q_nb())), 1.0);
+}
+
 }  // namespace
 }  // namespace navbench::estimator
