@@ -15,6 +15,7 @@ add_library(navbench_bench
   report.cpp
   svg_plot.cpp
   html.cpp
+  headline.cpp
   realdata/broad_import.cpp
   realdata/xio_import.cpp
   realdata/orientation_metrics.cpp

@@ -14,6 +14,7 @@
 #include "bench/scoreboard.h"
 #include "bench/svg_plot.h"
 #include "bench/html.h"
+#include "bench/headline.h"
 #include "common/board_datasheet.h"
 #include "common/recording_io.h"
 #include "bench/calibration_errors.h"
@@ -28,7 +29,8 @@ namespace {
 constexpr const char* kStyle = R"(body{font-family:sans-serif;margin:24px;max-width:1400px;color:#222}
 table{border-collapse:collapse;margin:8px 0 16px}td,th{border:1px solid #ccc;padding:3px 8px;font-size:13px}
 th{background:#f4f4f4}td.n{text-align:right;font-variant-numeric:tabular-nums}.plots{display:flex;flex-wrap:wrap;gap:12px}
-.note{color:#666;font-size:13px})";
+.note{color:#666;font-size:13px}.verdict{font-weight:bold;padding:6px 10px;display:inline-block}.ok{background:#d8f0d8}
+.bad{background:#f6d0d0}table.matrix td{min-width:54px})";
 
 constexpr const char* kSelfCheck = R"(<script>
 window.addEventListener('load', function () {
@@ -232,23 +234,110 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
   return html + calibration_section(plan.estimators, dir, truth);
 }
 
+
+// The summary's matrix: scenarios against estimators on each scenario's headline metric, each
+// cell coloured by its rank in the row (green best, red worst, grey where the estimator failed
+// on more than half the seeds or has no such metric).
+std::string summary_matrix(const SuiteResult& result, const std::vector<HeadlineRow>& headline) {
+  const auto med = medians(result);
+  std::vector<std::string> labels;
+  for (const auto& r : result.runs)
+    if (std::find(labels.begin(), labels.end(), r.label()) == labels.end()) labels.push_back(r.label());
+  std::string html = "<table class=\"matrix\"><tr><th>scenario</th><th>judged on</th>";
+  for (const auto& l : labels) html += "<th>" + escape(l) + "</th>";
+  html += "</tr>\n";
+  for (const auto& row : headline) {
+    std::vector<std::pair<double, std::size_t>> ranked;
+    std::vector<std::string> cell(labels.size(), "<td class=\"n\" style=\"background:#eee\">-</td>");
+    for (std::size_t i = 0; i < labels.size(); ++i) {
+      int runs = 0, failed = 0;
+      for (const auto& r : result.runs)
+        if (r.scenario == row.scenario && r.label() == labels[i]) ++runs, failed += !r.error.empty();
+      if (runs > 0 && 2 * failed > runs) {
+        cell[i] = fmt::format("<td class=\"n\" style=\"background:#ddd\" title=\"{} of {} seeds failed\">failed</td>", failed, runs);
+        continue;
+      }
+      const auto it = med.find(row.scenario + "/" + labels[i]);
+      if (it == med.end() || !it->second.count(row.metric)) continue;
+      ranked.emplace_back(it->second.at(row.metric), i);
+    }
+    const bool higher = higher_is_better(row.metric);
+    std::sort(ranked.begin(), ranked.end(), [&](const auto& a, const auto& b) { return higher ? a.first > b.first : a.first < b.first; });
+    for (std::size_t r = 0; r < ranked.size(); ++r) {
+      const double f = ranked.size() > 1 ? static_cast<double>(r) / static_cast<double>(ranked.size() - 1) : 0.0;
+      const int red = static_cast<int>(120 + 135 * f), green = static_cast<int>(220 - 100 * f);
+      cell[ranked[r].second] = fmt::format("<td class=\"n\" style=\"background:rgb({},{},140)\">{:.3g}</td>", red, green, ranked[r].first);
+    }
+    html += "<tr><td>" + escape(row.scenario) + "</td><td>" + escape(row.metric) + "</td>";
+    for (const auto& c : cell) html += c;
+    html += "</tr>\n";
+  }
+  return html + "</table>\n";
+}
+
+std::string gate_verdict(const std::optional<std::vector<Regression>>& regressions) {
+  if (!regressions) return "<p class=\"note\">Not gated: this run was made without --check.</p>\n";
+  if (regressions->empty()) return "<p class=\"verdict ok\">Gate: passed, no regressions against the baseline and the expect: limits.</p>\n";
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : *regressions)
+    rows.push_back({r.scenario + " / " + r.estimator, r.metric, fmt::format("{:.4g}", r.reference), fmt::format("{:.4g}", r.now),
+                    fmt::format("{:.4g}", r.allowed), r.source});
+  return fmt::format("<p class=\"verdict bad\">Gate: {} regression(s).</p>\n", regressions->size()) +
+         html_table({"run", "metric", "reference", "now", "allowed", "source"}, rows);
+}
+
+// The scenario's headline metric over seeds, per estimator, as a cumulative distribution.
+std::string headline_distribution(const SuiteResult& result, const HeadlineRow& row) {
+  Plot cdf{fmt::format("{} over seeds (cumulative)", row.metric), row.metric, "fraction of seeds", {}, {}, false, 480, 300};
+  std::vector<std::string> labels;
+  for (const auto& r : result.runs)
+    if (r.scenario == row.scenario && std::find(labels.begin(), labels.end(), r.label()) == labels.end()) labels.push_back(r.label());
+  std::size_t colour = 1;
+  for (const auto& label : labels) {
+    std::vector<double> v;
+    for (const auto& r : result.runs)
+      if (r.scenario == row.scenario && r.label() == label)
+        for (const auto& [name, value] : r.metrics)
+          if (name == row.metric && std::isfinite(value)) v.push_back(value);
+    if (v.size() < 2) continue;
+    std::sort(v.begin(), v.end());
+    Series s{label, {}, {}, palette(colour++)};
+    for (std::size_t i = 0; i < v.size(); ++i) {
+      s.x.push_back(v[i]), s.y.push_back(static_cast<double>(i) / static_cast<double>(v.size()));
+      s.x.push_back(v[i]), s.y.push_back(static_cast<double>(i + 1) / static_cast<double>(v.size()));
+    }
+    cdf.series.push_back(s);
+  }
+  return cdf.series.empty() ? "" : "<div class=\"plots\">\n" + svg_plot(cdf) + "</div>\n";
+}
+
 }  // namespace
 
-std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir, const std::vector<std::string>& extra_sections) {
-  const ScoreTable table = score_table(result);
+std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir, const std::vector<std::string>& extra_sections,
+                        const std::optional<std::vector<Regression>>& regressions) {
+  const auto headline = headline_rows(result);
   std::string html = std::string("<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>navbench report</title>\n<style>") +
                      kStyle + "</style></head>\n<body>\n<h1>navbench report</h1>\n";
-  html += fmt::format("<p class=\"note\">{} scenarios, {} estimators, {} seed(s) each. Medians over seeds, 90th percentile in "
-                      "brackets; position errors in the ENU frame without alignment unless named aligned.</p>\n",
+  html += fmt::format("<p class=\"note\">{} scenarios, {} estimators, {} seed(s) each. Medians over seeds; position errors in the ENU "
+                      "frame without alignment unless named aligned. Every table and failure: scoreboard.md; every number: "
+                      "results.json.</p>\n",
                       result.plan.scenarios.size(), result.plan.estimators.size(), result.plan.seeds);
-  html += "<h2>Scoreboard</h2>\n" + html_table(table.header, table.rows);
-  if (!table.failures.empty()) {
-    html += "<h3>Failed runs</h3><ul>\n";
-    for (const auto& f : table.failures) html += "<li>" + escape(f) + "</li>\n";
-    html += "</ul>\n";
+  html += gate_verdict(regressions);
+  html += "<h2>Summary</h2>\n" + summary_matrix(result, headline);
+  std::vector<std::vector<std::string>> rows;
+  for (const auto& r : headline)
+    rows.push_back({r.scenario, r.metric, r.best.empty() ? "-" : fmt::format("{} {:.3g}", r.best, r.best_value),
+                    r.seed_best.empty() ? "-" : fmt::format("{} {:.3g}", r.seed_best, r.seed_value), fmt::format("{}/{}", r.failed, r.runs),
+                    r.failed ? fmt::format("{} x: {}", r.common_failure_count, r.common_failure) : ""});
+  html += html_table({"scenario", "judged on", "best", "seed's best method", "failed", "most common failure"}, rows);
+  for (std::size_t i = 0; i < result.plan.scenarios.size(); ++i) {
+    const auto& scenario = result.plan.scenarios[i];
+    const std::string name = bench::load_scenario(scenario).name;
+    html += scenario_section(result.plan, scenario, out_dir);
+    for (const auto& r : headline)
+      if (r.scenario == name) html += headline_distribution(result, r);
+    html += all_metrics_table(result, name);
   }
-  for (const auto& scenario : result.plan.scenarios)
-    html += scenario_section(result.plan, scenario, out_dir) + all_metrics_table(result, bench::load_scenario(scenario).name);
   for (const auto& section : extra_sections) html += section;
   return html + kSelfCheck + "\n</body></html>\n";
 }

@@ -6,15 +6,19 @@
 // every plot rendered with visible content and records it on <body> (data-plots,
 // data-plots-ok), which the report test reads through headless Chromium.
 #include <filesystem>
+#include <optional>
 #include <string>
 #include <vector>
 
+#include "bench/gate.h"
 #include "bench/suite_runner.h"
 
 namespace navbench::bench {
 
 // extra_sections: HTML appended after the scenarios (the real-data suites).
+// regressions: the gate's verdict when the run was gated (--check), shown first.
 std::string report_html(const SuiteResult& result, const std::filesystem::path& out_dir,
-                        const std::vector<std::string>& extra_sections = {});
+                        const std::vector<std::string>& extra_sections = {},
+                        const std::optional<std::vector<Regression>>& regressions = std::nullopt);
 
 }  // namespace navbench::bench

@@ -6,6 +6,8 @@
 
 #include <fmt/format.h>
 
+#include "bench/headline.h"
+
 namespace navbench::bench {
 
 double percentile(std::vector<double> values, double pct) {
@@ -78,21 +80,88 @@ ScoreTable score_table(const SuiteResult& result) {
   return table;
 }
 
-std::string scoreboard_markdown(const SuiteResult& result) {
-  const ScoreTable table = score_table(result);
+namespace {
+
+std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows, std::size_t text_columns) {
   std::string md = "|", rule = "|";
-  for (std::size_t i = 0; i < table.header.size(); ++i) {
-    md += " " + table.header[i] + " |";
-    rule += i < 2 ? "---|" : "---:|";
+  for (std::size_t i = 0; i < header.size(); ++i) {
+    md += " " + header[i] + " |";
+    rule += i < text_columns ? "---|" : "---:|";
   }
   md += "\n" + rule + "\n";
-  for (const auto& row : table.rows) {
+  for (const auto& row : rows) {
     md += "|";
     for (const auto& cell : row) md += " " + cell + " |";
     md += "\n";
   }
-  for (const auto& f : table.failures) md += "\n- " + f;
   return md;
+}
+
+// One table per scenario with the columns any of its rows has; a row whose numbers all equal
+// an earlier row's (a -gnss variant on a scenario without GNSS) is marked, not repeated.
+std::string scenario_tables(const ScoreTable& table) {
+  std::string md;
+  std::vector<std::string> scenarios;
+  for (const auto& row : table.rows)
+    if (std::find(scenarios.begin(), scenarios.end(), row[0]) == scenarios.end()) scenarios.push_back(row[0]);
+  for (const auto& scenario : scenarios) {
+    std::vector<const std::vector<std::string>*> rows;
+    for (const auto& row : table.rows)
+      if (row[0] == scenario) rows.push_back(&row);
+    std::vector<std::size_t> columns = {1, 2, 3, 4};
+    for (std::size_t c = 5; c < table.header.size(); ++c)
+      if (std::any_of(rows.begin(), rows.end(), [&](const auto* r) { return (*r)[c] != "-"; })) columns.push_back(c);
+    std::vector<std::string> header;
+    for (auto c : columns) header.push_back(table.header[c]);
+    std::vector<std::vector<std::string>> body;
+    for (std::size_t i = 0; i < rows.size(); ++i) {
+      std::string same_as;
+      const bool has_numbers = std::any_of(columns.begin() + 4, columns.end(), [&](std::size_t c) { return (*rows[i])[c] != "-"; });
+      for (std::size_t j = 0; j < i && same_as.empty() && has_numbers; ++j) {
+        bool same = true;
+        for (std::size_t c = 2; c < rows[i]->size() && same; ++c) same = (*rows[i])[c] == (*rows[j])[c];
+        if (same) same_as = (*rows[j])[1];
+      }
+      if (!same_as.empty()) {
+        body.push_back({(*rows[i])[1] + " (the same numbers as " + same_as + ")"});
+        body.back().resize(columns.size(), "");
+        continue;
+      }
+      std::vector<std::string> cells;
+      for (auto c : columns) cells.push_back((*rows[i])[c]);
+      body.push_back(cells);
+    }
+    md += "\n## " + scenario + "\n\n" + markdown_table(header, body, 1);
+  }
+  return md;
+}
+
+// Failures grouped by scenario, estimator and reason, the seeds listed once.
+std::string grouped_failures(const SuiteResult& result) {
+  std::vector<std::string> order;
+  std::map<std::string, std::vector<std::uint64_t>> seeds;
+  std::map<std::string, std::string> example;
+  for (const auto& r : result.runs) {
+    if (r.error.empty()) continue;
+    const std::string key = r.scenario + " / " + r.label() + ": " + failure_reason(r.error);
+    if (!seeds.count(key)) order.push_back(key), example[key] = r.scenario + " / " + r.label() + ": " + r.error;
+    seeds[key].push_back(r.seed);
+  }
+  if (order.empty()) return "";
+  std::string md = "\n## Failed runs\n\n";
+  for (const auto& key : order) {
+    std::string list;
+    for (auto s : seeds[key]) list += (list.empty() ? "" : ", ") + std::to_string(s);
+    md += fmt::format("- {} (seed{} {})\n", example[key], seeds[key].size() > 1 ? "s" : "", list);
+  }
+  return md;
+}
+
+}  // namespace
+
+std::string scoreboard_markdown(const SuiteResult& result) {
+  const ScoreTable table = score_table(result);
+  return "## Headline\n\n" + headline_markdown(headline_rows(result)) + scenario_tables(table) + grouped_failures(result);
 }
 
 }  // namespace navbench::bench

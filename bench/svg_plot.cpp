@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 #include <fmt/format.h>
 
@@ -10,7 +11,32 @@ namespace navbench::bench {
 namespace {
 
 constexpr double kLeft = 64, kRight = 16, kTop = 30, kBottom = 46;
-constexpr std::size_t kMaxPoints = 1500;  // per series: keeps the page light
+// Per series: 150 buckets, each drawn by its lowest and highest point, in whole pixels: the
+// shape of a 10-minute track survives and the standard suite's report stays light (1.5 MB).
+constexpr std::size_t kBuckets = 150;
+
+// The indices of the points to draw: all of them when few, else per bucket of consecutive
+// points the first, its lowest and its highest (in index order), and the last point.
+std::vector<std::size_t> drawn_points(const std::vector<double>& y, std::size_t n) {
+  std::vector<std::size_t> idx;
+  if (n <= 3 * kBuckets) {
+    for (std::size_t i = 0; i < n; ++i) idx.push_back(i);
+    return idx;
+  }
+  for (std::size_t b = 0; b < kBuckets; ++b) {
+    const std::size_t lo = b * n / kBuckets, hi = (b + 1) * n / kBuckets;
+    std::size_t imin = lo, imax = lo;
+    for (std::size_t i = lo; i < hi; ++i) {
+      if (!std::isfinite(y[i])) continue;
+      if (!std::isfinite(y[imin]) || y[i] < y[imin]) imin = i;
+      if (!std::isfinite(y[imax]) || y[i] > y[imax]) imax = i;
+    }
+    for (std::size_t i : {lo, std::min(imin, imax), std::max(imin, imax)})
+      if (idx.empty() || idx.back() < i) idx.push_back(i);
+  }
+  if (idx.back() != n - 1) idx.push_back(n - 1);
+  return idx;
+}
 
 std::string escape(const std::string& text) {
   std::string out;
@@ -94,14 +120,14 @@ std::string svg_plot(const Plot& p) {
   for (std::size_t k = 0; k < p.series.size(); ++k) {
     const Series& s = p.series[k];
     const std::size_t n = std::min(s.x.size(), s.y.size());
-    const std::size_t stride = std::max<std::size_t>(1, n / kMaxPoints);
+    const std::vector<std::size_t> drawn = drawn_points(s.y, n);
     if (s.markers) {
-      for (std::size_t i = 0; i < n; i += stride)
-        svg += fmt::format("<circle class=\"series\" cx=\"{:.1f}\" cy=\"{:.1f}\" r=\"3.5\" fill=\"{}\"/>\n", px(s.x[i]), py(s.y[i]), s.color);
+      for (std::size_t i : drawn)
+        svg += fmt::format("<circle class=\"series\" cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"3.5\" fill=\"{}\"/>\n", px(s.x[i]), py(s.y[i]), s.color);
     } else {
       std::string points;
-      for (std::size_t i = 0; i < n; i += stride) points += fmt::format("{:.1f},{:.1f} ", px(s.x[i]), py(s.y[i]));
-      if (n > 0 && (n - 1) % stride != 0) points += fmt::format("{:.1f},{:.1f}", px(s.x[n - 1]), py(s.y[n - 1]));
+      for (std::size_t i : drawn)
+        if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points += fmt::format("{:.0f},{:.0f} ", px(s.x[i]), py(s.y[i]));
       svg += fmt::format("<polyline class=\"series\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{} points=\"{}\"/>\n", s.color,
                          s.dashed ? " stroke-dasharray=\"5,3\"" : "", points);
     }

@@ -67,7 +67,7 @@ realdata::RealSuiteResult run_real_suite_into(const Options& opt, const std::str
 template <class Options>
 int run_real_data_suite(const Options& opt, const std::string& suite) {
   const auto result = run_real_suite_into(opt, suite, opt.out);
-  std::cout << realdata::real_suite_table(result);
+  std::cout << realdata::real_suite_table(result, true);
   std::cout << fmt::format("\nresults: {}, table: {}, report: {}\n", (std::filesystem::path(opt.out) / "results.json").string(),
                            (std::filesystem::path(opt.out) / "table.md").string(), (std::filesystem::path(opt.out) / "report.html").string());
   return opt.check && !result.problems.empty() ? 1 : 0;
@@ -168,7 +168,7 @@ void add_run(CLI::App& app, Action& action) {
       for (const auto& r : real) oo.extra_sections.push_back(realdata::real_report_page(r));
       int code = bench::write_outputs(result, oo);
       for (const auto& r : real) {
-        std::cout << realdata::real_suite_table(r);
+        std::cout << realdata::real_suite_table(r, true);
         if (opt->check && !r.problems.empty()) code = 1;
       }
       return code;

@@ -378,9 +378,11 @@ RealSuiteResult run_real_suite(const std::string& suite, const RealSuiteOptions&
   throw InputError("unknown real-data suite '" + suite + "' (known: broad, xio)");
 }
 
-std::string real_suite_table(const RealSuiteResult& r) {
+std::string real_suite_table(const RealSuiteResult& r, bool terminal) {
   std::string text;
-  for (const char* metric : suite_metrics(r)) {
+  std::vector<const char*> metrics = suite_metrics(r);
+  if (terminal && metrics.size() > 2) metrics = {metrics.front()};
+  for (const char* metric : metrics) {
     const auto [header, rows] = table_rows(r, metric);
     text += fmt::format("\n{} suite, {}:\n", r.suite, metric);
     std::vector<std::size_t> width(header.size(), 0);

@@ -47,8 +47,9 @@ std::vector<std::string> real_suites();  // "broad", "xio"
 bool is_real_suite(const std::string& name);
 RealSuiteResult run_real_suite(const std::string& suite, const RealSuiteOptions& options);
 
-// Text table for the terminal; results.json; the report section as a whole page.
-std::string real_suite_table(const RealSuiteResult& result);
+// Text tables: every metric (table.md), or for the terminal only the suite's first metric
+// when it has more than two (BROAD's total; heading and inclination go to the files).
+std::string real_suite_table(const RealSuiteResult& result, bool terminal = false);
 std::string real_results_json(const RealSuiteResult& result);
 std::string real_report_page(const RealSuiteResult& result);
 

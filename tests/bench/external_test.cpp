@@ -106,8 +106,9 @@ TEST(ExternalEstimator, BothTracksAndTheTypedCalibrationAreScored) {
   EXPECT_EQ(smoothed["metrics"]["solver_iterations"], 3.0);
   EXPECT_FALSE(causal["metrics"].contains("cal_accel_x_scale_err_pct"));
   const std::string scoreboard = read_file(dir / "scoreboard.md");
-  EXPECT_NE(scoreboard.find("| trolley_out_and_back | two-tracks:causal |"), std::string::npos) << scoreboard;
-  EXPECT_NE(scoreboard.find("| trolley_out_and_back | two-tracks |"), std::string::npos);
+  const std::string section = scoreboard.substr(scoreboard.find("## trolley_out_and_back"));
+  EXPECT_NE(section.find("| two-tracks:causal |"), std::string::npos) << scoreboard;
+  EXPECT_NE(section.find("| two-tracks |"), std::string::npos);
 }
 
 TEST(ExternalEstimator, MalformedEstimateJsonIsReportedWithTheField) {

@@ -2,6 +2,8 @@
 // own baseline holds.
 #include <fstream>
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -90,6 +92,8 @@ TEST(Gate, StandardSuiteHoldsTheProjectBaseline) {
   const auto r = run_navbench("run --suite standard --seeds 10 --quiet --check --out " + dir.string());
   EXPECT_EQ(r.exit_code, 0) << r.output;
   EXPECT_NE(r.output.find("no regressions"), std::string::npos) << r.output;
+  // the terminal gets the headline (one row per scenario) and the verdict: about one screen
+  EXPECT_LE(std::count(r.output.begin(), r.output.end(), '\n'), 30) << r.output;
 }
 
 // --check gates against medians over the baseline's number of seeds: without --seeds it

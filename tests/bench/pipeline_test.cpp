@@ -165,7 +165,9 @@ TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
   ASSERT_EQ(r1.exit_code, 0) << r1.output;
   ASSERT_EQ(run_navbench(common + two.string() + " --threads 2").exit_code, 0);
   EXPECT_EQ(read_file(one / "results.json"), read_file(two / "results.json"));
-  EXPECT_NE(r1.output.find("| thesis_out_and_back | thesis-parallel-double | 3 |"), std::string::npos) << r1.output;
+  // the terminal has the headline; scoreboard.md the full table
+  EXPECT_NE(r1.output.find("thesis_out_and_back  max_error_m  thesis-parallel-double"), std::string::npos) << r1.output;
+  EXPECT_NE(read_file(one / "scoreboard.md").find("| thesis-parallel-double | 3 | 0 | 0 |"), std::string::npos);
   const auto results = nlohmann::json::parse(read_file(one / "results.json"));
   ASSERT_EQ(results["runs"].size(), 3u);
   EXPECT_EQ(results["runs"][0]["track"], "smoothed");

@@ -39,18 +39,32 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   const std::string dom = render_dom(dir / "report.html", dir / "chromium-profile");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-plots=\"(\\d+)\" data-plots-ok=\"(\\d+)\""))) << dom.substr(0, 500);
-  // 13 scenarios x (top view, east, height, error), the outage error growth of the GNSS
-  // walk and of the car's tunnel, and the disturbance timeline and study of each of the two
-  // disturbance walks
-  EXPECT_EQ(m[1].str(), "58");
+  // 13 scenarios x (top view, east, height, error, the headline metric over seeds), the
+  // outage error growth of the GNSS walk and of the car's tunnel, and the disturbance
+  // timeline and study of each of the two disturbance walks
+  EXPECT_EQ(m[1].str(), "71");
   EXPECT_EQ(m[2].str(), m[1].str());
-  EXPECT_NE(dom.find("Scoreboard"), std::string::npos);
+  // the first screen: the gate's verdict, the summary matrix and the headline
+  EXPECT_NE(dom.find("Not gated"), std::string::npos);
+  EXPECT_LT(dom.find("Summary"), dom.find("<h2>thesis_out_and_back</h2>"));
+  EXPECT_NE(dom.find("class=\"matrix\""), std::string::npos);
+  EXPECT_LT(html.size(), 1'500'000u);  // tracks are decimated: the report stays light
   EXPECT_NE(dom.find("Calibration against the answer key"), std::string::npos);
   EXPECT_NE(dom.find("GNSS outages shaded"), std::string::npos);
   EXPECT_NE(dom.find("class=\"shade\""), std::string::npos);
   EXPECT_NE(dom.find("Magnetic disturbance timeline"), std::string::npos);
   EXPECT_NE(dom.find("Error growth during GNSS outages"), std::string::npos);
   EXPECT_NE(dom.find("Disturbance study"), std::string::npos);
+  // a screenshot of the first screen: the summary is drawn (a blank page is one colour and
+  // compresses to a few kilobytes)
+  const auto png = dir / "first_screen.png";
+  const std::string shot = "chromium --headless --no-sandbox --disable-gpu --no-first-run --disable-background-networking "
+                           "--disable-component-update --disable-sync --user-data-dir=" + (dir / "chromium-profile").string() +
+                           " --window-size=1400,1000 --screenshot=" + png.string() + " file://" + (dir / "report.html").string() +
+                           " >/dev/null 2>&1";
+  ASSERT_EQ(std::system(shot.c_str()), 0);
+  ASSERT_TRUE(std::filesystem::exists(png));
+  EXPECT_GT(std::filesystem::file_size(png), 40'000u);
 }
 
 }  // namespace
