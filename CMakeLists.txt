@@ -24,6 +24,20 @@ add_subdirectory(estimator)
 add_subdirectory(bench)
 navbench_check_layers()
 
+# cmake --install build --prefix P: P/bin/navbench and its data in P/share/navbench (found from
+# there, common/data_paths.h); cpack -G DEB (in build/) builds a Debian package of the same.
+install(TARGETS navbench RUNTIME DESTINATION bin)
+install(DIRECTORY scenarios data DESTINATION share/navbench)
+install(DIRECTORY sensormodel/boards DESTINATION share/navbench/sensormodel)
+install(FILES sim/models/walker.xml DESTINATION share/navbench/sim/models)
+install(FILES bench/baseline.json DESTINATION share/navbench/bench)
+set(CPACK_PACKAGE_NAME navbench)
+set(CPACK_PACKAGE_CONTACT "navbench developers")
+set(CPACK_PACKAGE_DESCRIPTION_SUMMARY "Simulation and validation bench for inertial navigation with low-cost boards")
+set(CPACK_DEBIAN_PACKAGE_SHLIBDEPS ON)
+set(CPACK_GENERATOR DEB)
+include(CPack)
+
 if(NAVBENCH_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)

@@ -16,6 +16,7 @@ add_library(navbench_bench
   svg_plot.cpp
   html.cpp
   headline.cpp
+  compare.cpp
   realdata/broad_import.cpp
   realdata/xio_import.cpp
   realdata/orientation_metrics.cpp
@@ -37,7 +38,8 @@ add_executable(navbench
   cli/cmd_plot.cpp
   cli/cmd_allan.cpp
   cli/cmd_calibrate.cpp
-  cli/cmd_import.cpp)
+  cli/cmd_import.cpp
+  cli/cmd_compare.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 
 if(NAVBENCH_BUILD_BENCHMARKS)

@@ -5,6 +5,7 @@
 // accelerometer offsets hold the mean gravity projection) is compared with the true zero
 // plus the true sensitivity times the mean input over the truth.
 #include <array>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -22,6 +23,10 @@ struct AxisCalibrationError {
   double estimated_bias_counts = 0.0, true_bias_counts = 0.0;
   double scale_sigma = 0.0, bias_sigma_counts = 0.0;  // the estimator's 1-sigma
   double scale_err_pct() const { return 100.0 * (estimated_scale / true_scale - 1.0); }
+  // The estimator's own 1-sigma is 5 % of its value or more: the data did not determine the
+  // scale (a prior came back, a turning walk's axis); its "error" would be meaningless.
+  bool scale_determined() const { return scale_sigma < kUndeterminedScaleFraction * std::abs(estimated_scale); }
+  static constexpr double kUndeterminedScaleFraction = 0.05;
   double bias_err_counts() const { return estimated_bias_counts - true_bias_counts; }
 };
 

@@ -189,13 +189,17 @@ nlohmann::json read_json_or_null(const std::filesystem::path& file) {
 }
 
 // Calibration against the answer key, where the estimator reports one (calibration_errors.h):
-// cal_{accel,gyro,mag}_{x,y,z}_scale_err_pct (relative to the true scale) and
-// cal_..._offset_err_counts (against the true zero, plus the mean input where the bias is
-// counted from it: a parallel board's accelerometer offsets).
+// cal_{accel,gyro,mag}_{x,y,z}_scale_err_pct (relative to the true scale; in its place
+// cal_..._scale_undetermined = 1 where the estimator's own sigma says the data did not
+// determine it) and cal_..._offset_err_counts (against the true zero, plus the mean input
+// where the bias is counted from it: a parallel board's accelerometer offsets).
 Metrics calibration_metrics(const estimator::Calibration& calibration, const nlohmann::json& meta, const Truth& truth) {
   Metrics m;
   for (const auto& e : calibration_errors(calibration, meta, truth)) {
-    m.emplace_back(fmt::format("cal_{}_{}_scale_err_pct", e.triad, e.axis), e.scale_err_pct());
+    if (e.scale_determined())
+      m.emplace_back(fmt::format("cal_{}_{}_scale_err_pct", e.triad, e.axis), e.scale_err_pct());
+    else
+      m.emplace_back(fmt::format("cal_{}_{}_scale_undetermined", e.triad, e.axis), 1.0);
     m.emplace_back(fmt::format("cal_{}_{}_offset_err_counts", e.triad, e.axis), e.bias_err_counts());
   }
   return m;

@@ -66,12 +66,13 @@ std::string calibration_section(const std::vector<std::string>& estimators, cons
     }
     for (const auto& e : calibration_errors(file.calibration, meta, truth))
       rows.push_back({name, e.triad + " " + e.axis, fmt::format("{:.6g} +- {:.2g}", e.estimated_scale, e.scale_sigma),
-                      fmt::format("{:.6g}", e.true_scale), fmt::format("{:.2f} +- {:.2f}", e.estimated_bias_counts, e.bias_sigma_counts),
-                      fmt::format("{:.2f}", e.true_bias_counts)});
+                      fmt::format("{:.6g}", e.true_scale),
+                      e.scale_determined() ? fmt::format("{:+.2f} %", e.scale_err_pct()) : std::string("not determined (sigma >= 5 %)"),
+                      fmt::format("{:.2f} +- {:.2f}", e.estimated_bias_counts, e.bias_sigma_counts), fmt::format("{:.2f}", e.true_bias_counts)});
   }
   if (rows.empty()) return "";
   return "<h3>Calibration against the answer key</h3>\n" +
-         html_table({"estimator", "axis", "scale (SI/count) +- 1 sigma", "true scale", "bias (counts) +- 1 sigma",
+         html_table({"estimator", "axis", "scale (SI/count) +- 1 sigma", "true scale", "scale error", "bias (counts) +- 1 sigma",
                      "true bias (at the estimator's datum)"},
                     rows);
 }

@@ -1,6 +1,8 @@
 #pragma once
-// Where navbench finds its shipped data (scenarios/, sensormodel/boards/, data/): the source
-// tree it was built from, or $NAVBENCH_ROOT when set (an installed or relocated copy).
+// Where navbench finds its shipped data (scenarios/, sensormodel/boards/, data/, the carrier
+// model, the baseline): $NAVBENCH_ROOT when set; else PREFIX/share/navbench when the binary
+// runs from PREFIX/bin (cmake --install, the Debian package); else the source tree it was
+// built from.
 #include <filesystem>
 
 namespace navbench {

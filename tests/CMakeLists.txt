@@ -5,7 +5,8 @@ function(navbench_test name)
   target_link_libraries(${name} PRIVATE navbench_bench GTest::gtest_main navbench_warnings)
   target_compile_definitions(${name} PRIVATE
     NAVBENCH_CLI="$<TARGET_FILE:navbench>"
-    NAVBENCH_SOURCE_DIR="${NAVBENCH_SOURCE_DIR}")
+    NAVBENCH_SOURCE_DIR="${NAVBENCH_SOURCE_DIR}"
+    NAVBENCH_BUILD_DIR="${CMAKE_BINARY_DIR}")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60)
 endfunction()
 
@@ -57,6 +58,8 @@ navbench_test(test_bench
   bench/docs_test.cpp
   bench/scenario_test.cpp
   bench/calibration_errors_test.cpp
+  bench/compare_test.cpp
+  bench/install_test.cpp
   bench/realdata/orientation_metrics_test.cpp
   bench/realdata/real_data_test.cpp)
 target_link_libraries(test_bench PRIVATE HDF5::HDF5)  # the importer test writes a broken file

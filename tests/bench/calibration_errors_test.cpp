@@ -55,6 +55,21 @@ TEST(CalibrationErrors, AMeanInputBiasHoldsTheMeanGravityProjection) {
   EXPECT_NEAR(calibration_errors(cal, meta_with_accel(zero, cpu), resting_truth(Vec3(0, 0, 9.80665)))[2].bias_err_counts(), 140.0, 1e-9);
 }
 
+// A scale the estimator's own sigma says it could not determine (the datasheet prior came
+// back, sigma 10 %) is marked as such instead of scored as an error.
+TEST(CalibrationErrors, AScaleTheDataDidNotDetermineIsMarked) {
+  const Vec3 zero(2040, 2040, 1980), cpu(140, 140, 140);
+  estimator::Calibration cal;
+  cal.accel.emplace();
+  cal.accel->bias_counts = zero;
+  cal.accel->scale_si_per_count = Vec3::Constant(kStandardGravity_mps2 / 140);
+  cal.accel->scale_sigma_si_per_count = Vec3(0.001, 0.1, 0.001).cwiseProduct(cal.accel->scale_si_per_count);
+  const auto errors = calibration_errors(cal, meta_with_accel(zero, cpu), resting_truth(Vec3(0, 0, 9.8)));
+  EXPECT_TRUE(errors[0].scale_determined());
+  EXPECT_FALSE(errors[1].scale_determined());
+  EXPECT_TRUE(errors[2].scale_determined());
+}
+
 TEST(CalibrationErrors, NoAnswerKeyNoErrors) {
   estimator::Calibration cal;
   cal.accel.emplace();

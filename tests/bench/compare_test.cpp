@@ -1,0 +1,76 @@
+// navbench compare: identical runs change nothing; a metric moved far beyond the seeds'
+// spread is listed (worse or better by the metric's direction); a move within the spread is
+// not; failures that changed and rows only one run has are named.
+#include <gtest/gtest.h>
+
+#include "bench/compare.h"
+#include "tests/bench/test_util.h"
+
+namespace navbench::bench {
+namespace {
+
+SuiteResult run_with(const std::string& estimator, const std::vector<double>& max_error, const std::vector<double>& f1, int failures = 0) {
+  SuiteResult r;
+  r.plan.seeds = static_cast<int>(max_error.size());
+  for (std::size_t s = 0; s < max_error.size(); ++s) {
+    RunResult run;
+    run.scenario = "walk";
+    run.estimator = estimator;
+    run.seed = s + 1;
+    if (static_cast<int>(s) < failures) {
+      run.error = "cannot solve";
+    } else {
+      run.metrics = {{"max_error_m", max_error[s]}, {"detection_f1", f1[s]}};
+    }
+    r.runs.push_back(run);
+  }
+  return r;
+}
+
+TEST(Compare, IdenticalRunsChangeNothing) {
+  const auto a = run_with("e", {1.0, 1.2, 0.8, 1.1, 0.9}, {0.8, 0.7, 0.9, 0.8, 0.85});
+  const Comparison c = compare_results(a, a);
+  EXPECT_TRUE(c.changes.empty());
+  EXPECT_EQ(c.compared, 2u);
+}
+
+TEST(Compare, AChangeBeyondTheSpreadIsListedWithItsDirection) {
+  const auto before = run_with("e", {1.0, 1.2, 0.8, 1.1, 0.9}, {0.8, 0.7, 0.9, 0.8, 0.85});
+  const auto after = run_with("e", {2.0, 2.2, 1.8, 2.1, 1.9}, {0.95, 0.9, 0.97, 0.96, 0.94});
+  const Comparison c = compare_results(before, after);
+  ASSERT_EQ(c.changes.size(), 2u);
+  for (const auto& m : c.changes) EXPECT_EQ(m.better, m.metric == "detection_f1") << m.metric;  // larger error worse, larger F1 better
+  EXPECT_NE(comparison_text(c, true).find("| walk | e | max_error_m |"), std::string::npos);
+}
+
+TEST(Compare, AChangeWithinTheSeedsSpreadIsNot) {
+  const auto before = run_with("e", {1.0, 2.0, 0.5, 1.5, 0.8}, {0.8, 0.7, 0.9, 0.8, 0.85});
+  const auto after = run_with("e", {1.1, 2.0, 0.5, 1.6, 0.8}, {0.8, 0.7, 0.9, 0.8, 0.85});
+  EXPECT_TRUE(compare_results(before, after).changes.empty());
+}
+
+TEST(Compare, FailuresAndMissingRowsAreNamed) {
+  const auto before = run_with("e", {1.0, 1.2, 0.8, 1.1, 0.9}, {0.8, 0.7, 0.9, 0.8, 0.85});
+  const auto after = run_with("e", {1.0, 1.2, 0.8, 1.1, 0.9}, {0.8, 0.7, 0.9, 0.8, 0.85}, 1);
+  const Comparison c = compare_results(before, after);
+  ASSERT_FALSE(c.changes.empty());
+  EXPECT_EQ(c.changes.front().metric, "failed_runs");
+  EXPECT_FALSE(c.changes.front().better);
+  const Comparison other = compare_results(before, run_with("f", {1.0}, {0.8}));
+  EXPECT_EQ(other.only_before, std::vector<std::string>{"walk / e"});
+  EXPECT_EQ(other.only_after, std::vector<std::string>{"walk / f"});
+  EXPECT_FALSE(other.warnings.empty());  // 5 seeds against 1
+}
+
+TEST(Compare, TheCommandReadsTwoRunFoldersAndCanFailOnWorse) {
+  const auto dir = testing::fresh_dir("compare_cli");
+  ASSERT_EQ(testing::run_navbench("run --scenarios trolley_out_and_back --estimators thesis-parallel-double --seeds 2 --quiet --out " +
+                                  (dir / "a").string()).exit_code, 0);
+  const auto same = testing::run_navbench("compare " + (dir / "a").string() + " " + (dir / "a" / "results.json").string() + " --fail-on-worse");
+  EXPECT_EQ(same.exit_code, 0) << same.output;
+  EXPECT_NE(same.output.find("0 changed"), std::string::npos) << same.output;
+  EXPECT_NE(testing::run_navbench("compare " + (dir / "a").string() + " " + (dir / "missing").string()).exit_code, 0);
+}
+
+}  // namespace
+}  // namespace navbench::bench
