@@ -162,6 +162,12 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
   Plot east{"East against time (the seed's x)", "time (s)", "east (m)", {}, {}, false};
   Plot height{"Height", "time (s)", "up (m)", {}, {}, false};
   Plot error{"Position error (no alignment)", "time (s)", "error (m)", {}, {}, false};
+  Plot by_distance{"Position error against distance travelled", "distance travelled (m)", "error (m)", {}, {}, false};
+  // the carrier's distance at a time: the truth sample at or just before it
+  auto distance_at = [&truth](TimeNs t) {
+    const auto it = std::upper_bound(truth.samples.begin(), truth.samples.end(), t, [](TimeNs v, const auto& s) { return v < s.t_ns; });
+    return it == truth.samples.begin() ? truth.samples.front().distance_m : std::prev(it)->distance_m;
+  };
   Series t_top{"truth", {}, {}, palette(0)}, t_up{"truth", {}, {}, palette(0)}, t_east{"truth", {}, {}, palette(0)};
   for (const auto& s : truth.samples) {
     t_east.x.push_back(to_seconds(s.t_ns));
@@ -185,7 +191,7 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
       continue;  // a malformed external track is reported on the scoreboard
     }
     Series e_top{name, {}, {}, palette(colour), true}, e_up{name, {}, {}, palette(colour), true}, e_err{name, {}, {}, palette(colour)};
-    Series e_east{name, {}, {}, palette(colour), true};
+    Series e_east{name, {}, {}, palette(colour), true}, e_dist{name, {}, {}, palette(colour)};
     const PositionErrors errors = position_errors(track, truth);
     for (std::size_t i = 0; i < track.samples.size(); ++i) {
       const auto& s = track.samples[i];
@@ -197,7 +203,9 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
       e_up.y.push_back(s.p_n.z());
       e_err.x.push_back(to_seconds(s.t_ns));
       e_err.y.push_back(errors.error_m[i]);
+      if (!truth.samples.empty()) e_dist.x.push_back(distance_at(s.t_ns)), e_dist.y.push_back(errors.error_m[i]);
     }
+    by_distance.series.push_back(e_dist);
     top.series.push_back(e_top);
     east.series.push_back(e_east);
     height.series.push_back(e_up);
@@ -229,7 +237,7 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
     if (!g.x.empty()) growth.series.push_back(g);
   }
   html += "<div class=\"plots\">\n" + svg_plot(top) + svg_plot(east) + svg_plot(height);
-  if (!error.series.empty()) html += svg_plot(error);
+  if (!error.series.empty()) html += svg_plot(error) + svg_plot(by_distance);
   if (!growth.series.empty()) html += svg_plot(growth);
   html += "</div>\n" + disturbance_plots(plan, dir);
   return html + calibration_section(plan.estimators, dir, truth);

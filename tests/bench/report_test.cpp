@@ -39,10 +39,11 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   const std::string dom = render_dom(dir / "report.html", dir / "chromium-profile");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-plots=\"(\\d+)\" data-plots-ok=\"(\\d+)\""))) << dom.substr(0, 500);
-  // 13 scenarios x (top view, east, height, error, the headline metric over seeds), the
+  // 13 scenarios x (top view, east, height, error against time and against distance, the
+  // headline metric over seeds), the
   // outage error growth of the GNSS walk and of the car's tunnel, and the disturbance
   // timeline and study of each of the two disturbance walks
-  EXPECT_EQ(m[1].str(), "71");
+  EXPECT_EQ(m[1].str(), "84");
   EXPECT_EQ(m[2].str(), m[1].str());
   // the first screen: the gate's verdict, the summary matrix and the headline
   EXPECT_NE(dom.find("Not gated"), std::string::npos);
@@ -54,6 +55,7 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   EXPECT_NE(dom.find("class=\"shade\""), std::string::npos);
   EXPECT_NE(dom.find("Magnetic disturbance timeline"), std::string::npos);
   EXPECT_NE(dom.find("Error growth during GNSS outages"), std::string::npos);
+  EXPECT_NE(dom.find("Position error against distance travelled"), std::string::npos);
   EXPECT_NE(dom.find("Disturbance study"), std::string::npos);
   // a screenshot of the first screen: the summary is drawn (a blank page is one colour and
   // compresses to a few kilobytes)
