@@ -161,7 +161,7 @@ Metrics position_metrics(const Track& track, const Truth& truth) {
           {"max_excursion_x_m", excursion},
           {"truth_max_excursion_x_m", truth_excursion},
           {"ape_aligned_rmse_m", std::sqrt(aligned_sq / n)},
-          {"rpe_5m_rmse_m", rpe_rmse_m(est_p, true_p, 5.0)}};
+          {"rpe_truth_5m_rmse_m", rpe_rmse_m(est_p, true_p, 5.0)}};
 }
 
 }  // namespace navbench::bench

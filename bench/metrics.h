@@ -24,9 +24,13 @@ PositionErrors position_errors(const Track& track, const Truth& truth);
 // ate_rmse_m, max_error_m, final_error_m (unaligned); max_excursion_x_m (largest
 // |x - x_start| of the estimate: the seed reports about 30 m for its 10 m walk),
 // truth_max_excursion_x_m; ape_aligned_rmse_m (evo's APE after an SE(3) Umeyama alignment of
-// the estimate onto the truth, no scale); rpe_5m_rmse_m (RMSE of the displacement error over
-// segments of 5 m travelled, evo's RPE with --delta 5 --delta_unit m on positions; NaN when
-// the truth travels less than 5 m).
+// the estimate onto the truth, no scale); rpe_truth_5m_rmse_m (RMSE of the displacement error
+// over every pair of samples 5 m apart along the truth's path: for each sample i the first j
+// the truth reaches 5 m further, the error |(p_est_j - p_est_i) - (p_true_j - p_true_i)| in the
+// navigation frame; NaN when the truth travels less than 5 m). Not evo's RPE: evo takes its
+// pairs on the estimate's path unless told --pairs_from_reference --all_pairs, and expresses
+// each displacement in the pair's first pose, which the seed's methods (no attitude) do not
+// have; the nearest evo command and how far it is are in docs/formats.md.
 Metrics position_metrics(const Track& track, const Truth& truth);
 
 // The share of the truth's time (its samples) that has a track sample within

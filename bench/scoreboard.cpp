@@ -23,7 +23,7 @@ double percentile(std::vector<double> values, double pct) {
 const std::vector<std::string>& headline_metrics() {
   static const std::vector<std::string> names = {
       "ate_rmse_m",      "max_error_m",      "final_error_m",     "max_excursion_x_m", "ape_aligned_rmse_m",
-      "rpe_5m_rmse_m",   "vertical_rmse_m",  "floor_correct_pct",  "outage_drift_pct",  "attitude_rmse_deg", "heading_rmse_deg",
+      "rpe_truth_5m_rmse_m",   "vertical_rmse_m",  "floor_correct_pct",  "outage_drift_pct",  "attitude_rmse_deg", "heading_rmse_deg",
       "detection_f1",    "detection_latency_s", "detection_false_alarms_per_min"};
   return names;
 }
