@@ -16,6 +16,7 @@ add_library(navbench_bench
   svg_plot.cpp
   html.cpp
   headline.cpp
+  text_table.cpp
   compare.cpp
   realdata/broad_import.cpp
   realdata/xio_import.cpp

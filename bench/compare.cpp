@@ -8,6 +8,7 @@
 
 #include "bench/gate.h"
 #include "bench/scoreboard.h"
+#include "bench/text_table.h"
 
 namespace navbench::bench {
 namespace {
@@ -100,30 +101,8 @@ std::string comparison_text(const Comparison& c, bool markdown) {
                       fmt::format("{} [{}, {}]", number(m.after), number(m.after_p10), number(m.after_p90)),
                       m.before != 0 ? fmt::format("{:+.1f} %", 100.0 * (m.after - m.before) / std::abs(m.before)) : fmt::format("{:+.4g}", m.after - m.before),
                       m.better ? "better" : "worse"});
-    if (markdown) {
-      out += "\n|";
-      for (const auto& h : header) out += " " + h + " |";
-      out += "\n|---|---|---|---:|---:|---:|---|\n";
-      for (const auto& r : rows) {
-        out += "|";
-        for (const auto& cell : r) out += " " + cell + " |";
-        out += "\n";
-      }
-    } else {
-      std::vector<std::size_t> w(header.size());
-      for (std::size_t i = 0; i < header.size(); ++i) {
-        w[i] = header[i].size();
-        for (const auto& r : rows) w[i] = std::max(w[i], r[i].size());
-      }
-      auto line = [&](const std::vector<std::string>& r) {
-        std::string l;
-        for (std::size_t i = 0; i < r.size(); ++i) l += fmt::format("{:<{}}", r[i], w[i] + 2);
-        while (!l.empty() && l.back() == ' ') l.pop_back();
-        return l + "\n";
-      };
-      out += line(header);
-      for (const auto& r : rows) out += line(r);
-    }
+    if (markdown) out += '\n';
+    out += markdown ? markdown_table(header, rows, 3) : aligned_table(header, rows);
   }
   for (const auto& r : c.only_before) out += (markdown ? "- only before: " : "only before: ") + r + "\n";
   for (const auto& r : c.only_after) out += (markdown ? "- only after: " : "only after: ") + r + "\n";

@@ -9,6 +9,7 @@
 
 #include "bench/gate.h"
 #include "bench/scoreboard.h"
+#include "bench/text_table.h"
 
 namespace navbench::bench {
 namespace {
@@ -103,34 +104,8 @@ std::vector<HeadlineRow> headline_rows(const SuiteResult& result) {
   return rows;
 }
 
-std::string headline_text(const std::vector<HeadlineRow>& rows) {
-  const auto body = cells(rows);
-  std::vector<std::size_t> width(kHeader.size());
-  for (std::size_t c = 0; c < kHeader.size(); ++c) {
-    width[c] = kHeader[c].size();
-    for (const auto& r : body) width[c] = std::max(width[c], r[c].size());
-  }
-  auto line = [&](const std::vector<std::string>& r) {
-    std::string l;
-    for (std::size_t c = 0; c < r.size(); ++c) l += fmt::format("{:<{}}", r[c], c + 1 < r.size() ? width[c] + 2 : 0);
-    while (!l.empty() && l.back() == ' ') l.pop_back();
-    return l + "\n";
-  };
-  std::string text = line(kHeader);
-  for (const auto& r : body) text += line(r);
-  return text;
-}
+std::string headline_text(const std::vector<HeadlineRow>& rows) { return aligned_table(kHeader, cells(rows)); }
 
-std::string headline_markdown(const std::vector<HeadlineRow>& rows) {
-  std::string md = "|";
-  for (const auto& h : kHeader) md += " " + h + " |";
-  md += "\n|---|---|---|---|---:|---|\n";
-  for (const auto& r : cells(rows)) {
-    md += "|";
-    for (const auto& c : r) md += " " + c + " |";
-    md += "\n";
-  }
-  return md;
-}
+std::string headline_markdown(const std::vector<HeadlineRow>& rows) { return markdown_table(kHeader, cells(rows), kHeader.size()); }
 
 }  // namespace navbench::bench

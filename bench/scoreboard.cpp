@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "bench/headline.h"
+#include "bench/text_table.h"
 
 namespace navbench::bench {
 
@@ -81,21 +82,6 @@ ScoreTable score_table(const SuiteResult& result) {
 }
 
 namespace {
-
-std::string markdown_table(const std::vector<std::string>& header, const std::vector<std::vector<std::string>>& rows, std::size_t text_columns) {
-  std::string md = "|", rule = "|";
-  for (std::size_t i = 0; i < header.size(); ++i) {
-    md += " " + header[i] + " |";
-    rule += i < text_columns ? "---|" : "---:|";
-  }
-  md += "\n" + rule + "\n";
-  for (const auto& row : rows) {
-    md += "|";
-    for (const auto& cell : row) md += " " + cell + " |";
-    md += "\n";
-  }
-  return md;
-}
 
 // One table per scenario with the columns any of its rows has; a row whose numbers all equal
 // an earlier row's (a -gnss variant on a scenario without GNSS) is marked, not repeated.

@@ -16,7 +16,8 @@ add_library(navbench_common
   yaml_options.cpp
   data_paths.cpp
   normal_gravity.cpp
-  earth_field.cpp)
+  earth_field.cpp
+  json_file.cpp)
 target_include_directories(navbench_common PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(navbench_common
   PUBLIC Eigen3::Eigen yaml-cpp nlohmann_json::nlohmann_json fmt::fmt

@@ -10,6 +10,7 @@
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace navbench {
 
@@ -83,14 +84,7 @@ void write_imu_session(const std::filesystem::path& path, const ImuSession& sess
 
 ImuSession read_imu_session(const std::filesystem::path& path) {
   const std::string file = path.string();
-  std::ifstream in(path);
-  if (!in) throw InputError(file, 0, "", "cannot open");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file, 0, "", e.what());
-  }
+  const nlohmann::json j = read_json_file(path);
   if (!j.is_object()) throw InputError(file, 0, "", "expected a JSON object");
   auto string = [&](const char* key) {
     if (!j.contains(key) || !j[key].is_string()) throw InputError(file, 0, key, "expected a string");

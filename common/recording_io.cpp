@@ -11,6 +11,7 @@
 #include "common/atomic_file.h"
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/json_file.h"
 
 namespace navbench {
 
@@ -53,15 +54,8 @@ void write_session_info(const std::filesystem::path& path, const SessionInfo& in
 }
 
 SessionInfo read_session_info(const std::filesystem::path& path) {
-  std::ifstream in(path);
   const std::string file = path.string();
-  if (!in) throw InputError(file, 0, "", "cannot open");
-  nlohmann::json j;
-  try {
-    j = nlohmann::json::parse(in);
-  } catch (const nlohmann::json::parse_error& e) {
-    throw InputError(file, 0, "", e.what());
-  }
+  const nlohmann::json j = read_json_file(path);
   // each field read on its own, so that a wrong type or value names the field
   auto number = [&](const nlohmann::json& parent, const char* key, const std::string& field, double lo, double hi) {
     if (!parent.contains(key)) throw InputError(file, 0, field, "missing");

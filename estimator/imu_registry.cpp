@@ -11,8 +11,24 @@
 namespace navbench::estimator {
 namespace {
 
-// Both filters: one track sample per valid input sample; damaged samples are skipped.
-class MadgwickEstimator final : public ImuEstimator {
+// The orientation filters: one causal track sample per valid input sample; damaged samples
+// are skipped.
+class OrientationFilter : public ImuEstimator {
+ public:
+  Estimate finish() override {
+    Estimate e;
+    e.causal = std::move(track_);
+    return e;
+  }
+
+ protected:
+  void record(TimeNs t_ns, const Quat& q_nb) { track_.samples.push_back({t_ns, Vec3::Zero(), q_nb}); }
+
+ private:
+  Track track_;
+};
+
+class MadgwickEstimator final : public OrientationFilter {
  public:
   explicit MadgwickEstimator(const MadgwickOptions& options) : options_(options) {}
   void start(const ImuSession& session) override {
@@ -26,22 +42,16 @@ class MadgwickEstimator final : public ImuEstimator {
       started_ = true;
     }
     filter_->update(s.omega_b_rads, s.f_b_mps2, *s.b_b_uT);
-    track_.samples.push_back({s.t_ns, Vec3::Zero(), filter_->q_nb_enu()});
-  }
-  Estimate finish() override {
-    Estimate e;
-    e.causal = std::move(track_);
-    return e;
+    record(s.t_ns, filter_->q_nb_enu());
   }
 
  private:
   MadgwickOptions options_;
   std::optional<MadgwickReference> filter_;
   bool started_ = false;
-  Track track_;
 };
 
-class AttitudeCoreEstimator final : public ImuEstimator {
+class AttitudeCoreEstimator final : public OrientationFilter {
  public:
   explicit AttitudeCoreEstimator(const AttitudeCoreOptions& options) : options_(options) {}
   void start(const ImuSession& session) override {
@@ -53,12 +63,7 @@ class AttitudeCoreEstimator final : public ImuEstimator {
     const double dt_s = last_t_ns_ ? to_seconds(s.t_ns - *last_t_ns_) : dt_s_;
     last_t_ns_ = s.t_ns;
     core_->update(s.omega_b_rads, s.f_b_mps2, s.b_b_uT ? &*s.b_b_uT : nullptr, dt_s);
-    track_.samples.push_back({s.t_ns, Vec3::Zero(), core_->q_nb()});
-  }
-  Estimate finish() override {
-    Estimate e;
-    e.causal = std::move(track_);
-    return e;
+    record(s.t_ns, core_->q_nb());
   }
 
  private:
@@ -66,7 +71,6 @@ class AttitudeCoreEstimator final : public ImuEstimator {
   std::optional<AttitudeCore> core_;
   std::optional<TimeNs> last_t_ns_;
   double dt_s_ = 0.0;
-  Track track_;
 };
 
 }  // namespace

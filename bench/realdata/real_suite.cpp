@@ -19,6 +19,7 @@
 #include "common/atomic_file.h"
 #include "common/error.h"
 #include "common/imu_io.h"
+#include "common/json_file.h"
 #include "estimator/imu_registry.h"
 
 namespace navbench::realdata {
@@ -52,19 +53,9 @@ std::vector<fs::path> files_with_extension(const fs::path& dir, const std::strin
   return files;
 }
 
-nlohmann::json read_json(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string() + ": cannot open");
-  try {
-    return nlohmann::json::parse(in);
-  } catch (const nlohmann::json::exception& e) {
-    throw InputError(path.string() + ": " + e.what());
-  }
-}
-
 // The data set authors' per-trial results with the parameters tuned over all 39 trials.
 std::map<std::string, PublishedValue> read_published(const fs::path& file, const std::string& method) {
-  const nlohmann::json j = read_json(file);
+  const nlohmann::json j = read_json_file(file);
   std::map<std::string, PublishedValue> out;
   if (!j.contains("trials") || !j["trials"].is_object()) throw InputError(file.string() + ": field 'trials' missing");
   for (const auto& [trial, v] : j["trials"].items()) {
