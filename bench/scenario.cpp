@@ -40,6 +40,9 @@ void validate_across_owners(const Scenario& s, const YAML::Node& root) {
 
 Scenario load_scenario_file(const std::filesystem::path& path) {
   const YAML::Node root = load_yaml_file(path);
+  // an empty file would simulate a minute of defaults, which nobody meant
+  if (!root || root.IsNull() || (root.IsMap() && root.size() == 0))
+    throw InputError(path.string(), 0, "", "the scenario file is empty (it states no path, duration or board; docs/scenarios.md)");
   Scenario spec;
   spec.name = path.stem().string();
   load_options(root, path.string(), "", spec);

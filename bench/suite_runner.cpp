@@ -262,6 +262,23 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
         throw InputError(fmt::format("merge: {} / {} / seed {} appears in two shards", r.scenario, r.label(), r.seed));
     }
   }
+  // every scenario x seed x estimator of the plan must be there: merging some of the shards
+  // would otherwise write a smaller run that looks whole
+  std::map<std::pair<std::size_t, std::size_t>, std::set<std::uint64_t>> seeds_of;  // (scenario, estimator) -> seeds
+  for (const auto& [key, run] : ordered) seeds_of[{std::get<0>(key), std::get<2>(key)}].insert(run.seed);
+  std::size_t missing = 0;
+  std::string example;
+  for (std::size_t sc = 0; sc < names.size(); ++sc)
+    for (std::size_t e = 0; e < plan.estimators.size(); ++e) {
+      const std::size_t have = seeds_of.count({sc, e}) ? seeds_of[{sc, e}].size() : 0;
+      if (have < static_cast<std::size_t>(plan.seeds)) {
+        missing += static_cast<std::size_t>(plan.seeds) - have;
+        if (example.empty()) example = fmt::format("{} / {} has {} of {} seeds", names[sc], plan.estimators[e], have, plan.seeds);
+      }
+    }
+  if (missing > 0)
+    throw InputError(fmt::format("merge: {} of the plan's {} runs are missing ({}): give every shard's results", missing,
+                                 names.size() * plan.estimators.size() * static_cast<std::size_t>(plan.seeds), example));
   SuiteResult merged;
   merged.plan = plan;
   for (auto& [key, run] : ordered) merged.runs.push_back(run);

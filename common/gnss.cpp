@@ -59,6 +59,12 @@ double number(const std::string& text, const char* field) {
   }
 }
 
+// A finite value inside [lo, hi], else the sentence is bad (naming the field).
+double in_range(double v, double lo, double hi, const char* field) {
+  if (!(v >= lo && v <= hi)) throw BadSentence{fmt::format("field '{}': {} is outside [{}, {}]", field, v, lo, hi)};
+  return v;
+}
+
 double parse_time(const std::string& t) {
   if (t.size() < 6) throw BadSentence{fmt::format("field 'time': '{}' is not hhmmss.ss", t)};
   const double h = number(t.substr(0, 2), "time"), m = number(t.substr(2, 2), "time"), s = number(t.substr(4), "time");
@@ -79,6 +85,8 @@ double parse_angle(const std::string& value, const std::string& hemisphere, int 
   if (hemisphere.size() != 1 || (hemisphere[0] != positive && hemisphere[0] != negative))
     throw BadSentence{fmt::format("field '{}': hemisphere '{}' is not {} or {}", field, hemisphere, positive, negative)};
   const double a = deg + min / 60.0;
+  const double limit = degree_digits == 2 ? 90.0 : 180.0;  // latitude, longitude
+  if (!(min >= 0) || !(a <= limit)) throw BadSentence{fmt::format("field '{}': {} deg is outside [0, {}]", field, a, limit)};
   return hemisphere[0] == negative ? -a : a;
 }
 
@@ -101,11 +109,12 @@ GnssFix parse_gga(const std::vector<std::string>& f) {
   fix.lat_deg = parse_angle(f[2], f[3], 2, "latitude", 'N', 'S');
   fix.lon_deg = parse_angle(f[4], f[5], 3, "longitude", 'E', 'W');
   if (f[6] == "0") throw BadSentence{"field 'quality': 0 (no fix)"};
-  number(f[6], "quality");
-  fix.satellites = static_cast<int>(number(f[7], "satellites"));
-  fix.hdop = number(f[8], "hdop");
+  in_range(number(f[6], "quality"), 1, 8, "quality");
+  fix.satellites = static_cast<int>(in_range(number(f[7], "satellites"), 0, 99, "satellites"));
+  fix.hdop = in_range(number(f[8], "hdop"), 0, 99.99, "hdop");
   if (f[10] != "M" || f[12] != "M") throw BadSentence{"field 'units': heights must be in M"};
-  fix.height_m = number(f[9], "altitude") + number(f[11], "geoid_separation");
+  // from the Dead Sea to above airliners; beyond that a fix is a fault, not a place
+  fix.height_m = in_range(number(f[9], "altitude"), -1000, 20000, "altitude") + in_range(number(f[11], "geoid_separation"), -200, 200, "geoid_separation");
   return fix;
 }
 
@@ -113,11 +122,11 @@ void apply_rmc(const std::vector<std::string>& f, GnssFix& fix) {
   if (f.size() != 13) throw BadSentence{fmt::format("RMC has {} fields, expected 13", f.size())};
   if (f[2] != "A") throw BadSentence{"field 'status': not A (valid)"};
   parse_time(f[1]);
-  fix.speed_mps = number(f[7], "speed") / kKnotsPerMps;
-  fix.course_deg = number(f[8], "course");
+  fix.speed_mps = in_range(number(f[7], "speed"), 0, 1000, "speed") / kKnotsPerMps;
+  fix.course_deg = in_range(number(f[8], "course"), 0, 360, "course");
   if (f[9].size() != 6) throw BadSentence{fmt::format("field 'date': '{}' is not ddmmyy", f[9])};
-  fix.day = static_cast<int>(number(f[9].substr(0, 2), "date"));
-  fix.month = static_cast<int>(number(f[9].substr(2, 2), "date"));
+  fix.day = static_cast<int>(in_range(number(f[9].substr(0, 2), "date"), 1, 31, "date"));
+  fix.month = static_cast<int>(in_range(number(f[9].substr(2, 2), "date"), 1, 12, "date"));
   fix.year = 2000 + static_cast<int>(number(f[9].substr(4, 2), "date"));
 }
 

@@ -96,6 +96,10 @@ Truth read_truth_csv(const std::filesystem::path& path) {
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     auto at = [&](int i) { return row[static_cast<std::size_t>(col[static_cast<std::size_t>(i)])]; };
+    // a non-finite truth value would turn every score into NaN and pass as "undefined"
+    for (std::size_t i = 0; i < col.size(); ++i)
+      if (col[i] >= 0 && !std::isfinite(at(static_cast<int>(i))))
+        throw InputError(table.file, table.row_lines[r], kTruthHeader[i], "not a finite number");
     TruthSample s;
     s.t_ns = from_seconds(at(0));
     s.p_n = {at(1), at(2), at(3)};

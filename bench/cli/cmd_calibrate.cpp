@@ -98,7 +98,7 @@ void add_calibrate(CLI::App& app, Action& action) {
   CLI::App* mag = sub->add_subcommand("mag", "Magnetometer offsets (eq 4.13, min/max) and hard and soft iron (ellipsoid fit)");
   mag->add_option("--log", opt->log, "board log of the board turned through all orientations")->required()->check(CLI::ExistingFile);
   mag->add_option("--board", opt->board, "board preset (its datasheet offsets are shown beside)");
-  mag->add_option("--field-uT", opt->field_uT, "field magnitude to scale the soft-iron matrix to (uT); 0 = counts")->check(CLI::NonNegativeNumber);
+  mag->add_option("--field-uT", opt->field_uT, "field magnitude to scale the soft-iron matrix to (uT); 0 = counts")->check(non_negative_number());
   mag->add_option("--out", opt->out, "write the calibration to this JSON file");
   mag->callback([opt, &action] { action = [opt] { return calibrate_mag(opt->log, opt->board, opt->field_uT, opt->out); }; });
   CLI::App* temperature = sub->add_subcommand("temperature", "Temperature coefficients from two recordings at rest (eq 4.8-4.11, 4.19-4.20)");

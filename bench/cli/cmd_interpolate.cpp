@@ -24,12 +24,12 @@ void add_interpolate(CLI::App& app, Action& action) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("interpolate", "The seed's interpolation call (Listing 5.2): parallel board, double integration");
   sub->add_option("--log", opt->log, "board log file")->required()->check(CLI::ExistingFile);
-  sub->add_option("--duration", opt->duration_s, "duration of the recording (s)")->required()->check(CLI::PositiveNumber);
+  sub->add_option("--duration", opt->duration_s, "duration of the recording (s)")->required()->check(positive_number());
   sub->add_option("--v0", opt->v0, "start velocity X,Y,Z (m/s)")->required();
   sub->add_option("--start", opt->start, "start point X,Y,Z (m)")->required();
   sub->add_option("--end", opt->end, "end point X,Y,Z (m)")->required();
   sub->add_option("--ref", opt->ref, "reference point X,Y,Z (m)")->required();
-  sub->add_option("--ref-time", opt->ref_time_s, "time the reference point was reached (s)")->required()->check(CLI::NonNegativeNumber);
+  sub->add_option("--ref-time", opt->ref_time_s, "time the reference point was reached (s)")->required()->check(non_negative_number());
   sub->add_option("--smooth", opt->smooth, "the seed's smooth size (samples)")->required()->check(CLI::Range(1, 100000));
   sub->add_option("--board", opt->board, "board preset whose datasheet applies");
   sub->add_option("--out", opt->out, "write the path here (CSV: t_s, p_e_m, p_n_m, p_u_m)");

@@ -98,7 +98,7 @@ void add_run(CLI::App& app, Action& action) {
   sub->add_option("--estimator-cmd", opt->estimator_cmd, "also score an external program: 'PROGRAM {in} {out}'");
   sub->add_option("--estimator-name", opt->estimator_name, "scoreboard name of the external program");
   sub->add_option("--estimator-timeout", opt->estimator_timeout_s, "time limit of the external program per run (s)")
-      ->check(CLI::PositiveNumber);
+      ->check(positive_number());
   auto* seeds = sub->add_option("--seeds", opt->seeds, "seeds per scenario (with --check: the baseline's count unless given)")
                     ->check(CLI::Range(1, 100000));
   sub->add_flag("--seeds-mismatch-ok", opt->seeds_mismatch_ok,

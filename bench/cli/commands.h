@@ -33,5 +33,8 @@ std::vector<std::string> split_list(const std::string& text);
 // A seed is a whole number 0 .. 2^64 - 1 written in digits: "-1" (which an unsigned parse
 // wraps to 2^64 - 1) and "3x" are refused with the option's name.
 const CLI::Validator& seed_validator();
+// Finite numbers > 0 and >= 0, the whole text parsed ("nan", "inf" and "3x" refused).
+const CLI::Validator& positive_number();
+const CLI::Validator& non_negative_number();
 
 }  // namespace navbench::cli

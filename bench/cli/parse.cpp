@@ -1,5 +1,10 @@
 #include <charconv>
+#include <cmath>
 #include <cstdint>
+#include <map>
+#include <mutex>
+
+#include <fmt/format.h>
 
 #include "bench/cli/commands.h"
 
@@ -30,6 +35,31 @@ const CLI::Validator& seed_validator() {
       "SEED");
   return validator;
 }
+
+// CLI11's PositiveNumber and NonNegativeNumber let "nan" through (every comparison with NaN
+// is false); these read the whole text as a finite number first.
+const CLI::Validator& finite_number_at_least(double lowest, bool strict) {
+  static std::map<std::pair<double, bool>, CLI::Validator> validators;
+  static std::mutex mutex;
+  const std::lock_guard lock(mutex);
+  const auto key = std::make_pair(lowest, strict);
+  if (!validators.count(key))
+    validators.emplace(key, CLI::Validator(
+                                [lowest, strict](std::string& text) -> std::string {
+                                  double value = 0;
+                                  const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
+                                  if (text.empty() || ec != std::errc() || end != text.data() + text.size() || !std::isfinite(value))
+                                    return "expected a finite number, got '" + text + "'";
+                                  if (strict ? !(value > lowest) : !(value >= lowest))
+                                    return fmt::format("must be {} {}, got {}", strict ? ">" : ">=", lowest, text);
+                                  return {};
+                                },
+                                "NUMBER"));
+  return validators.at(key);
+}
+
+const CLI::Validator& positive_number() { return finite_number_at_least(0.0, true); }
+const CLI::Validator& non_negative_number() { return finite_number_at_least(0.0, false); }
 
 Vec3 parse_vec3(const std::string& text, const std::string& option) {
   const auto parts = split_list(text);

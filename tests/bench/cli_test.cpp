@@ -39,6 +39,16 @@ TEST(Cli, ListsScenariosEstimatorsAndBoards) {
 
 // Numbers parsed whole, names that are safe and unique: each refused with a message that
 // names the option or the field, before any work is done.
+// CLI11's own number checks let "nan" through; navbench's refuse it, and "inf" and "3x".
+TEST(Cli, NumbersMustBeFinite) {
+  const auto dir = testing::fresh_dir("cli_numbers");
+  for (const std::string bad : {"nan", "inf", "-1", "3x", "0"}) {
+    const auto r = run_navbench("run --scenarios trolley_out_and_back --estimator-cmd true --estimator-timeout " + bad + " --out " + dir.string());
+    EXPECT_EQ(r.exit_code, 2) << bad << ": " << r.output;
+    EXPECT_NE(r.output.find("--estimator-timeout"), std::string::npos) << r.output;
+  }
+}
+
 TEST(Cli, BadSeedsNamesAndListsAreRefused) {
   const auto dir = testing::fresh_dir("cli_refused");
   const std::string out = " --out " + dir.string();

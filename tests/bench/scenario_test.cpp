@@ -27,6 +27,11 @@ TEST(Scenario, EveryShippedScenarioLoads) {
   for (const auto& name : load_suite("standard")) EXPECT_NO_THROW(load_scenario(name)) << name;
 }
 
+TEST(Scenario, AnEmptyFileIsRefusedNotSimulatedWithDefaults) {
+  for (const std::string text : {"", "\n# only a comment\n", "{}\n"})
+    EXPECT_NE(load_error(text).find("the scenario file is empty"), std::string::npos) << "'" << text << "'";
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
   const std::string e = load_error("duration_s: 10\npath:\n  start: [0, 0, 0]\n  legz: []\n");
   EXPECT_NE(e.find("navbench_bad_scenario.yaml:4: field 'path.legz': unknown key"), std::string::npos) << e;

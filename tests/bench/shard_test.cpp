@@ -28,6 +28,12 @@ TEST(Shards, FourShardsMergedEqualTheUnshardedResultsByteForByte) {
   ASSERT_EQ(merged.exit_code, 0) << merged.output;
   EXPECT_EQ(read_file(dir / "merged/results.json"), read_file(dir / "whole/results.json"));
   EXPECT_EQ(read_file(dir / "merged/scoreboard.md"), read_file(dir / "whole/scoreboard.md"));
+  // three of the four shards are not the whole run: merge says so instead of writing it
+  const auto partial = run_navbench("merge " + (dir / "shard1").string() + " " + (dir / "shard2").string() + " " +
+                                    (dir / "shard3").string() + " --out " + (dir / "partial").string());
+  EXPECT_EQ(partial.exit_code, 1) << partial.output;
+  EXPECT_NE(partial.output.find("runs are missing"), std::string::npos) << partial.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "partial" / "results.json"));
 }
 
 TEST(Shards, BadShardSpecAndOverlappingShardsAreErrors) {

@@ -1,9 +1,11 @@
+#include <cmath>
 #include <filesystem>
 #include <fstream>
 
 #include <gtest/gtest.h>
 
 #include "common/csv.h"
+#include "common/error.h"
 #include "common/track_io.h"
 #include "common/truth_io.h"
 
@@ -72,6 +74,25 @@ TEST(TruthIo, CsvRoundTripsEveryField) {
     EXPECT_EQ(back.samples[i].f_b, truth.samples[i].f_b);
     EXPECT_EQ(back.samples[i].stationary, truth.samples[i].stationary);
     EXPECT_NEAR(back.samples[i].q_nb.angularDistance(truth.samples[i].q_nb), 0.0, 1e-12);
+  }
+}
+
+// One NaN in the truth is an error naming its line and column, not scores of null.
+TEST(TruthIo, ANonFiniteValueNamesItsLineAndColumn) {
+  Truth truth;
+  for (int k = 0; k < 5; ++k) {
+    TruthSample s;
+    s.t_ns = from_seconds(k * 0.01);
+    s.p_n = {k == 3 ? std::nan("") : 1.0 * k, 0.0, 0.0};
+    truth.samples.push_back(s);
+  }
+  write_truth_csv(kDir / "truth_nan.csv", truth);
+  try {
+    read_truth_csv(kDir / "truth_nan.csv");
+    FAIL() << "read a NaN";
+  } catch (const InputError& e) {
+    EXPECT_NE(std::string(e.what()).find("p_e_m"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("truth_nan.csv:6"), std::string::npos) << e.what();  // comment, header, rows 0-2
   }
 }
 

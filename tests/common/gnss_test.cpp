@@ -85,5 +85,32 @@ TEST(Nmea, MinutesMustHaveTwoWholeDigits) {
   EXPECT_NE(log.first_damages[0].reason.find("latitude"), std::string::npos);
 }
 
+// Fields with a valid checksum but impossible values (a receiver's fault, a hand-edited file)
+// are damaged sentences naming the field, never a fix at latitude 99.
+TEST(Nmea, ValuesOutsideTheirRangeAreDamagedSentences) {
+  auto gga = [](const std::string& lat, const std::string& lon, const std::string& quality, const std::string& hdop,
+                const std::string& altitude) {
+    const std::string body = "GPGGA,100000.00," + lat + ",N," + lon + ",E," + quality + ",09," + hdop + "," + altitude + ",M,0.0,M,,";
+    return "$" + body + nmea_checksum(body) + "\r\n";
+  };
+  const std::string good_lat = "4722.6139696", good_lon = "00832.5009066";
+  const std::vector<std::pair<std::string, std::string>> cases = {
+      {gga("9900.0000000", good_lon, "1", "0.9", "411.0"), "latitude"},
+      {gga("9000.5000000", good_lon, "1", "0.9", "411.0"), "latitude"},
+      {gga(good_lat, "18100.0000000", "1", "0.9", "411.0"), "longitude"},
+      {gga(good_lat, good_lon, "9", "0.9", "411.0"), "quality"},
+      {gga(good_lat, good_lon, "1", "-1.0", "411.0"), "hdop"},
+      {gga(good_lat, good_lon, "1", "nan", "411.0"), "hdop"},
+      {gga(good_lat, good_lon, "1", "0.9", "1e9"), "altitude"},
+  };
+  for (const auto& [text, field] : cases) {
+    const NmeaLog log = read_nmea(write_temp("nb_range.nmea", text));
+    EXPECT_EQ(log.fixes.size(), 0u) << text;
+    ASSERT_EQ(log.first_damages.size(), 1u) << text;
+    EXPECT_NE(log.first_damages[0].reason.find(field), std::string::npos) << log.first_damages[0].reason;
+  }
+  EXPECT_EQ(read_nmea(write_temp("nb_range_ok.nmea", gga(good_lat, good_lon, "1", "0.9", "411.0"))).fixes.size(), 1u);
+}
+
 }  // namespace
 }  // namespace navbench
