@@ -14,7 +14,10 @@
 namespace navbench::bench {
 namespace {
 
-bool is_seed_method(const std::string& label) { return label.rfind("thesis-", 0) == 0; }
+// The seed's methods: its interpolations and the gyro test it proposed (sec 4.5.6).
+bool is_seed_method(const std::string& label) {
+  return label.rfind("thesis-", 0) == 0 || label.rfind("gyro-mag-consistency", 0) == 0;
+}
 
 std::string value_text(const std::string& metric, double v) {
   if (metric == "detection_f1") return fmt::format("{:.2f}", v);

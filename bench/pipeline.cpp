@@ -239,6 +239,18 @@ Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, con
   return metrics;
 }
 
+// A truth cut short would score an estimate over the part it covers only: the truth must
+// reach the end of the recording its meta.json states (within a truth sample or two).
+void check_truth_covers_the_recording(const Truth& truth, const nlohmann::json& meta, const std::filesystem::path& file) {
+  if (!meta.is_object() || !meta.contains("duration_s") || !meta["duration_s"].is_number()) return;
+  const double duration_s = meta["duration_s"].get<double>();
+  const double first_s = to_seconds(truth.samples.front().t_ns), last_s = to_seconds(truth.samples.back().t_ns);
+  constexpr double kSlack_s = 0.05;
+  if (first_s > kSlack_s || last_s < duration_s - kSlack_s)
+    throw InputError(file.string(), 0, "t_s",
+                     fmt::format("the truth covers {:.3f}-{:.3f} s of a {:.3f} s recording (meta.json duration_s)", first_s, last_s, duration_s));
+}
+
 }  // namespace
 
 std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
@@ -257,6 +269,7 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
   if (!primary.empty()) {
     const Truth truth = read_truth_csv(answer_dir / "truth.csv");
     const auto meta = read_json_or_null(answer_dir / "meta.json");
+    check_truth_covers_the_recording(truth, meta, answer_dir / "truth.csv");
     const auto outages = read_outages(answer_dir / "meta.json");  // once for every track
     scores[0].metrics = track_metrics(primary, truth, meta, outages);
     for (auto& m : calibration_metrics(file.calibration, meta, truth)) scores[0].metrics.push_back(std::move(m));

@@ -1,6 +1,8 @@
 // End-to-end through the navbench command: simulate, estimate, score, run, interpolate.
 #include <algorithm>
+#include <cctype>
 #include <fstream>
+#include <sstream>
 #include <string>
 #include <string_view>
 #include <utility>
@@ -203,6 +205,22 @@ TEST(Pipeline, InterpolateIsTheSeedsCall) {
 // Silent wrong answers that are now errors: a log cut to half its lines (read as a 37 Hz
 // board before), a reference point after the end, a recording.json with an impossible
 // latitude or a non-finite v0; each names the file and the field.
+// A truth cut short (10 s of the seed's 38 s walk) is refused, not scored over what it covers.
+TEST(Pipeline, ATruthCutShortIsRefused) {
+  const auto rec = fresh_dir("rec_cut"), est = fresh_dir("est_cut");
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + rec.string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double --out " + est.string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("score --in " + rec.string() + " --estimate " + est.string()).exit_code, 0);
+  std::istringstream in(read_file(rec / "answer" / "truth.csv"));
+  std::string line, cut;
+  while (std::getline(in, line))
+    if (line.empty() || !std::isdigit(static_cast<unsigned char>(line[0])) || std::stod(line) <= 10.0) cut += line + "\n";
+  write_file_atomic(rec / "answer" / "truth.csv", cut);
+  const auto r = run_navbench("score --in " + rec.string() + " --estimate " + est.string());
+  EXPECT_EQ(r.exit_code, 1) << r.output;
+  EXPECT_NE(r.output.find("the truth covers 0.000-10.000 s of a 38.000 s recording"), std::string::npos) << r.output;
+}
+
 TEST(Pipeline, InconsistentRecordingsAreRefusedWithTheFileAndField) {
   const auto sim = fresh_dir("inconsistent");
   ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --out " + sim.string()).exit_code, 0);
