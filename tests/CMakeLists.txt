@@ -61,7 +61,8 @@ navbench_test(test_bench
   bench/compare_test.cpp
   bench/install_test.cpp
   bench/realdata/orientation_metrics_test.cpp
-  bench/realdata/real_data_test.cpp)
+  bench/realdata/real_data_test.cpp
+  bench/realdata/attitude_on_simulation_test.cpp)
 target_link_libraries(test_bench PRIVATE HDF5::HDF5)  # the importer test writes a broken file
 add_dependencies(test_bench navbench)
 
