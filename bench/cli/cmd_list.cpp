@@ -5,6 +5,7 @@
 
 #include "bench/cli/commands.h"
 #include "common/yaml_options.h"
+#include "estimator/imu_registry.h"
 #include "estimator/registry.h"
 #include "sensormodel/board_preset.h"
 #include "bench/scenario.h"
@@ -28,6 +29,8 @@ void add_list(CLI::App& app, Action& action) {
         std::cout << describe_options_markdown(bench::Scenario{});
       } else if (*what == "estimators") {
         for (const auto& e : estimator::list_estimators()) std::cout << fmt::format("{:<24} {}\n", e.name, e.description);
+        std::cout << "\non SI recordings (imu.csv: imported data sets, run --suite broad|xio):\n";
+        for (const auto& e : estimator::list_imu_estimators()) std::cout << fmt::format("{:<24} {}\n", e.name, e.description);
       } else {
         for (const auto& name : sensormodel::list_board_presets()) {
           const auto p = sensormodel::load_board_preset_by_name(name);

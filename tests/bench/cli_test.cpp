@@ -33,6 +33,7 @@ TEST(Cli, EverySubcommandHasHelp) {
 TEST(Cli, ListsScenariosEstimatorsAndBoards) {
   EXPECT_NE(run_navbench("list scenarios").output.find("thesis_out_and_back"), std::string::npos);
   EXPECT_NE(run_navbench("list estimators").output.find("thesis-parallel-double"), std::string::npos);
+  EXPECT_NE(run_navbench("list estimators").output.find("attitude-9d"), std::string::npos);
   EXPECT_NE(run_navbench("list boards").output.find("thesis2006"), std::string::npos);
   EXPECT_EQ(run_navbench("list planets").exit_code, 2);
 }
