@@ -31,10 +31,10 @@ std::vector<const TrackSample*> match(const Track& estimate, const OrientationTr
 
 OrientationError orientation_error(const Quat& q_est, const Quat& q_true) {
   const Quat e = q_est * q_true.conjugate();
-  const double w = std::abs(e.w()), z = e.w() < 0 ? -e.z() : e.z();
+  const double w = std::abs(e.w()), z = std::abs(e.z());  // q and -q are one rotation
   OrientationError out;
   out.total_deg = 2.0 * std::acos(std::min(1.0, w)) * kDegPerRad;
-  out.heading_deg = 2.0 * std::atan(std::abs(z / w)) * kDegPerRad;
+  out.heading_deg = 2.0 * std::atan(z / w) * kDegPerRad;
   out.inclination_deg = 2.0 * std::acos(std::min(1.0, std::sqrt(e.w() * e.w() + e.z() * e.z()))) * kDegPerRad;
   return out;
 }
