@@ -4,6 +4,7 @@
 #include <cmath>
 #include <limits>
 
+#include <Eigen/Dense>
 #include <Eigen/Geometry>
 
 #include "common/error.h"
@@ -17,6 +18,30 @@ PositionErrors position_errors(const Track& track, const Truth& truth) {
     out.error_m.push_back((s.p_n - interpolate_truth(truth, s.t_ns).p_n).norm());
   }
   return out;
+}
+
+Metrics consistency_metrics(const Track& track, const Truth& truth) {
+  double pos_sum = 0, att_sum = 0;
+  long pos_n = 0, att_n = 0;
+  for (const auto& s : track.samples) {
+    if (!s.P_p_m2 && !s.P_th_rad2) continue;
+    const TruthSample t = interpolate_truth(truth, s.t_ns);
+    if (s.P_p_m2) {
+      const Vec3 e = t.p_n - s.p_n;
+      pos_sum += e.dot(s.P_p_m2->ldlt().solve(e));
+      ++pos_n;
+    }
+    if (s.P_th_rad2 && s.q_nb) {
+      const Eigen::AngleAxisd turn((t.q_nb * s.q_nb->conjugate()).normalized());
+      const Vec3 e = turn.angle() * turn.axis();
+      att_sum += e.dot(s.P_th_rad2->ldlt().solve(e));
+      ++att_n;
+    }
+  }
+  Metrics m;
+  if (pos_n) m.emplace_back("nees_position_mean", pos_sum / static_cast<double>(pos_n));
+  if (att_n) m.emplace_back("nees_attitude_mean", att_sum / static_cast<double>(att_n));
+  return m;
 }
 
 AttitudeError broad_attitude_error(const Quat& q_est_nb, const Quat& q_true_nb) {

@@ -47,6 +47,14 @@ constexpr double kMinTrackCoverage = 0.9;
 // attitude_rmse_deg, heading_rmse_deg, inclination_rmse_deg.
 Metrics vertical_and_attitude_metrics(const Track& track, const Truth& truth, double floor_height_m = 3.0);
 
+// The estimator's honesty about its uncertainty, where its track reports covariances: the
+// mean normalised estimation error squared over the samples, e^T P^-1 e, of the position
+// (nees_position_mean, 3 degrees of freedom: 3 when consistent) and of the attitude
+// (nees_attitude_mean, the rotation vector of q_true q_est^-1 in ENU). Samples are
+// correlated in time, so a run's mean is not a chi-square draw of many degrees of freedom:
+// consistency is judged over seeds (docs/ins.md).
+Metrics consistency_metrics(const Track& track, const Truth& truth);
+
 struct AttitudeError {
   double total_deg = 0, heading_deg = 0, inclination_deg = 0;
 };

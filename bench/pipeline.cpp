@@ -88,6 +88,11 @@ nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t 
           {"gnss", gnss_json(scenario, rec)}};
 }
 
+// What recording.json tells the user's estimator about the carrier (common/recording.h).
+std::string carrier_name(sim::Platform platform) {
+  return platform == sim::Platform::kTrolley || platform == sim::Platform::kCar ? "wheeled" : "pedestrian";
+}
+
 }  // namespace
 
 SimulationDirs simulation_dirs(const std::filesystem::path& dir) { return {dir / "recording", dir / "answer"}; }
@@ -114,7 +119,8 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
 
   start = std::chrono::steady_clock::now();
   const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
-  const auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
+  auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
+  recording.session.carrier = carrier_name(scenario.platform);  // a user knows what carries the board
   result.sensors_s = seconds_since(start);
   result.samples = static_cast<long>(recording.samples.size());
 
@@ -236,6 +242,7 @@ Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, con
   Metrics metrics = position_metrics(track, truth);
   for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
   for (auto& m : outage_metrics(track, truth, outages)) metrics.push_back(std::move(m));
+  for (auto& m : consistency_metrics(track, truth)) metrics.push_back(std::move(m));
   return metrics;
 }
 

@@ -49,6 +49,9 @@ struct TriadDatasheet {
   double temp_coeff_per_count = 0.0;        // seed eq 4.7: a_corr = (1 + c (T - T_cal)) a (1/count)
   double temp_cal_counts = 0.0;             // T_cal of eq 4.7, raw temperature counts
   double range = 1e9;                       // measurement range +- (unit of the sensor)
+  // how well the user knows the zero above, 1 sigma (counts): a zero calibrated on the board
+  // is good to its calibration, a part's nominal zero to the datasheet's offset spread; 0 = not stated
+  double zero_sigma_counts = 0.0;
   // the SI value of one unit of the sensitivity: 9.80665 m/s^2 (g), pi/180 rad/s (deg/s),
   // 1 uT (uT); not in the file: BoardDatasheet sets it per triad
   double si_per_unit = 1.0;
@@ -69,6 +72,7 @@ struct TriadDatasheet {
     v("temp_coeff_per_count", temp_coeff_per_count, "seed eq 4.7 temperature coefficient (1/count)");
     v("temp_cal_counts", temp_cal_counts, "seed eq 4.7 calibration temperature (counts)");
     v("range", range, "measurement range +- (g, deg/s or uT)", 0.0, 1e9);
+    v("zero_sigma_counts", zero_sigma_counts, "how well the zero is known, 1 sigma (counts); 0 = not stated", 0.0, 1e9);
   }
 };
 

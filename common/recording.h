@@ -55,6 +55,9 @@ struct SessionInfo {
   double origin_lat_deg = 0.0, origin_lon_deg = 0.0, origin_height_m = 0.0;
   double start_utc_s = 0.0;  // UTC time of day at t = 0 (s)
   double date_year = 2026.0; // decimal year of the session (yr): with the origin, the magnetic model's field there
+  // what carries the board, as its user knows: "pedestrian" (held by someone walking or
+  // running), "wheeled" (a trolley, a car: no sideways sliding), or "" (not stated)
+  std::string carrier;
 };
 
 }  // namespace navbench

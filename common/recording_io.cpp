@@ -50,6 +50,7 @@ void write_session_info(const std::filesystem::path& path, const SessionInfo& in
     j["start_utc_s"] = info.start_utc_s;
     j["date_year"] = info.date_year;
   }
+  if (!info.carrier.empty()) j["carrier"] = info.carrier;
   write_file_atomic(path, j.dump(2) + "\n");
 }
 
@@ -89,6 +90,12 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
     info.origin_height_m = number(o, "height_m", "origin.height_m", -1e4, 1e5);
     if (j.contains("start_utc_s")) info.start_utc_s = number(j, "start_utc_s", "start_utc_s", 0.0, 86400.0);
     if (j.contains("date_year")) info.date_year = number(j, "date_year", "date_year", 1900.0, 2100.0);
+  }
+  if (j.contains("carrier")) {
+    if (!j["carrier"].is_string()) throw InputError(file, 0, "carrier", "expected \"pedestrian\", \"wheeled\" or \"\"");
+    info.carrier = j["carrier"].get<std::string>();
+    if (info.carrier != "pedestrian" && info.carrier != "wheeled" && !info.carrier.empty())
+      throw InputError(file, 0, "carrier", fmt::format("'{}' is not \"pedestrian\", \"wheeled\" or \"\"", info.carrier));
   }
   return info;
 }

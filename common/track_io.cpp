@@ -1,6 +1,10 @@
 #include "common/track_io.h"
 
 #include <charconv>
+#include <iterator>
+#include <optional>
+#include <string>
+#include <vector>
 #include <cmath>
 #include <fstream>
 #include <sstream>
@@ -16,6 +20,36 @@ bool has_attitude(const Track& track) {
   for (const auto& s : track.samples)
     if (!s.q_nb) return false;
   return !track.samples.empty();
+}
+
+// The covariance columns: the upper triangle of each symmetric 3 x 3 matrix, row by row.
+constexpr const char* kPositionCov[6] = {"var_e_m2", "cov_en_m2", "cov_eu_m2", "var_n_m2", "cov_nu_m2", "var_u_m2"};
+constexpr const char* kAttitudeCov[6] = {"var_th_e_rad2", "cov_th_en_rad2", "cov_th_eu_rad2", "var_th_n_rad2", "cov_th_nu_rad2", "var_th_u_rad2"};
+constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
+
+bool has_covariance(const Track& track, std::optional<Mat3> TrackSample::*member) {
+  for (const auto& s : track.samples)
+    if (!(s.*member)) return false;
+  return !track.samples.empty();
+}
+
+Mat3 read_covariance(const CsvTable& table, std::size_t r, const char* const (&names)[6]) {
+  Mat3 P;
+  for (int i = 0; i < 6; ++i) {
+    const double v = table.rows[r][static_cast<std::size_t>(table.column(names[i]))];
+    if (!std::isfinite(v)) throw InputError(table.file, table.row_lines[r], names[i], "not finite");
+    P(kRow[i], kCol[i]) = P(kCol[i], kRow[i]) = v;
+  }
+  for (int i = 0; i < 3; ++i)
+    if (!(P(i, i) > 0.0)) throw InputError(table.file, table.row_lines[r], names[i == 0 ? 0 : i == 1 ? 3 : 5], "a variance must be > 0");
+  return P;
+}
+
+void append_covariance(std::string& text, const Mat3& P) {
+  for (int i = 0; i < 6; ++i) {
+    text += ',';
+    append_csv_number(text, P(kRow[i], kCol[i]));
+  }
 }
 
 void check_sample(const std::string& file, long line, const TrackSample& s, const Track& track) {
@@ -39,6 +73,8 @@ Track read_track_csv(const std::filesystem::path& path) {
     if (quat)
       s.q_nb = Quat(at(table.column("qw")), at(table.column("qx")), at(table.column("qy")),
                     at(table.column("qz"))).normalized();
+    if (table.has_column(kPositionCov[0])) s.P_p_m2 = read_covariance(table, r, kPositionCov);
+    if (table.has_column(kAttitudeCov[0])) s.P_th_rad2 = read_covariance(table, r, kAttitudeCov);
     check_sample(table.file, table.row_lines[r], s, track);
     track.samples.push_back(s);
   }
@@ -76,9 +112,14 @@ Track read_track_tum(const std::filesystem::path& path) {
 // string (and a vector of cell strings per line) cost more than the estimator's solve.
 void write_track_csv(const std::filesystem::path& path, const Track& track) {
   const bool quat = has_attitude(track);
+  const bool pos_cov = has_covariance(track, &TrackSample::P_p_m2), att_cov = quat && has_covariance(track, &TrackSample::P_th_rad2);
   AtomicFileWriter out(path);
   std::string& text = out.buffer();
-  text = quat ? csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m", "qw", "qx", "qy", "qz"}) : csv_line({"t_s", "p_e_m", "p_n_m", "p_u_m"});
+  std::vector<std::string> header = {"t_s", "p_e_m", "p_n_m", "p_u_m"};
+  if (quat) header.insert(header.end(), {"qw", "qx", "qy", "qz"});
+  if (pos_cov) header.insert(header.end(), std::begin(kPositionCov), std::end(kPositionCov));
+  if (att_cov) header.insert(header.end(), std::begin(kAttitudeCov), std::end(kAttitudeCov));
+  text = csv_line(header);
   for (const auto& s : track.samples) {
     append_csv_number(text, to_seconds(s.t_ns));
     for (const double c : {s.p_n.x(), s.p_n.y(), s.p_n.z()}) {
@@ -90,6 +131,8 @@ void write_track_csv(const std::filesystem::path& path, const Track& track) {
         text += ',';
         append_csv_number(text, c);
       }
+    if (pos_cov) append_covariance(text, *s.P_p_m2);
+    if (att_cov) append_covariance(text, *s.P_th_rad2);
     text += '\n';
     out.flush_if_full();
   }

@@ -1,6 +1,8 @@
 #pragma once
-// Estimated tracks: estimate.csv (t_s, p_e_m, p_n_m, p_u_m [, qw, qx, qy, qz]) and TUM
-// ("t x y z qx qy qz qw"). Both are read back for scoring, also from external programs.
+// Estimated tracks: estimate.csv (t_s, p_e_m, p_n_m, p_u_m [, qw, qx, qy, qz] [, the
+// position covariance var_e_m2 cov_en_m2 cov_eu_m2 var_n_m2 cov_nu_m2 var_u_m2] [, the
+// attitude error's var_th_e_rad2 ... var_th_u_rad2]) and TUM ("t x y z qx qy qz qw", no
+// covariance). Both are read back for scoring, also from external programs.
 #include <filesystem>
 
 #include "common/track.h"

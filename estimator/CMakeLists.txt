@@ -23,7 +23,21 @@ add_library(navbench_estimator
   imu_registry.cpp
   attitude/rest_detector.cpp
   zupt/stance_detector.cpp
-  zupt/zupt_ins.cpp)
+  zupt/zupt_ins.cpp
+  ins/eskf.cpp
+  ins/eskf_output.cpp
+  ins/kalman_update.cpp
+  ins/mag_field_fusion.cpp
+  ins/mag_heading_fusion.cpp
+  ins/motion_detectors.cpp
+  ins/nav_state.cpp
+  ins/nonholonomic_fusion.cpp
+  ins/position_fusion.cpp
+  ins/rts_smoother.cpp
+  ins/step_fusion.cpp
+  ins/strapdown.cpp
+  ins/tilt_fusion.cpp
+  ins/zero_motion_fusion.cpp)
 target_link_libraries(navbench_estimator
   PUBLIC navbench_common navbench_recording
   PRIVATE navbench_warnings TBB::tbb)

@@ -5,6 +5,7 @@
 #include "common/error.h"
 #include "common/yaml_options.h"
 #include "estimator/gyro_mag_detector.h"
+#include "estimator/ins/eskf.h"
 #include "estimator/thesis_interpolation.h"
 #include "estimator/thesis_parallel_double.h"
 
@@ -20,13 +21,16 @@ std::vector<EstimatorInfo> list_estimators() {
           {"thesis-free-double-gnss", "the same, with every GNSS fix as a known position"},
           {"thesis-free-single", "the seed's free-moving single integration with direction (eq 2.29), Levenberg-Marquardt"},
           {"thesis-free-single-gnss", "the same, with every GNSS fix as a known position"},
+          {"eskf", "aided INS: 22-state error-state Kalman filter (position, velocity, attitude, accelerometer and gyro bias and scale, step length) "
+                   "with GNSS, reference points, rest, carrier constraints, steps and magnetometer heading, and an RTS smoother"},
+          {"dead-reckoning", "the same strapdown INS with no aiding after the static start (the baseline of what aiding buys)"},
           {"gyro-mag-consistency", "magnetic-disturbance detector: magnetometer heading gated against the gyro-propagated heading (the seed's proposal)"}};
 }
 
 std::vector<std::string> default_estimators() {
   return {"thesis-parallel-double", "thesis-parallel-double-gnss", "thesis-parallel-single", "thesis-parallel-single-gnss",
           "thesis-free-double",     "thesis-free-double-gnss",     "thesis-free-single",     "thesis-free-single-gnss",
-          "gyro-mag-consistency"};
+          "eskf", "dead-reckoning", "gyro-mag-consistency"};
 }
 
 std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
@@ -44,6 +48,12 @@ std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::N
     opt.gnss_fixes = name != base;
     load_options(options, file, name, opt);
     return std::make_unique<ThesisInterpolation>(name, free_board, integration, opt);
+  }
+  if (name == "eskf" || name == "dead-reckoning") {
+    ins::EskfOptions opt;
+    opt.dead_reckoning = name == "dead-reckoning";
+    load_options(options, file, name, opt);
+    return std::make_unique<Eskf>(opt);
   }
   if (name == "gyro-mag-consistency") {
     GyroMagOptions opt;

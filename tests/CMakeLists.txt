@@ -42,7 +42,11 @@ navbench_test(test_estimator
   estimator/thesis_interpolation_scenario_test.cpp
   estimator/estimate_io_test.cpp
   estimator/attitude/attitude_core_test.cpp
-  estimator/attitude/madgwick_reference_test.cpp)
+  estimator/attitude/madgwick_reference_test.cpp
+  estimator/ins/fusion_jacobian_test.cpp
+  estimator/ins/strapdown_test.cpp
+  estimator/ins/rts_smoother_test.cpp
+  estimator/ins/eskf_scenario_test.cpp)
 target_link_libraries(test_estimator PRIVATE TBB::tbb)  # the pass's tests pick the thread count
 navbench_test(test_bench
   bench/cli_test.cpp

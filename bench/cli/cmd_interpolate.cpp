@@ -43,7 +43,11 @@ void add_interpolate(CLI::App& app, Action& action) {
       options.smooth = opt->smooth;
       options.known_positions_in_board_frame = true;  // the seed's call gives them in the board's frame
       estimator::ThesisParallelDouble method(options);
-      method.start(sheet, {opt->board, opt->duration_s, v0});
+      SessionInfo session;
+      session.board = opt->board;
+      session.duration_s = opt->duration_s;
+      session.v0_n = v0;
+      method.start(sheet, session);
       BoardLogReader reader(opt->log);
       while (auto slot = reader.next()) method.feed_sample(*slot);
       if (reader.report().damaged > 0)

@@ -28,6 +28,7 @@ datasheet:
     temp_coeff_per_count: 0    # no multiplicative eq 4.7 model: linear coefficients below
     temp_cal_counts: 0
     range: 4                   # +-4 g
+    zero_sigma_counts: 82      # zero-g offset +-20 mg (datasheet) as 2 sigma
   gyro:
     zero_counts: [32768, 32768, 32768]
     counts_per_unit: 131       # LSB per deg/s at +-250 deg/s (datasheet)
@@ -35,6 +36,7 @@ datasheet:
     temp_coeff_per_count: 0
     temp_cal_counts: 0
     range: 250                 # +-250 deg/s
+    zero_sigma_counts: 33      # zero-rate offset +-0.5 deg/s (datasheet) as 2 sigma
   mag:
     zero_counts: [32768, 32768, 32768]
     counts_per_unit: 68.42     # 6842 LSB per gauss at +-4 gauss (datasheet), per uT
@@ -42,6 +44,7 @@ datasheet:
     temp_coeff_per_count: 0
     temp_cal_counts: 0
     range: 400                 # +-4 gauss in uT
+    zero_sigma_counts: 342     # 5 uT: an uncalibrated board's own hard iron (class, phone-like)
 
 errors:
   accel:

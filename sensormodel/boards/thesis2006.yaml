@@ -26,6 +26,7 @@ datasheet:
     temp_coeff_per_count: 1.60424176e-5   # aT, eq 4.12
     temp_cal_counts: 2261.013569          # T_cal, eq 4.12
     range: 5                              # +-5 g (Table 3.2)
+    zero_sigma_counts: 8                  # derived, not measured: Listing 5.1's readings hold tilt and temperature
   gyro:                      # CG-L53 / CG-L43, sec 3.3.6 and 4.5
     zero_counts: [2039.0574, 2178.4546, 2048.2855]   # Table 4.6 (x, y, z)
     counts_per_unit: 1.0813                          # 0.66 mV per deg/s (Table 3.4, derived)
@@ -33,6 +34,7 @@ datasheet:
     temp_coeff_per_count: 2.6652104e-5               # gT, eq 4.20 (eq 4.21 prints a typo)
     temp_cal_counts: 2261.0136
     range: 300                                       # deg/s, CG-L53 datasheet
+    zero_sigma_counts: 5                             # Table 4.6 against 4.7: 2-9 counts between recordings
   mag:                       # HMC1053, sec 3.3.5 and 4.4
     zero_counts: [1530.25, 1493.125, 1424]   # Table 4.3 (x, y, z), eq 4.13
     counts_per_unit: 13.0                    # counts per uT (derived, rough: ~590 counts for ~0.475 gauss)
@@ -40,6 +42,7 @@ datasheet:
     temp_coeff_per_count: 0
     temp_cal_counts: 2261.0136
     range: 600                               # +-6 gauss (datasheet)
+    zero_sigma_counts: 4                     # Table 4.3's min/max calibration of this board
 
 # The board's true imperfections, drawn per run; only the sensor model and the answer key
 # see them.

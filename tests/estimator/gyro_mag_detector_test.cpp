@@ -22,7 +22,10 @@ std::vector<Detection> detect(double duration_s, double rate_counts, double turn
   const double dt = 1.0 / 74.4, rate_dps = rate_counts / sheet.gyro.counts_per_unit;
   GyroMagDetector detector;
   const auto n = static_cast<long>(duration_s / dt);
-  detector.start(sheet, {"thesis2006", n * dt, Vec3::Zero()});
+  SessionInfo session;
+  session.board = "thesis2006";
+  session.duration_s = n * dt;
+  detector.start(sheet, session);
   const Vec3 earth_n(1.33, 21.54, -43.28);
   double yaw_deg = 0;
   for (long k = 0; k < n; ++k) {

@@ -1,0 +1,46 @@
+#pragma once
+// Estimator "eskf": an aided inertial navigator on the board's counts. Strapdown
+// mechanisation (strapdown.h) of the datasheet-calibrated, temperature-corrected readings; a
+// 22-state error-state Kalman filter over position, velocity, attitude, accelerometer and
+// gyro bias and scale, and the walker's step length (nav_state.h); measurement models one
+// per file (*_fusion.h); a Rauch-Tung-Striebel smoother over the whole recording
+// (rts_smoother.h). It reports both tracks: causal (the filter: what it knew at each moment,
+// up to the rest detector's quarter-second look-ahead) and smoothed.
+//
+// What it uses, and when:
+//  - the static start: levelling, the magnetometer's start heading against the World Magnetic
+//    Model, the gyro zero (the seed's Table 4.6) and the white noise of every channel;
+//  - reference points (always) and GNSS fixes (innovation-gated) as positions;
+//  - at rest: zero velocity, zero rate, gravity as tilt;
+//  - a wheeled carrier (recording.json "carrier"): no sideways or vertical speed; a
+//    pedestrian: no sideways speed, and at each step the speed is step length times cadence;
+//  - the magnetometer's heading, when the field's norm and dip agree with the model's.
+#include <vector>
+
+#include "estimator/estimator.h"
+#include "estimator/held_samples.h"
+#include "estimator/ins/eskf_options.h"
+
+namespace navbench::estimator {
+
+class Eskf final : public Estimator {
+ public:
+  explicit Eskf(const ins::EskfOptions& options) : options_(options) {}
+  void start(const BoardDatasheet& sheet, const SessionInfo& session) override;
+  void feed_sample(const LogSlot& slot) override { samples_.feed(slot); }
+  void feed_reference(const ReferencePoint& point) override { references_.push_back(point); }
+  void feed_gnss(const GnssPosition& fix) override {
+    if (options_.use_gnss) gnss_.push_back(fix);
+  }
+  Estimate finish() override;
+
+ private:
+  ins::EskfOptions options_;
+  BoardDatasheet sheet_;
+  SessionInfo session_;
+  HeldSamples samples_;
+  std::vector<ReferencePoint> references_;
+  std::vector<GnssPosition> gnss_;
+};
+
+}  // namespace navbench::estimator

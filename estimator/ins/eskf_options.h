@@ -1,0 +1,121 @@
+#pragma once
+// Options of the aided INS "eskf" (eskf.h), every one with its unit. The sensor noise is not
+// an option: the filter measures it on the recording's static start (the only honest source
+// a user has besides a datasheet that does not give it), and inflates it by noise_inflation.
+#include <array>
+#include <utility>
+
+#include "estimator/ins/motion_detectors.h"
+
+namespace navbench::estimator::ins {
+
+// How the magnetometer enters: the field vector with the board's hard iron as states
+// (mag_field_fusion.h), or its heading alone (mag_heading_fusion.h).
+enum class MagModel { kVector, kHeading };
+constexpr std::array<std::pair<const char*, MagModel>, 2> enum_names(MagModel) {
+  return {{{"vector", MagModel::kVector}, {"heading", MagModel::kHeading}}};
+}
+
+struct EskfOptions {
+  double static_start_s = 1.0;           // the recording starts at rest this long (s)
+  double epoch_s = 0.1;                  // covariance epoch: propagation and pseudo-measurements (s)
+  double noise_inflation = 2.0;          // the static start's white noise times this (1)
+  double accel_bias_walk = 2e-4;         // accelerometer bias random walk (m/s^3/sqrt(Hz))
+  double gyro_bias_walk_dps = 2e-4;      // gyro bias random walk (deg/s/sqrt(s))
+  double scale_walk_per_rts = 1e-5;      // scale-error random walk (1/sqrt(s))
+  double step_length_walk = 1e-3;        // step-length random walk (m/sqrt(s))
+  // prior 1-sigma at the start
+  double initial_velocity_sigma_mps = 0.05;  // about the stated v0 (m/s)
+  double initial_position_sigma_m = 100.0;   // before the first known position (m)
+  double initial_heading_sigma_deg = 5.0;    // from the static start's magnetometer (deg)
+  double initial_tilt_sigma_deg = 2.0;       // from its accelerometer (deg)
+  // the datasheet zeros are rough (the seed's board: 8-13 counts, 0.6-0.9 m/s^2, off on seed 1)
+  double accel_bias_sigma_mps2 = 1.0;        // accelerometer zero against the datasheet, where it states no zero_sigma_counts (m/s^2)
+  double gyro_bias_sigma_dps = 0.3;          // gyro zero after the static start's mean (deg/s)
+  double accel_scale_sigma = 0.03;           // sensitivity against the datasheet (1)
+  double gyro_scale_sigma = 0.03;            // (1)
+  double step_length_m = 0.7;                // prior step length (m)
+  double step_length_sigma_m = 0.2;          // (m)
+  // measurements
+  bool use_gnss = true;                  // fuse GNSS fixes when the recording has them
+  // a receiver's error is mostly slow (multipath, atmosphere: a minute or more), some white
+  double gnss_sigma_h_m = 0.7;           // GNSS white horizontal error per coordinate, 1 sigma (m)
+  double gnss_sigma_v_m = 1.5;           // vertical (m)
+  double gnss_correlated_sigma_h_m = 2.0;  // its correlated error, steady 1 sigma per coordinate (m)
+  double gnss_correlated_sigma_v_m = 4.0;  // vertical (m)
+  double gnss_correlation_s = 100.0;     // the correlated error's correlation time (s)
+  double gate_probability = 0.9999;      // innovation gate of fixes and magnetometer (chi-square, 1)
+  int gate_reset_fixes = 5;              // after this many fixes rejected in a row, take the next one untested (1)
+  bool use_magnetometer = true;          // fuse the magnetometer's heading
+  double mag_rate_hz = 2.0;              // how often (Hz)
+  MagModel mag_model = MagModel::kVector;  // the field and the hard iron, or the heading only
+  double mag_heading_sigma_deg = 3.0;    // the heading's 1-sigma (deg): calibration and soft iron, not noise
+  double mag_field_sigma_uT = 1.5;       // the vector's 1-sigma per axis (uT): soft iron and scale, not noise
+  double mag_hard_iron_sigma_uT = 5.0;   // prior 1-sigma of the hard iron, where the datasheet states no zero_sigma_counts (uT)
+  int mag_iterations = 3;                // Gauss-Newton steps of the magnetometer's update (1): 1 = the plain EKF
+  double mag_norm_tolerance = 0.08;      // |b| within this fraction of the model's |B| (1)
+  double mag_dip_tolerance_deg = 4.0;    // dip within this of the model's (deg)
+  double zero_velocity_sigma_mps = 0.01; // at rest (m/s)
+  double zero_rate_sigma_dps = 0.05;     // at rest, the window mean's (deg/s)
+  double tilt_sigma_mps2 = 0.05;         // gravity at rest (m/s^2)
+  double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2)
+  double nonholonomic_sigma_mps = 0.3;   // sideways/vertical speed of a wheeled carrier (m/s): the body pitches, the road tilts
+  double walker_sideways_sigma_mps = 0.25;  // sideways speed of a walker (m/s)
+  double step_speed_sigma_mps = 0.15;    // step length times cadence against speed (m/s)
+  // a walker on level ground has no mean vertical speed; this board's accelerometer cannot
+  // hold the height by itself for a minute (0.01 m/s^2 of z bias: 18 m). 0 turns it off.
+  double walker_vertical_sigma_mps = 0.3;  // (m/s)
+  bool dead_reckoning = false;           // no aiding after the static start and the first known position
+  StillDetectorOptions still;
+  StepDetectorOptions steps;
+
+  template <class V> void visit(V& v) {
+    v("static_start_s", static_start_s, "the recording starts at rest this long (s)", 0.05, 600.0);
+    v("epoch_s", epoch_s, "covariance epoch: propagation and pseudo-measurements (s)", 0.005, 10.0);
+    v("noise_inflation", noise_inflation, "the static start's white noise times this (1)", 0.1, 100.0);
+    v("accel_bias_walk", accel_bias_walk, "accelerometer bias random walk (m/s^3/sqrt(Hz))", 0.0, 10.0);
+    v("gyro_bias_walk_dps", gyro_bias_walk_dps, "gyro bias random walk (deg/s/sqrt(s))", 0.0, 10.0);
+    v("scale_walk_per_rts", scale_walk_per_rts, "scale-error random walk (1/sqrt(s))", 0.0, 1.0);
+    v("step_length_walk", step_length_walk, "step-length random walk (m/sqrt(s))", 0.0, 1.0);
+    v("initial_velocity_sigma_mps", initial_velocity_sigma_mps, "prior 1-sigma of the start velocity (m/s)", 1e-6, 100.0);
+    v("initial_position_sigma_m", initial_position_sigma_m, "prior 1-sigma of the position before a known one (m)", 1e-3, 1e6);
+    v("initial_heading_sigma_deg", initial_heading_sigma_deg, "prior 1-sigma of the start heading (deg)", 1e-3, 180.0);
+    v("initial_tilt_sigma_deg", initial_tilt_sigma_deg, "prior 1-sigma of the start roll and pitch (deg)", 1e-3, 90.0);
+    v("accel_bias_sigma_mps2", accel_bias_sigma_mps2, "prior 1-sigma of the accelerometer zero (m/s^2)", 1e-6, 10.0);
+    v("gyro_bias_sigma_dps", gyro_bias_sigma_dps, "prior 1-sigma of the gyro zero after the static start (deg/s)", 1e-6, 100.0);
+    v("accel_scale_sigma", accel_scale_sigma, "prior 1-sigma of the accelerometer sensitivity error (1)", 1e-6, 1.0);
+    v("gyro_scale_sigma", gyro_scale_sigma, "prior 1-sigma of the gyro sensitivity error (1)", 1e-6, 1.0);
+    v("step_length_m", step_length_m, "prior step length (m)", 0.1, 3.0);
+    v("step_length_sigma_m", step_length_sigma_m, "prior 1-sigma of the step length (m)", 1e-4, 3.0);
+    v("use_gnss", use_gnss, "fuse GNSS fixes when the recording has them");
+    v("gnss_sigma_h_m", gnss_sigma_h_m, "GNSS white horizontal error per coordinate, 1 sigma (m)", 0.01, 1000.0);
+    v("gnss_sigma_v_m", gnss_sigma_v_m, "GNSS white vertical error, 1 sigma (m)", 0.01, 1000.0);
+    v("gnss_correlated_sigma_h_m", gnss_correlated_sigma_h_m, "GNSS correlated horizontal error, steady 1 sigma per coordinate (m)", 0.0, 1000.0);
+    v("gnss_correlated_sigma_v_m", gnss_correlated_sigma_v_m, "GNSS correlated vertical error, steady 1 sigma (m)", 0.0, 1000.0);
+    v("gnss_correlation_s", gnss_correlation_s, "correlation time of the GNSS correlated error (s)", 1.0, 1e6);
+    v("gate_probability", gate_probability, "innovation gate of fixes and magnetometer: chi-square probability (1)", 0.5, 0.999999);
+    v("gate_reset_fixes", gate_reset_fixes, "after this many GNSS fixes rejected in a row, take the next one untested (1)", 1, 1000000);
+    v("use_magnetometer", use_magnetometer, "fuse the magnetometer's heading");
+    v("mag_rate_hz", mag_rate_hz, "magnetometer heading updates per second (Hz)", 0.01, 1000.0);
+    v("mag_model", mag_model, "\"vector\" (the field and the board's hard iron) or \"heading\" (its heading only)");
+    v("mag_heading_sigma_deg", mag_heading_sigma_deg, "1-sigma of the magnetometer heading (deg)", 0.01, 180.0);
+    v("mag_field_sigma_uT", mag_field_sigma_uT, "1-sigma of the magnetometer vector per axis (uT)", 0.001, 1000.0);
+    v("mag_iterations", mag_iterations, "Gauss-Newton steps of the magnetometer update; 1 = the plain EKF (1)", 1, 20);
+    v("mag_hard_iron_sigma_uT", mag_hard_iron_sigma_uT, "prior 1-sigma of the magnetometer hard iron (uT)", 0.0, 1000.0);
+    v("mag_norm_tolerance", mag_norm_tolerance, "|b| within this fraction of the model's |B| (1)", 0.0, 10.0);
+    v("mag_dip_tolerance_deg", mag_dip_tolerance_deg, "dip within this of the model's (deg)", 0.0, 180.0);
+    v("zero_velocity_sigma_mps", zero_velocity_sigma_mps, "1-sigma of zero velocity at rest (m/s)", 1e-6, 10.0);
+    v("zero_rate_sigma_dps", zero_rate_sigma_dps, "1-sigma of zero rate at rest, the window mean's (deg/s)", 1e-6, 100.0);
+    v("tilt_sigma_mps2", tilt_sigma_mps2, "1-sigma of gravity at rest (m/s^2)", 1e-6, 10.0);
+    v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest the force is gravity where the filter expects it, within this (m/s^2)", 0.0, 100.0);
+    v("nonholonomic_sigma_mps", nonholonomic_sigma_mps, "1-sigma of a wheeled carrier's sideways and vertical speed (m/s)", 1e-4, 10.0);
+    v("walker_sideways_sigma_mps", walker_sideways_sigma_mps, "1-sigma of a walker's sideways speed (m/s)", 1e-4, 10.0);
+    v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero (m/s); 0: not used", 0.0, 10.0);
+    v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);
+    v("dead_reckoning", dead_reckoning, "no aiding after the static start and the first known position (the dead-reckoning baseline)");
+    v("still", still, "rest detection");
+    v("steps", steps, "step detection (pedestrians)");
+  }
+};
+
+}  // namespace navbench::estimator::ins

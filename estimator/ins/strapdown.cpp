@@ -1,0 +1,50 @@
+#include "estimator/ins/strapdown.h"
+
+#include <cmath>
+
+namespace navbench::estimator::ins {
+
+void propagate_nominal(NominalState& x, const ImuReading& prev, const ImuReading& next, double dt_s, const Vec3& g_n_mps2) {
+  const Vec3 omega = true_rate_b(x, 0.5 * (prev.omega_b_rads + next.omega_b_rads));
+  const Quat q_next = (x.q_nb * rotation_from_vector(omega * dt_s)).normalized();
+  const Vec3 a_prev = x.q_nb * true_force_b(x, prev.f_b_mps2) + g_n_mps2;
+  const Vec3 a_next = q_next * true_force_b(x, next.f_b_mps2) + g_n_mps2;
+  const Vec3 a_mean = 0.5 * (a_prev + a_next);
+  x.p_n += x.v_n * dt_s + (a_prev / 3.0 + a_next / 6.0) * dt_s * dt_s;
+  x.v_n += a_mean * dt_s;
+  x.q_nb = q_next;
+}
+
+void error_dynamics(const NominalState& x, const ImuReading& reading, ErrorCov& F) {
+  const Mat3 R = x.q_nb.toRotationMatrix();
+  const Vec3 f = true_force_b(x, reading.f_b_mps2), omega = true_rate_b(x, reading.omega_b_rads);
+  const Mat3 Da = (Vec3::Ones() + x.ka_b).cwiseInverse().asDiagonal();
+  const Mat3 Dg = (Vec3::Ones() + x.kg_b).cwiseInverse().asDiagonal();
+  F.block<3, 3>(kP, kV) = Mat3::Identity();
+  F.block<3, 3>(kV, kTh) = -skew(R * f);
+  F.block<3, 3>(kV, kBa) = -R * Da;
+  F.block<3, 3>(kV, kKa) = -R * Da * f.asDiagonal();
+  F.block<3, 3>(kTh, kBg) = -R * Dg;
+  F.block<3, 3>(kTh, kKg) = -R * Dg * omega.asDiagonal();
+}
+
+void add_process_noise(const ProcessNoise& q, double dt_s, ErrorCov& Q) {
+  const auto add = [&](int at, int n, double density) {
+    for (int i = at; i < at + n; ++i) Q(i, i) += density * density * dt_s;
+  };
+  add(kV, 3, q.accel_mps2_per_rthz);
+  add(kTh, 3, q.gyro_rads_per_rthz);
+  add(kBa, 3, q.accel_bias_walk);
+  add(kBg, 3, q.gyro_bias_walk);
+  add(kKa, 3, q.scale_walk_per_rts);
+  add(kKg, 3, q.scale_walk_per_rts);
+  add(kStep, 1, q.step_length_walk);
+  // a Gauss-Markov process keeps its variance: 2 sigma^2 / tau per second
+  const double rate = std::sqrt(2.0 / q.gnss_error_time_s);
+  add(kGnss, 2, q.gnss_error_sigma_h_m * rate);
+  add(kGnss + 2, 1, q.gnss_error_sigma_v_m * rate);
+}
+
+double gnss_error_decay(const ProcessNoise& q, double dt_s) { return std::exp(-dt_s / q.gnss_error_time_s); }
+
+}  // namespace navbench::estimator::ins

@@ -1,0 +1,30 @@
+#include "estimator/ins/zero_motion_fusion.h"
+
+namespace navbench::estimator::ins {
+
+Measurement zero_velocity_measurement(const NominalState& x, double sigma_mps) {
+  Measurement m("zero_velocity", 3);
+  m.residual = -x.v_n;
+  m.H.block<3, 3>(0, kV) = Mat3::Identity();
+  m.R.diagonal().setConstant(sigma_mps * sigma_mps);
+  return m;
+}
+
+Measurement level_walk_measurement(const NominalState& x, double sigma_mps) {
+  Measurement m("level_walk", 1);
+  m.residual[0] = -x.v_n.z();
+  m.H(0, kV + 2) = 1.0;
+  m.R(0, 0) = sigma_mps * sigma_mps;
+  return m;
+}
+
+Measurement zero_rate_measurement(const NominalState& x, const Vec3& omega_meas_b, double sigma_rads) {
+  // at rest omega_meas = (1 + kg) * 0 + bg: the prediction is the bias, whatever the scale
+  Measurement m("zero_rate", 3);
+  m.residual = omega_meas_b - x.bg_b;
+  m.H.block<3, 3>(0, kBg) = Mat3::Identity();
+  m.R.diagonal().setConstant(sigma_rads * sigma_rads);
+  return m;
+}
+
+}  // namespace navbench::estimator::ins

@@ -1,0 +1,97 @@
+// Every measurement model's analytic Jacobian against a central-difference one taken through
+// the filter's own error injection (x (+) dx), at a state far from the identity: tilted,
+// turned, moving, with biases, scale errors, a GNSS error and a hard iron.
+#include <functional>
+
+#include <gtest/gtest.h>
+
+#include "estimator/ins/mag_field_fusion.h"
+#include "estimator/ins/mag_heading_fusion.h"
+#include "estimator/ins/nonholonomic_fusion.h"
+#include "estimator/ins/position_fusion.h"
+#include "estimator/ins/step_fusion.h"
+#include "estimator/ins/tilt_fusion.h"
+#include "estimator/ins/zero_motion_fusion.h"
+
+namespace navbench::estimator::ins {
+namespace {
+
+NominalState busy_state() {
+  NominalState x;
+  x.p_n = {12.0, -4.0, 1.5};
+  x.v_n = {1.1, 0.7, -0.2};
+  x.q_nb = (Quat(Eigen::AngleAxisd(0.9, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(0.15, Vec3::UnitY())) *
+            Quat(Eigen::AngleAxisd(-0.2, Vec3::UnitX()))).normalized();
+  x.ba_b = {0.1, -0.2, 0.05};
+  x.bg_b = {0.01, -0.02, 0.003};
+  x.ka_b = {0.02, -0.01, 0.03};
+  x.kg_b = {-0.02, 0.01, 0.015};
+  x.step_length_m = 0.72;
+  x.gnss_error_n = {0.8, -1.2, 2.0};
+  x.hard_iron_b_uT = {3.0, -2.0, 1.0};
+  return x;
+}
+
+using Model = std::function<Measurement(const NominalState&)>;
+
+// dh/d(dx) = -d(residual)/d(dx): the residual is z - h(x)
+void expect_jacobian_matches(const Model& model, double tolerance = 1e-6) {
+  const NominalState x = busy_state();
+  const Measurement m = model(x);
+  const double eps = 1e-6;
+  for (int i = 0; i < kStates; ++i) {
+    ErrorVec d = ErrorVec::Zero();
+    d[i] = eps;
+    const Eigen::VectorXd r_plus = model(inject(x, d)).residual, r_minus = model(inject(x, -d)).residual;
+    const Eigen::VectorXd numeric = -(r_plus - r_minus) / (2 * eps);
+    for (int r = 0; r < m.rows(); ++r)
+      EXPECT_NEAR(m.H(r, i), numeric[r], tolerance * std::max(1.0, std::abs(numeric[r]))) << m.name << " row " << r << " state " << i;
+  }
+}
+
+TEST(FusionJacobian, GnssPosition) {
+  expect_jacobian_matches([](const NominalState& x) { return position_measurement(x, {10, -3, 2}, 0.7, 1.5, true); });
+}
+TEST(FusionJacobian, ReferencePoint) {
+  expect_jacobian_matches([](const NominalState& x) { return position_measurement(x, {10, -3, 2}, 0.02, 0.02, false); });
+}
+TEST(FusionJacobian, ZeroVelocityAndRate) {
+  expect_jacobian_matches([](const NominalState& x) { return zero_velocity_measurement(x, 0.01); });
+  expect_jacobian_matches([](const NominalState& x) { return zero_rate_measurement(x, {0.01, 0.0, -0.02}, 1e-3); });
+  expect_jacobian_matches([](const NominalState& x) { return level_walk_measurement(x, 0.3); });
+}
+TEST(FusionJacobian, Tilt) {
+  expect_jacobian_matches([](const NominalState& x) { return tilt_measurement(x, {0.5, -0.3, 9.7}, 9.806, 0.05); });
+}
+TEST(FusionJacobian, NonholonomicWheeledAndWalker) {
+  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, true, 0.3); });
+  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, false, 0.25); });
+}
+TEST(FusionJacobian, MagnetometerHeadingAndField) {
+  const Vec3 b_meas(18.0, -9.0, -40.0), field_n(1.3, 21.5, -43.3);
+  expect_jacobian_matches([&](const NominalState& x) { return mag_heading_measurement(x, b_meas, 1.51, 0.05); });
+  expect_jacobian_matches([&](const NominalState& x) { return mag_field_measurement(x, b_meas, field_n, 1.5); });
+}
+TEST(FusionJacobian, StepSpeed) {
+  expect_jacobian_matches([](const NominalState& x) { return step_speed_measurement(x, 1.8, 0.15); });
+}
+
+// A measurement that agrees with the state leaves a zero residual: the models predict what
+// they should (the true field seen through the attitude, gravity at rest, the position).
+TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
+  NominalState x = busy_state();
+  const Vec3 field_n(1.3, 21.5, -43.3);
+  const Vec3 b_meas = x.q_nb.conjugate() * field_n + x.hard_iron_b_uT;
+  EXPECT_LT(mag_field_measurement(x, b_meas, field_n, 1.0).residual.norm(), 1e-12);
+  const Vec3 b_earth = x.q_nb.conjugate() * field_n;
+  EXPECT_NEAR(mag_heading_measurement(x, b_earth, std::atan2(field_n.y(), field_n.x()), 0.05).residual[0], 0.0, 1e-12);
+  const Vec3 f_rest = (Vec3::Ones() + x.ka_b).cwiseProduct(x.q_nb.conjugate() * Vec3(0, 0, 9.806)) + x.ba_b;
+  EXPECT_LT(tilt_measurement(x, f_rest, 9.806, 0.05).residual.norm(), 1e-12);
+  EXPECT_LT(position_measurement(x, x.p_n + x.gnss_error_n, 1, 1, true).residual.norm(), 1e-12);
+  x.v_n = x.q_nb * Vec3(1.2, 0, 0);  // straight along the board's x
+  EXPECT_LT(nonholonomic_measurement(x, true, 0.3).residual.norm(), 1e-12);
+  EXPECT_NEAR(step_speed_measurement(x, x.v_n.head<2>().norm() / x.step_length_m, 0.1).residual[0], 0.0, 1e-12);
+}
+
+}  // namespace
+}  // namespace navbench::estimator::ins

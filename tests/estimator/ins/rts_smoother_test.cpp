@@ -1,0 +1,99 @@
+// The smoother against the batch least-squares solution it must equal for a linear Gaussian
+// problem: a coordinate that random-walks, seen with noise at every epoch. The smoothed
+// path minimises sum (z_k - x_k)^2 / R + sum (x_k+1 - x_k)^2 / Q + (x_0 - m_0)^2 / P_0.
+#include <random>
+
+#include <Eigen/Dense>
+#include <gtest/gtest.h>
+
+#include "estimator/ins/kalman_update.h"
+#include "estimator/ins/position_fusion.h"
+#include "estimator/ins/rts_smoother.h"
+
+namespace navbench::estimator::ins {
+namespace {
+
+struct Problem {
+  std::vector<double> z;
+  double R = 0.25, Q = 0.04, P0 = 4.0;
+};
+
+Problem random_walk(int n, unsigned seed) {
+  Problem p;
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> step(0.0, std::sqrt(p.Q)), noise(0.0, std::sqrt(p.R));
+  double truth = 0.0;
+  for (int k = 0; k < n; ++k) {
+    truth += step(rng);
+    p.z.push_back(truth + noise(rng));
+  }
+  return p;
+}
+
+// The forward filter as eskf runs it, on the east coordinate alone.
+std::vector<Epoch> filter(const Problem& p) {
+  NominalState x;
+  ErrorCov P = ErrorCov::Identity() * 1e-12;
+  P(kP, kP) = p.P0;
+  std::vector<Epoch> epochs;
+  for (std::size_t k = 0; k < p.z.size(); ++k) {
+    Epoch e;
+    e.sample = k;
+    e.Phi = ErrorCovF::Identity();
+    if (k > 0) e.Q_diag[kP] = p.Q;
+    P.diagonal() += e.Q_diag;
+    Measurement m("east", 1);
+    m.residual[0] = p.z[k] - x.p_n.x();
+    m.H(0, kP) = 1.0;
+    m.R(0, 0) = p.R;
+    e.correction = kalman_update(x, P, m, 0.0).correction;
+    e.x = x;
+    e.P = P.cast<float>();
+    epochs.push_back(e);
+  }
+  return epochs;
+}
+
+Eigen::VectorXd batch_solution(const Problem& p) {
+  const int n = static_cast<int>(p.z.size());
+  Eigen::MatrixXd A = Eigen::MatrixXd::Zero(n, n);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  A(0, 0) += 1.0 / p.P0;
+  for (int k = 0; k < n; ++k) {
+    A(k, k) += 1.0 / p.R;
+    b[k] += p.z[static_cast<std::size_t>(k)] / p.R;
+    if (k + 1 < n) {
+      A(k, k) += 1.0 / p.Q;
+      A(k + 1, k + 1) += 1.0 / p.Q;
+      A(k, k + 1) -= 1.0 / p.Q;
+      A(k + 1, k) -= 1.0 / p.Q;
+    }
+  }
+  return A.ldlt().solve(b);
+}
+
+TEST(RtsSmoother, EqualsTheBatchLeastSquaresSolution) {
+  for (unsigned seed : {1u, 2u, 3u}) {
+    const Problem p = random_walk(60, seed);
+    const auto epochs = filter(p);
+    const auto smoothed = rts_smooth(epochs);
+    const Eigen::VectorXd batch = batch_solution(p);
+    for (std::size_t k = 0; k < epochs.size(); ++k)
+      EXPECT_NEAR(epochs[k].x.p_n.x() + smoothed[k].error[kP], batch[static_cast<int>(k)], 1e-5) << "epoch " << k;
+  }
+}
+
+// The smoother never knows less than the filter, and at the last epoch they agree.
+TEST(RtsSmoother, VarianceNotAboveTheFilters) {
+  const Problem p = random_walk(40, 7);
+  const auto epochs = filter(p);
+  const auto smoothed = rts_smooth(epochs);
+  for (std::size_t k = 0; k < epochs.size(); ++k)
+    EXPECT_LE(smoothed[k].P(kP, kP), static_cast<double>(epochs[k].P(kP, kP)) * (1 + 1e-5));
+  EXPECT_NEAR(smoothed.back().error[kP], 0.0, 1e-12);
+  // an interior epoch has measurements on both sides: strictly better
+  EXPECT_LT(smoothed[20].P(kP, kP), 0.8 * static_cast<double>(epochs[20].P(kP, kP)));
+}
+
+}  // namespace
+}  // namespace navbench::estimator::ins
