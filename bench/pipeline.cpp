@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "common/track_io.h"
 #include "common/truth_io.h"
+#include "estimator/carried_calibration_io.h"
 #include "estimator/estimate_io.h"
 #include "estimator/recording_driver.h"
 #include "estimator/registry.h"
@@ -89,8 +90,9 @@ nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t 
 }
 
 // What recording.json tells the user's estimator about the carrier (common/recording.h).
-std::string carrier_name(sim::Platform platform) {
-  return platform == sim::Platform::kTrolley || platform == sim::Platform::kCar ? "wheeled" : "pedestrian";
+std::string carrier_name(const bench::Scenario& scenario) {
+  if (scenario.platform == sim::Platform::kTrolley || scenario.platform == sim::Platform::kCar) return "wheeled";
+  return scenario.walker.hold == sim::Hold::kFree ? "pedestrian-free" : "pedestrian";
 }
 
 }  // namespace
@@ -120,7 +122,7 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
   start = std::chrono::steady_clock::now();
   const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
   auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
-  recording.session.carrier = carrier_name(scenario.platform);  // a user knows what carries the board
+  recording.session.carrier = carrier_name(scenario);  // a user knows what carries the board
   result.sensors_s = seconds_since(start);
   result.samples = static_cast<long>(recording.samples.size());
 
@@ -138,15 +140,22 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
 
 EstimateResult estimate_dir(const std::string& name, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir, const std::filesystem::path& options_file,
-                            const estimator::ProgressReport& progress) {
+                            const estimator::ProgressReport& progress, const CalibrationFiles& calibration) {
   const auto start = std::chrono::steady_clock::now();
   YAML::Node options;
   if (!options_file.empty()) options = load_yaml_file(options_file);
   const auto estimator = estimator::make_estimator(name, options, options_file.string());
+  if (!calibration.in.empty() && !estimator->carry_in(estimator::read_carried_calibration(calibration.in)))
+    throw InputError(calibration.in.string(), 0, "", fmt::format("estimator '{}' cannot start from a carried calibration (eskf can)", name));
   auto result = estimator::run_on_recording(*estimator, recording_dir, progress);
   EstimateResult out{0.0, result.log_report, result.gnss_fixes, result.gnss_damaged, result.gnss_damage, {}};
   if (progress) progress("writing", 0.0);
   write_estimate(out_dir, result.estimate);
+  if (!calibration.out.empty()) {
+    if (!result.estimate.carried)
+      throw InputError(calibration.out.string(), 0, "", fmt::format("estimator '{}' learns no calibration to carry (eskf does)", name));
+    estimator::write_carried_calibration(calibration.out, *result.estimate.carried);
+  }
   if (progress) progress("writing", 1.0);
   const auto& diagnostics = result.estimate.diagnostics;
   if (diagnostics.converged && !*diagnostics.converged)

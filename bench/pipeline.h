@@ -49,11 +49,17 @@ struct EstimateResult {
 // GNSS outages of a recording, from its meta.json (none when absent).
 std::vector<Interval> read_outages(const std::filesystem::path& meta_file);
 
+// Where an estimator's carried calibration comes from and goes (estimator/carried_calibration.h);
+// empty paths: none.
+struct CalibrationFiles {
+  std::filesystem::path in, out;
+};
+
 // Runs a built-in estimator on a recording; writes its estimate (write_estimate).
 // progress: the driver's stages, then "writing" (0 as it starts, 1 when the files are in place).
 EstimateResult estimate_dir(const std::string& estimator, const std::filesystem::path& recording_dir,
                             const std::filesystem::path& out_dir, const std::filesystem::path& options_file = {},
-                            const estimator::ProgressReport& progress = {});
+                            const estimator::ProgressReport& progress = {}, const CalibrationFiles& calibration = {});
 
 // Scores the estimate in `estimate_dir` (estimate.csv, else estimate.tum) against the answer
 // folder's truth.csv (and the outages and answer key in its meta.json).

@@ -11,9 +11,9 @@ namespace navbench::bench {
 namespace {
 
 constexpr double kLeft = 64, kRight = 16, kTop = 30, kBottom = 46;
-// Per series: 150 buckets, each drawn by its lowest and highest point, in whole pixels: the
+// Per series: 100 buckets, each drawn by its lowest and highest point, in whole pixels: the
 // shape of a 10-minute track survives and the standard suite's report stays light (1.5 MB).
-constexpr std::size_t kBuckets = 150;
+constexpr std::size_t kBuckets = 100;
 
 // The indices of the points to draw: all of them when few, else per bucket of consecutive
 // points the first, its lowest and its highest (in index order), and the last point.
@@ -71,6 +71,33 @@ struct Range {
   }
 };
 
+// The larger side of a series' bounding box (its unit), 0 for an empty or flat series.
+double hi_lo_extent(const Range& xr, const Range& yr) {
+  const double dx = xr.hi >= xr.lo ? xr.hi - xr.lo : 0.0, dy = yr.hi >= yr.lo ? yr.hi - yr.lo : 0.0;
+  return std::max(dx, dy);
+}
+
+
+// The series the axes are fitted to: all but those whose extent is over kOffScaleFactor times
+// the median series' (an estimate that diverges to 100 km would squash every other line into
+// a pixel); those run off the plot, clipped, and say so in the legend.
+constexpr double kOffScaleFactor = 20.0;
+
+std::vector<bool> on_scale(const Plot& p) {
+  std::vector<double> extents;
+  for (const auto& s : p.series) {
+    Range xr, yr;
+    for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) xr.add(s.x[i]), yr.add(s.y[i]);
+    extents.push_back(hi_lo_extent(xr, yr));
+  }
+  std::vector<double> sorted = extents;
+  std::sort(sorted.begin(), sorted.end());
+  const double median = sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+  std::vector<bool> on(p.series.size(), true);
+  for (std::size_t k = 0; k < extents.size(); ++k) on[k] = !(median > 0 && extents[k] > kOffScaleFactor * median);
+  return on;
+}
+
 }  // namespace
 
 std::string palette(std::size_t index) {
@@ -79,9 +106,13 @@ std::string palette(std::size_t index) {
 }
 
 std::string svg_plot(const Plot& p) {
+  const std::vector<bool> on = on_scale(p);
   Range xr, yr;
-  for (const auto& s : p.series)
+  for (std::size_t k = 0; k < p.series.size(); ++k) {
+    if (!on[k]) continue;
+    const auto& s = p.series[k];
     for (std::size_t i = 0; i < s.x.size() && i < s.y.size(); ++i) xr.add(s.x[i]), yr.add(s.y[i]);
+  }
   xr.pad();
   yr.pad();
   const double w = p.width - kLeft - kRight, h = p.height - kTop - kBottom;
@@ -91,14 +122,20 @@ std::string svg_plot(const Plot& p) {
     xr = {xc - 0.5 * scale * w, xc + 0.5 * scale * w};
     yr = {yc - 0.5 * scale * h, yc + 0.5 * scale * h};
   }
-  auto px = [&](double x) { return kLeft + (x - xr.lo) / (xr.hi - xr.lo) * w; };
-  auto py = [&](double y) { return kTop + (yr.hi - y) / (yr.hi - yr.lo) * h; };
+  // off-scale points are pinned just outside the frame (clipped there): short numbers, and
+  // the line still leaves the plot where the series does
+  auto px = [&](double x) { return std::clamp(kLeft + (x - xr.lo) / (xr.hi - xr.lo) * w, -20.0, p.width + 20.0); };
+  auto py = [&](double y) { return std::clamp(kTop + (yr.hi - y) / (yr.hi - yr.lo) * h, -20.0, p.height + 20.0); };
 
   std::string svg = fmt::format(
       "<svg class=\"plot\" xmlns=\"http://www.w3.org/2000/svg\" width=\"{}\" height=\"{}\" viewBox=\"0 0 {} {}\" "
       "font-family=\"sans-serif\" font-size=\"11\">\n<title>{}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{}\" y=\"18\" font-size=\"13\" font-weight=\"bold\">{}</text>\n",
       p.width, p.height, p.width, p.height, escape(p.title), kLeft, escape(p.title));
+  static int clip_id = 0;  // one clip rectangle per plot, named uniquely within the report
+  const std::string clip = fmt::format("frame{}", clip_id++);
+  svg += fmt::format("<clipPath id=\"{}\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", clip, kLeft, kTop,
+                     p.width - kLeft - kRight, p.height - kTop - kBottom);
   for (const auto& [a, b] : p.shaded_x)
     svg += fmt::format("<rect class=\"shade\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#f2d0a4\" opacity=\"0.6\"/>\n",
                        px(std::max(a, xr.lo)), kTop, std::max(0.0, px(std::min(b, xr.hi)) - px(std::max(a, xr.lo))), h);
@@ -123,16 +160,18 @@ std::string svg_plot(const Plot& p) {
     const std::vector<std::size_t> drawn = drawn_points(s.y, n);
     if (s.markers) {
       for (std::size_t i : drawn)
-        svg += fmt::format("<circle class=\"series\" cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"3.5\" fill=\"{}\"/>\n", px(s.x[i]), py(s.y[i]), s.color);
+        svg += fmt::format("<circle class=\"series\" clip-path=\"url(#{})\" cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"3.5\" fill=\"{}\"/>\n", clip,
+                           px(s.x[i]), py(s.y[i]), s.color);
     } else {
       std::string points;
       for (std::size_t i : drawn)
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points += fmt::format("{:.0f},{:.0f} ", px(s.x[i]), py(s.y[i]));
-      svg += fmt::format("<polyline class=\"series\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{} points=\"{}\"/>\n", s.color,
-                         s.dashed ? " stroke-dasharray=\"5,3\"" : "", points);
+      svg += fmt::format("<polyline class=\"series\" clip-path=\"url(#{})\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{} points=\"{}\"/>\n",
+                         clip, s.color, s.dashed ? " stroke-dasharray=\"5,3\"" : "", points);
     }
     svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"3\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n",
-                       kLeft + w - 170, kTop + 10 + 14 * k, s.color, kLeft + w - 154, kTop + 14 + 14 * k, escape(s.name));
+                       kLeft + w - 170, kTop + 10 + 14 * k, s.color, kLeft + w - 154, kTop + 14 + 14 * k,
+                       escape(on[k] ? s.name : s.name + " (off scale)"));
   }
   return svg + "</svg>\n";
 }

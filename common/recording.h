@@ -56,7 +56,9 @@ struct SessionInfo {
   double start_utc_s = 0.0;  // UTC time of day at t = 0 (s)
   double date_year = 2026.0; // decimal year of the session (yr): with the origin, the magnetic model's field there
   // what carries the board, as its user knows: "pedestrian" (held by someone walking or
-  // running), "wheeled" (a trolley, a car: no sideways sliding), or "" (not stated)
+  // running, facing the way they go), "pedestrian-free" (held as a phone is looked at,
+  // turned and tilted freely: its axes do not say the way), "wheeled" (a trolley, a car: no
+  // sideways sliding), or "" (not stated)
   std::string carrier;
 };
 

@@ -92,10 +92,11 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
     if (j.contains("date_year")) info.date_year = number(j, "date_year", "date_year", 1900.0, 2100.0);
   }
   if (j.contains("carrier")) {
-    if (!j["carrier"].is_string()) throw InputError(file, 0, "carrier", "expected \"pedestrian\", \"wheeled\" or \"\"");
+    constexpr const char* kKnown = "\"pedestrian\", \"pedestrian-free\", \"wheeled\" or \"\"";
+    if (!j["carrier"].is_string()) throw InputError(file, 0, "carrier", fmt::format("expected {}", kKnown));
     info.carrier = j["carrier"].get<std::string>();
-    if (info.carrier != "pedestrian" && info.carrier != "wheeled" && !info.carrier.empty())
-      throw InputError(file, 0, "carrier", fmt::format("'{}' is not \"pedestrian\", \"wheeled\" or \"\"", info.carrier));
+    if (info.carrier != "pedestrian" && info.carrier != "pedestrian-free" && info.carrier != "wheeled" && !info.carrier.empty())
+      throw InputError(file, 0, "carrier", fmt::format("'{}' is not {}", info.carrier, kKnown));
   }
   return info;
 }

@@ -25,6 +25,8 @@ add_library(navbench_estimator
   zupt/stance_detector.cpp
   zupt/zupt_ins.cpp
   ins/eskf.cpp
+  pdr.cpp
+  carried_calibration_io.cpp
   ins/eskf_output.cpp
   ins/kalman_update.cpp
   ins/mag_field_fusion.cpp

@@ -10,6 +10,7 @@
 #include "common/frames.h"
 #include "common/time.h"
 #include "common/track.h"
+#include "estimator/carried_calibration.h"
 
 namespace navbench::estimator {
 
@@ -70,6 +71,7 @@ struct Estimate {
   Calibration calibration;
   std::vector<Detection> detections;  // magnetic-disturbance flags (detectors only)
   Diagnostics diagnostics;
+  std::optional<CarriedCalibration> carried;  // what the next recording may start from (estimators that learn one)
 
   // The track written as estimate.csv: the smoothed one when there is one.
   const Track* primary_track() const { return smoothed ? &*smoothed : causal ? &*causal : nullptr; }

@@ -11,6 +11,7 @@
 #include "common/board_log.h"
 #include "common/recording.h"
 #include "common/track.h"
+#include "estimator/carried_calibration.h"
 #include "estimator/estimate.h"
 
 namespace navbench::estimator {
@@ -32,6 +33,9 @@ class Estimator {
   virtual void feed_reference(const ReferencePoint& point) = 0;
   virtual void feed_gnss(const GnssPosition& /*fix*/) {}  // estimators that use no GNSS ignore it
   virtual Estimate finish() = 0;  // throws SolveError when the data cannot decide
+  // The calibration an earlier recording left (carried_calibration.h), before start(); false:
+  // this estimator cannot use one.
+  virtual bool carry_in(const CarriedCalibration& /*calibration*/) { return false; }
 };
 
 }  // namespace navbench::estimator

@@ -6,6 +6,7 @@
 #include "common/yaml_options.h"
 #include "estimator/gyro_mag_detector.h"
 #include "estimator/ins/eskf.h"
+#include "estimator/pdr.h"
 #include "estimator/thesis_interpolation.h"
 #include "estimator/thesis_parallel_double.h"
 
@@ -24,13 +25,14 @@ std::vector<EstimatorInfo> list_estimators() {
           {"eskf", "aided INS: 22-state error-state Kalman filter (position, velocity, attitude, accelerometer and gyro bias and scale, step length) "
                    "with GNSS, reference points, rest, carrier constraints, steps and magnetometer heading, and an RTS smoother"},
           {"dead-reckoning", "the same strapdown INS with no aiding after the static start (the baseline of what aiding buys)"},
+          {"pdr", "pedestrian dead reckoning: every detected step a fixed 0.7 m along the board's heading from the orientation filter (a baseline)"},
           {"gyro-mag-consistency", "magnetic-disturbance detector: magnetometer heading gated against the gyro-propagated heading (the seed's proposal)"}};
 }
 
 std::vector<std::string> default_estimators() {
   return {"thesis-parallel-double", "thesis-parallel-double-gnss", "thesis-parallel-single", "thesis-parallel-single-gnss",
           "thesis-free-double",     "thesis-free-double-gnss",     "thesis-free-single",     "thesis-free-single-gnss",
-          "eskf", "dead-reckoning", "gyro-mag-consistency"};
+          "eskf", "dead-reckoning", "pdr", "gyro-mag-consistency"};
 }
 
 std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
@@ -54,6 +56,11 @@ std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::N
     opt.dead_reckoning = name == "dead-reckoning";
     load_options(options, file, name, opt);
     return std::make_unique<Eskf>(opt);
+  }
+  if (name == "pdr") {
+    PdrOptions opt;
+    load_options(options, file, name, opt);
+    return std::make_unique<Pdr>(opt);
   }
   if (name == "gyro-mag-consistency") {
     GyroMagOptions opt;

@@ -32,7 +32,7 @@ estimator::ProgressReport terminal_progress() {
 
 void add_estimate(CLI::App& app, Action& action) {
   struct Options {
-    std::string in, estimator, out, options;
+    std::string in, estimator, out, options, calibration_in, calibration_out;
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum (and estimate_causal.* beside a smoothed track), estimate.json");
@@ -40,10 +40,14 @@ void add_estimate(CLI::App& app, Action& action) {
   sub->add_option("--estimator", opt->estimator, "estimator name (navbench list estimators)")->required();
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_option("--options", opt->options, "YAML file with the estimator's options");
+  sub->add_option("--calibration-in", opt->calibration_in,
+                  "start from the calibration an earlier recording left (calibration.json: biases, scales, hard iron, step length; eskf)");
+  sub->add_option("--calibration-out", opt->calibration_out, "write the calibration this recording leaves, for the next one (eskf)");
   sub->callback([opt, &action] {
     action = [opt] {
       const std::string in = bench::resolve_recording_dir(opt->in).string();
-      const auto r = bench::estimate_dir(opt->estimator, in, opt->out, opt->options, terminal_progress());
+      const auto r = bench::estimate_dir(opt->estimator, in, opt->out, opt->options, terminal_progress(),
+                                         {opt->calibration_in, opt->calibration_out});
       if (r.log_report.damaged > 0)
         std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", in, r.log_report.damaged,
                                  describe_damage(in + "/board.log", r.log_report));

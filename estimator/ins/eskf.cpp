@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include <fmt/format.h>
+
 #include "common/earth_field.h"
 #include "common/error.h"
 #include "common/normal_gravity.h"
@@ -223,8 +225,13 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
   } else if (carrier_ == "wheeled") {
     fuse(nonholonomic_measurement(x_, true, o_.nonholonomic_sigma_mps), 0.0);
-  } else if (carrier_ == "pedestrian") {
-    fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
+  } else if (carrier_ == "pedestrian" || carrier_ == "pedestrian-free") {
+    // a walker moves along the board's x and, on level ground, not up. Known defect: fused
+    // every epoch these damp the gait's own sway and bob, and through their correlation with
+    // the accelerometer's scale errors the filter learns scales that shrink the gait (the y
+    // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
+    // model on cloned positions avoids that but scored worse on position so far.
+    if (carrier_ == "pedestrian") fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
     if (o_.walker_vertical_sigma_mps > 0) fuse(level_walk_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     // the speed says nothing of the direction: only once the filter's own velocity has one
     // (twice its uncertainty) is a step taken, and one that disagrees too much is not
@@ -303,6 +310,7 @@ std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessN
       epoch.correction = correction_;
       epochs.push_back(std::move(epoch));
       Phi.setIdentity();
+
       Q.setZero();
       last_epoch = k;
     }
@@ -326,6 +334,43 @@ std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& re
     events.push_back({sample_at(g.t_ns), g.p_n, o.gnss_sigma_h_m * std::max(1.0, g.hdop), o.gnss_sigma_v_m * std::max(1.0, g.hdop), true});
   std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.sample < b.sample; });
   return events;
+}
+
+// A calibration from an earlier recording as the prior, each value's variance grown by what a
+// new power-up and a new day change (the forgetting options). The gyro zero is not carried:
+// the static start measures it afresh, better than any earlier recording knows it.
+void start_from_carried(const CarriedCalibration& c, const EskfOptions& o, const BoardDatasheet& sheet, NominalState& x, ErrorCov& P) {
+  if (c.board != sheet.name)
+    throw InputError("calibration-in", 0, "board", fmt::format("the calibration was learned on board '{}', this recording is '{}'", c.board, sheet.name));
+  const auto take = [&P](const CarriedValue3& v, int at, double forget, Vec3& state) {
+    state = v.value;
+    for (int i = 0; i < 3; ++i) P(at + i, at + i) = v.sigma[i] * v.sigma[i] + forget * forget;
+  };
+  take(c.accel_bias_mps2, kBa, o.carry_bias_forgetting * zero_sigma_si(sheet.accel, o.accel_bias_sigma_mps2), x.ba_b);
+  take(c.accel_scale_error, kKa, o.carry_scale_forgetting, x.ka_b);
+  take(c.gyro_scale_error, kKg, o.carry_scale_forgetting, x.kg_b);
+  if (o.mag_model == MagModel::kVector) take(c.mag_hard_iron_uT, kMag, o.carry_hard_iron_forgetting_uT, x.hard_iron_b_uT);
+  if (c.step_length_m > 0) {
+    x.step_length_m = c.step_length_m;
+    P(kStep, kStep) = c.step_length_sigma_m * c.step_length_sigma_m + o.carry_step_forgetting_m * o.carry_step_forgetting_m;
+  }
+}
+
+CarriedCalibration carried_out(const Epoch& last, const std::string& board, int recordings, bool walked) {
+  const ErrorCov P = last.P.cast<double>();
+  const auto triple = [&P](const Vec3& v, int at) {
+    return CarriedValue3{v, Vec3(std::sqrt(P(at, at)), std::sqrt(P(at + 1, at + 1)), std::sqrt(P(at + 2, at + 2)))};
+  };
+  CarriedCalibration c;
+  c.board = board;
+  c.recordings = recordings;
+  c.accel_bias_mps2 = triple(last.x.ba_b, kBa);
+  c.accel_scale_error = triple(last.x.ka_b, kKa);
+  c.gyro_bias_rads = triple(last.x.bg_b, kBg);
+  c.gyro_scale_error = triple(last.x.kg_b, kKg);
+  c.mag_hard_iron_uT = triple(last.x.hard_iron_b_uT, kMag);
+  if (walked) c.step_length_m = last.x.step_length_m, c.step_length_sigma_m = std::sqrt(P(kStep, kStep));
+  return c;
 }
 
 }  // namespace
@@ -366,14 +411,17 @@ Estimate Eskf::finish() {
   std::vector<Vec3> f(rows.size()), w(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) f[k] = readings.imu[k].f_b_mps2, w[k] = readings.imu[k].omega_b_rads - at_rest.omega_b;
   std::vector<bool> still = detect_still(f, w, dt, at_rest.f_b.norm(), options_.still);
-  const std::vector<Step> steps = session_.carrier == "pedestrian" ? detect_steps(f, dt, gravity, options_.steps) : std::vector<Step>{};
+  const std::vector<Step> steps = session_.carrier.rfind("pedestrian", 0) == 0 ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
 
+  ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
+  if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n);
   CausalTrace trace;
-  const std::vector<Epoch> epochs =
-      filter.run(x0, initial_covariance(options_, at_rest, sheet_), q, still, steps, position_events(references_, gnss_, options_, clock), trace);
+  const std::vector<Epoch> epochs = filter.run(x0, P0, q, still, steps, position_events(references_, gnss_, options_, clock), trace);
   const std::vector<SmoothedEpoch> smoothed = options_.dead_reckoning ? std::vector<SmoothedEpoch>{} : rts_smooth(epochs);
-  return eskf_estimate(trace, epochs, smoothed, clock, sheet_);
+  Estimate estimate = eskf_estimate(trace, epochs, smoothed, clock, sheet_);
+  estimate.carried = carried_out(epochs.back(), sheet_.name, carried_ ? carried_->recordings + 1 : 1, session_.carrier.rfind("pedestrian", 0) == 0);
+  return estimate;
 }
 
 }  // namespace navbench::estimator

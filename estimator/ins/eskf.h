@@ -15,6 +15,7 @@
 //  - a wheeled carrier (recording.json "carrier"): no sideways or vertical speed; a
 //    pedestrian: no sideways speed, and at each step the speed is step length times cadence;
 //  - the magnetometer's heading, when the field's norm and dip agree with the model's.
+#include <optional>
 #include <vector>
 
 #include "estimator/estimator.h"
@@ -33,6 +34,10 @@ class Eskf final : public Estimator {
     if (options_.use_gnss) gnss_.push_back(fix);
   }
   Estimate finish() override;
+  bool carry_in(const CarriedCalibration& calibration) override {
+    carried_ = calibration;
+    return true;
+  }
 
  private:
   ins::EskfOptions options_;
@@ -41,6 +46,7 @@ class Eskf final : public Estimator {
   HeldSamples samples_;
   std::vector<ReferencePoint> references_;
   std::vector<GnssPosition> gnss_;
+  std::optional<CarriedCalibration> carried_;
 };
 
 }  // namespace navbench::estimator

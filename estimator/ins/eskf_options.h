@@ -65,6 +65,13 @@ struct EskfOptions {
   // a walker on level ground has no mean vertical speed; this board's accelerometer cannot
   // hold the height by itself for a minute (0.01 m/s^2 of z bias: 18 m). 0 turns it off.
   double walker_vertical_sigma_mps = 0.3;  // (m/s)
+  // what a calibration carried from an earlier recording (--calibration-in) loses on the way,
+  // added to its variance: a new power-up moves the zeros by the datasheet's spread (times
+  // this), while scales, the board's own hard iron and the user's step length barely change
+  double carry_bias_forgetting = 1.0;        // times the datasheet's zero 1-sigma (1)
+  double carry_scale_forgetting = 0.002;     // (1)
+  double carry_hard_iron_forgetting_uT = 0.5;  // (uT)
+  double carry_step_forgetting_m = 0.03;     // (m)
   bool dead_reckoning = false;           // no aiding after the static start and the first known position
   StillDetectorOptions still;
   StepDetectorOptions steps;
@@ -112,6 +119,10 @@ struct EskfOptions {
     v("walker_sideways_sigma_mps", walker_sideways_sigma_mps, "1-sigma of a walker's sideways speed (m/s)", 1e-4, 10.0);
     v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero (m/s); 0: not used", 0.0, 10.0);
     v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);
+    v("carry_bias_forgetting", carry_bias_forgetting, "a carried accelerometer zero's variance grows by this times the datasheet's zero 1-sigma, squared (1)", 0.0, 100.0);
+    v("carry_scale_forgetting", carry_scale_forgetting, "a carried scale error's 1-sigma grows by this, in quadrature (1)", 0.0, 1.0);
+    v("carry_hard_iron_forgetting_uT", carry_hard_iron_forgetting_uT, "a carried hard iron's 1-sigma grows by this, in quadrature (uT)", 0.0, 1000.0);
+    v("carry_step_forgetting_m", carry_step_forgetting_m, "a carried step length's 1-sigma grows by this, in quadrature (m)", 0.0, 3.0);
     v("dead_reckoning", dead_reckoning, "no aiding after the static start and the first known position (the dead-reckoning baseline)");
     v("still", still, "rest detection");
     v("steps", steps, "step detection (pedestrians)");

@@ -38,14 +38,14 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
   return still;
 }
 
-std::vector<Step> detect_steps(const std::vector<Vec3>& f_b, double dt_s, double gravity_mps2, const StepDetectorOptions& options) {
+std::vector<Step> detect_steps(const std::vector<Vec3>& f_b, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options) {
   std::vector<Step> steps;
   ButterworthLowpass<1> lowpass(options.lowpass_tau_s, dt_s);
   bool armed = false;
   double last_step_s = -1e9;
   for (std::size_t k = 0; k < f_b.size(); ++k) {
     Eigen::Matrix<double, 1, 1> x;
-    x[0] = f_b[k].norm() - gravity_mps2;
+    x[0] = f_b[k].norm() - rest_norm_mps2;
     const double y = lowpass.step(x)[0];
     const double t = static_cast<double>(k) * dt_s;
     if (y < options.lower_mps2) armed = true;

@@ -29,7 +29,7 @@ struct StillDetectorOptions {
 
 struct StepDetectorOptions {
   double lowpass_tau_s = 0.08;   // low-pass time constant of |f| - g (s)
-  double upper_mps2 = 0.6;       // rising through this is a step (m/s^2)
+  double upper_mps2 = 0.4;       // rising through this is a step (m/s^2)
   double lower_mps2 = -0.3;      // the signal must have been below this since the last step (m/s^2)
   double min_step_s = 0.25;      // shortest step (s)
   double max_step_s = 1.5;       // longest step: a longer gap is a stop, no cadence (s)
@@ -51,6 +51,8 @@ struct Step {
 // rest_norm_mps2: the mean |f| over the static start (m/s^2).
 std::vector<bool> detect_still(const std::vector<Vec3>& f_b_mps2, const std::vector<Vec3>& omega_b_rads, double dt_s,
                                double rest_norm_mps2, const StillDetectorOptions& options);
-std::vector<Step> detect_steps(const std::vector<Vec3>& f_b_mps2, double dt_s, double gravity_mps2, const StepDetectorOptions& options);
+// rest_norm_mps2: what |f| reads at rest on this board (the static start's mean), not g: the
+// datasheet's zeros and scales put it 0.3 m/s^2 off on the seed's board.
+std::vector<Step> detect_steps(const std::vector<Vec3>& f_b_mps2, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options);
 
 }  // namespace navbench::estimator::ins

@@ -39,11 +39,11 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   const std::string dom = render_dom(dir / "report.html", dir / "chromium-profile");
   std::smatch m;
   ASSERT_TRUE(std::regex_search(dom, m, std::regex("data-plots=\"(\\d+)\" data-plots-ok=\"(\\d+)\""))) << dom.substr(0, 500);
-  // 13 scenarios x (top view, east, height, error against time and against distance, the
-  // headline metric over seeds), the
-  // outage error growth of the GNSS walk and of the car's tunnel, and the disturbance
-  // timeline and study of each of the two disturbance walks
-  EXPECT_EQ(m[1].str(), "84");
+  // 14 scenarios x (top view, east, height, error against time and against distance, the
+  // headline metric over seeds), the outage error growth of the GNSS walk, of the walk with
+  // outages and of the car's tunnel, and the disturbance timeline and study of each of the
+  // two disturbance walks
+  EXPECT_EQ(m[1].str(), "91");
   EXPECT_EQ(m[2].str(), m[1].str());
   // the first screen: the gate's verdict, the summary matrix and the headline
   EXPECT_NE(dom.find("Not gated"), std::string::npos);
