@@ -10,6 +10,7 @@
 #include <tbb/task_arena.h>
 
 #include "bench/pipeline.h"
+#include "common/board_datasheet.h"
 #include "common/random_stream.h"
 #include "estimator/interpolation_pass.h"
 #include "estimator/interpolation_solver.h"
@@ -160,5 +161,52 @@ void BM_GyroMagDetector(benchmark::State& state) {
   state.SetItemsProcessed(samples);
 }
 BENCHMARK(BM_GyroMagDetector)->Unit(benchmark::kMillisecond);
+
+// The aided INS and its smoother over an hour of a 100 Hz board (issue 14: at most 2 s on
+// one core). The recording is synthesised in counts, not simulated (an hour of physics would
+// dwarf the estimator): the modern board on a cart that vibrates (so the rest detector does
+// not take it for still: every epoch fuses the carrier constraints), the Earth's field turning
+// slowly in the board's axes (the magnetometer update runs), and a GNSS fix every second.
+// Items are samples; the time includes the smoother and both tracks' assembly.
+void BM_EskfHour100Hz(benchmark::State& state) {
+  using namespace navbench;
+  const BoardDatasheet sheet = load_board_datasheet_by_name("modern-mems");
+  SessionInfo session;
+  session.board = sheet.name;
+  session.carrier = "wheeled";
+  const std::size_t n = static_cast<std::size_t>(state.range(0));
+  session.duration_s = static_cast<double>(n) / sheet.sample_rate_hz;
+  RandomStream rng(11, "bench.eskf");
+  std::vector<LogSlot> slots(n);
+  const double g_counts = sheet.accel.counts_per_unit, ut = sheet.mag.counts_per_unit;
+  for (std::size_t k = 0; k < n; ++k) {
+    const double t = static_cast<double>(k) / sheet.sample_rate_hz, vib = t > 2.0 ? 0.05 * std::sin(2 * 3.14159 * 7 * t) : 0.0;
+    const double yaw = 1e-3 * t;
+    auto& c = slots[k].sample.counts;
+    const auto put = [&c](LogColumn col, double v) { c[static_cast<int>(col)] = static_cast<std::uint16_t>(std::lround(v)); };
+    put(LogColumn::kAccelX, 32768 + vib * g_counts + rng.normal() * 4);
+    put(LogColumn::kAccelY, 32768 + rng.normal() * 4);
+    put(LogColumn::kAccelZ, 32768 + g_counts + rng.normal() * 4);
+    for (LogColumn col : {LogColumn::kGyroX, LogColumn::kGyroY, LogColumn::kGyroZ}) put(col, 32768 + rng.normal() * 2);
+    put(LogColumn::kMagX, 32768 + 21 * ut * std::cos(yaw) + rng.normal() * 20);
+    put(LogColumn::kMagY, 32768 - 21 * ut * std::sin(yaw) + rng.normal() * 20);
+    put(LogColumn::kMagZ, 32768 - 43 * ut + rng.normal() * 20);
+    put(LogColumn::kTemperature, 20000);
+    slots[k].valid = true;
+  }
+  for (auto _ : state) {
+    auto eskf = estimator::make_estimator("eskf");
+    eskf->start(sheet, session);
+    eskf->feed_reference({0, Vec3::Zero(), 0.02});
+    for (std::size_t k = 0; k < n; ++k) {
+      eskf->feed_sample(slots[k]);
+      if (k % 100 == 50) eskf->feed_gnss({from_seconds(static_cast<double>(k) / sheet.sample_rate_hz), Vec3::Zero(), 1.0, 0.0, 0.0});
+    }
+    const auto estimate = eskf->finish();
+    benchmark::DoNotOptimize(estimate.smoothed->samples.data());
+  }
+  state.SetItemsProcessed(state.iterations() * state.range(0));
+}
+BENCHMARK(BM_EskfHour100Hz)->Arg(30000)->Arg(360000)->Unit(benchmark::kMillisecond)->Iterations(1);
 
 BENCHMARK_MAIN();

@@ -170,7 +170,7 @@ class ForwardFilter {
         static_n_(static_n) {}
 
   std::vector<Epoch> run(NominalState x, ErrorCov P, const ProcessNoise& q, const std::vector<bool>& still,
-                         const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes, CausalTrace& trace);
+                         const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes);
 
  private:
   // still: at rest (the detector's verdict, or the user's static start); detector_still: the
@@ -179,7 +179,9 @@ class ForwardFilter {
   bool fuse(const Measurement& m, double gate_nis);
   template <class Model>
   bool fuse_iterated(const Model& model, double gate_nis) {
-    const UpdateResult u = iterated_kalman_update(x_, P_, model, gate_nis, o_.mag_iterations);
+    // relinearising pays only while the heading is still uncertain (a hard iron being learned)
+    const bool uncertain = P_(kTh + 2, kTh + 2) > std::pow(5.0 * kRadPerDeg, 2);
+    const UpdateResult u = iterated_kalman_update(x_, P_, model, gate_nis, uncertain ? o_.mag_iterations : 1);
     if (u.accepted) correction_ += u.correction;
     return u.accepted;
   }
@@ -262,7 +264,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
 }
 
 std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessNoise& q, const std::vector<bool>& still,
-                                      const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes, CausalTrace& trace) {
+                                      const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes) {
   x_ = x;
   P_ = P;
   const std::size_t n = r_.imu.size();
@@ -271,16 +273,13 @@ std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessN
   epochs.reserve(n / epoch_samples + fixes.size() + 2);
   const double gate3 = chi_square_quantile(3, o_.gate_probability);
   const double gnss_decay = gnss_error_decay(q, dt_s_);
-  ErrorCov Phi = ErrorCov::Identity(), F = ErrorCov::Zero(), Q = ErrorCov::Zero();
+  ErrorCov Phi = ErrorCov::Identity(), Q = ErrorCov::Zero();
   std::size_t next_fix = 0, next_step = 0, last_epoch = 0;
   int rejected_fixes = 0;
   const Step* pending_step = nullptr;
-  trace.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {
     if (k > 0) {
-      error_dynamics(x_, r_.imu[k], F);
-      // Phi <- (I + F dt) Phi, with only F's non-zero rows (position, velocity, attitude)
-      Phi.topRows<9>() += dt_s_ * (F.topRows<9>() * Phi);
+      accumulate_transition(x_, r_.imu[k], dt_s_, Phi);
       Phi.middleRows<3>(kGnss) *= gnss_decay;
       x_.gnss_error_n *= gnss_decay;
       add_process_noise(q, dt_s_, Q);
@@ -289,7 +288,7 @@ std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessN
     while (next_step < steps.size() && steps[next_step].sample <= k) pending_step = &steps[next_step++];
     const bool fix_due = next_fix < fixes.size() && fixes[next_fix].sample <= k;
     if (k == 0 || fix_due || k - last_epoch >= epoch_samples || k + 1 == n) {
-      P_ = Phi * P_ * Phi.transpose() + Q;
+      P_ = propagate_covariance(Phi, P_) + Q;
       correction_.setZero();
       for (; next_fix < fixes.size() && fixes[next_fix].sample <= k; ++next_fix) {
         const PositionEvent& e = fixes[next_fix];
@@ -314,7 +313,6 @@ std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessN
       Q.setZero();
       last_epoch = k;
     }
-    trace.push_back({x_.p_n, x_.q_nb, P_.block<3, 3>(kP, kP), P_.block<3, 3>(kTh, kTh)});
   }
   return epochs;
 }
@@ -416,10 +414,9 @@ Estimate Eskf::finish() {
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
   if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n);
-  CausalTrace trace;
-  const std::vector<Epoch> epochs = filter.run(x0, P0, q, still, steps, position_events(references_, gnss_, options_, clock), trace);
+  const std::vector<Epoch> epochs = filter.run(x0, P0, q, still, steps, position_events(references_, gnss_, options_, clock));
   const std::vector<SmoothedEpoch> smoothed = options_.dead_reckoning ? std::vector<SmoothedEpoch>{} : rts_smooth(epochs);
-  Estimate estimate = eskf_estimate(trace, epochs, smoothed, clock, sheet_);
+  Estimate estimate = eskf_estimate(epochs, smoothed, clock, sheet_);
   estimate.carried = carried_out(epochs.back(), sheet_.name, carried_ ? carried_->recordings + 1 : 1, session_.carrier.rfind("pedestrian", 0) == 0);
   return estimate;
 }

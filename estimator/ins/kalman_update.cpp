@@ -57,8 +57,9 @@ UpdateResult kalman_update(NominalState& x, ErrorCov& P, const Measurement& m, d
   if (!std::isfinite(out.nis) || (gate_nis > 0 && out.nis > gate_nis)) return out;
   const Eigen::MatrixXd K = S_ldlt.solve(PHt.transpose()).transpose();
   out.correction = K * m.residual;
-  const ErrorCov IKH = ErrorCov::Identity() - K * m.H;
-  P = IKH * P * IKH.transpose() + K * m.R * K.transpose();
+  // P - K H P, symmetrised: the Joseph form's two 28 x 28 x 28 products cost more than the
+  // rest of an epoch, and with the optimal gain both are the same to rounding
+  P.noalias() -= K * PHt.transpose();
   P = 0.5 * (P + P.transpose());
   x = inject(x, out.correction);
   out.accepted = true;

@@ -1,7 +1,6 @@
 #pragma once
 // The error-state Kalman update, shared by every measurement model: innovation test, gain,
-// Joseph-form covariance (it stays symmetric and positive with the badly scaled states these
-// boards give: scale errors of 1e-2 beside positions of 1e3 m), and the correction folded
+// covariance (P - K S K^T, symmetrised), and the correction folded
 // into the nominal state (the error is reset to zero; the reset's own Jacobian is identity
 // to first order and left out, as in most navigation filters).
 #include "estimator/ins/measurement.h"

@@ -30,7 +30,8 @@ struct Epoch {
 
 struct SmoothedEpoch {
   ErrorVec error = ErrorVec::Zero();  // smoothed error relative to the epoch's filtered nominal state
-  ErrorCov P = ErrorCov::Zero();      // its covariance
+  Mat3 P_p = Mat3::Zero();            // its position covariance (m^2)
+  Mat3 P_th = Mat3::Zero();           // its attitude covariance (rad^2); the full one is kept only for the recursion
 };
 
 std::vector<SmoothedEpoch> rts_smooth(const std::vector<Epoch>& epochs);

@@ -28,6 +28,34 @@ void error_dynamics(const NominalState& x, const ImuReading& reading, ErrorCov& 
   F.block<3, 3>(kTh, kKg) = -R * Dg * omega.asDiagonal();
 }
 
+void accumulate_transition(const NominalState& x, const ImuReading& reading, double dt_s, ErrorCov& Phi) {
+  const Mat3 R = x.q_nb.toRotationMatrix();
+  const Vec3 f = true_force_b(x, reading.f_b_mps2), omega = true_rate_b(x, reading.omega_b_rads);
+  const Mat3 RDa = R * (Vec3::Ones() + x.ka_b).cwiseInverse().asDiagonal();
+  const Mat3 RDg = R * (Vec3::Ones() + x.kg_b).cwiseInverse().asDiagonal();
+  // rows in the order that reads each old row before it is changed: P from V, V from theta
+  Phi.middleRows<3>(kP) += dt_s * Phi.middleRows<3>(kV);
+  Phi.middleRows<3>(kV) += (-dt_s * skew(R * f)) * Phi.middleRows<3>(kTh);
+  // the sensor-error rows of Phi are still identity rows (their states do not move), so their
+  // products are F's own blocks
+  Phi.block<3, 3>(kV, kBa) -= dt_s * RDa;
+  Phi.block<3, 3>(kV, kKa) -= dt_s * RDa * f.asDiagonal();
+  Phi.block<3, 3>(kTh, kBg) -= dt_s * RDg;
+  Phi.block<3, 3>(kTh, kKg) -= dt_s * RDg * omega.asDiagonal();
+}
+
+ErrorCov propagate_covariance(const ErrorCov& Phi, const ErrorCov& P) {
+  constexpr int kDense = 9, kRest = kStates - kDense;
+  const Eigen::Matrix<double, kRest, 1> d = Phi.diagonal().tail<kRest>();
+  ErrorCov A;  // Phi P
+  A.topRows<kDense>().noalias() = Phi.topRows<kDense>() * P;
+  A.bottomRows<kRest>() = d.asDiagonal() * P.bottomRows<kRest>();
+  ErrorCov B;  // A Phi^T
+  B.leftCols<kDense>().noalias() = A * Phi.topRows<kDense>().transpose();
+  B.rightCols<kRest>() = A.rightCols<kRest>() * d.asDiagonal();
+  return B;
+}
+
 void add_process_noise(const ProcessNoise& q, double dt_s, ErrorCov& Q) {
   const auto add = [&](int at, int n, double density) {
     for (int i = at; i < at + n; ++i) Q(i, i) += density * density * dt_s;

@@ -99,7 +99,7 @@ TEST(EskfScenario, CausalTrackIsCausal) {
   std::size_t compared = 0;
   for (std::size_t k = 0; k < part.samples.size() && to_seconds(part.samples[k].t_ns) < 19.5; ++k, ++compared)
     ASSERT_LT((part.samples[k].p_n - whole.samples[k].p_n).norm(), 1e-9) << "sample " << k;
-  EXPECT_GT(compared, 1000u);
+  EXPECT_GT(compared, 150u);  // the tracks are at the 10 Hz epochs
   // and after the cut the whole recording's reference point at 38 s has not reached back
   EXPECT_GT((whole.samples.back().p_n - part.samples.back().p_n).norm(), 0.0);
 }

@@ -89,10 +89,10 @@ TEST(RtsSmoother, VarianceNotAboveTheFilters) {
   const auto epochs = filter(p);
   const auto smoothed = rts_smooth(epochs);
   for (std::size_t k = 0; k < epochs.size(); ++k)
-    EXPECT_LE(smoothed[k].P(kP, kP), static_cast<double>(epochs[k].P(kP, kP)) * (1 + 1e-5));
+    EXPECT_LE(smoothed[k].P_p(0, 0), static_cast<double>(epochs[k].P(kP, kP)) * (1 + 1e-5));
   EXPECT_NEAR(smoothed.back().error[kP], 0.0, 1e-12);
   // an interior epoch has measurements on both sides: strictly better
-  EXPECT_LT(smoothed[20].P(kP, kP), 0.8 * static_cast<double>(epochs[20].P(kP, kP)));
+  EXPECT_LT(smoothed[20].P_p(0, 0), 0.8 * static_cast<double>(epochs[20].P(kP, kP)));
 }
 
 }  // namespace

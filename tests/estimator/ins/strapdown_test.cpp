@@ -72,6 +72,26 @@ TEST(Strapdown, ErrorDynamicsMatchThePerturbedPropagation) {
   }
 }
 
+// The structured accumulation equals the dense (I + F dt) Phi.
+TEST(Strapdown, StructuredTransitionEqualsTheDenseProduct) {
+  NominalState x;
+  x.q_nb = (Quat(Eigen::AngleAxisd(0.7, Vec3::UnitZ())) * Quat(Eigen::AngleAxisd(0.1, Vec3::UnitX()))).normalized();
+  x.ka_b = {0.01, 0.02, -0.01};
+  x.kg_b = {-0.01, 0.02, 0.01};
+  const ImuReading r{{0.3, -0.2, 0.8}, {1.0, -0.5, 9.9}};
+  ErrorCov dense = ErrorCov::Identity(), structured = ErrorCov::Identity(), F = ErrorCov::Zero();
+  error_dynamics(x, r, F);
+  for (int k = 0; k < 20; ++k) {
+    dense += 0.01 * (F * dense);
+    accumulate_transition(x, r, 0.01, structured);
+  }
+  EXPECT_LT((dense - structured).cwiseAbs().maxCoeff(), 1e-12);
+  structured.middleRows<3>(kGnss) *= 0.9;  // the GNSS error's decay
+  ErrorCov P = ErrorCov::Random();
+  P = P * P.transpose();
+  EXPECT_LT((propagate_covariance(structured, P) - structured * P * structured.transpose()).cwiseAbs().maxCoeff(), 1e-10);
+}
+
 TEST(KalmanUpdate, ChiSquareQuantiles) {
   // tabulated values (NIST/SEMATECH e-Handbook, table of the chi-square distribution)
   EXPECT_NEAR(chi_square_quantile(3, 0.9999), 21.108, 0.001);
