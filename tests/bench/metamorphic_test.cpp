@@ -39,7 +39,7 @@ std::vector<Variant> variants_of(const std::string& scenario_name) {
 std::vector<std::string> track_estimators() {
   std::vector<std::string> names;
   for (const auto& name : estimator::default_estimators())
-    if (name.rfind("thesis-", 0) == 0) names.push_back(name);  // the detector has no track
+    if (name.rfind("thesis-", 0) == 0 || name == "eskf") names.push_back(name);  // the detector has no track
   return names;
 }
 
@@ -50,7 +50,13 @@ std::vector<std::string> track_estimators() {
 // is metres after 16 s of double integration (their medians move by 20-80 % between
 // headings over six seeds); the single-integration methods fail on most seeds at every
 // heading (the seed's walk back without turning; on the straight walk LM's outcome).
-bool held_to_contract(const std::string& estimator) {
+// eskf is held on the trolley and the straight walk; on the seed's 38 s walk its outcome is
+// bimodal over seeds (0.1-0.5 m, or 1.5-3.5 m when the hand's wander in the one-second static
+// start leaves the heading a few degrees off), so a six-seed median jumps between the modes
+// from one heading to the next (1.70 m facing east, 0.58-0.68 m the other ways, seeds
+// 101-106): printed, not held, until that start is robust.
+bool held_to_contract(const std::string& estimator, const std::string& scenario) {
+  if (estimator == "eskf") return scenario != "thesis_out_and_back";
   return estimator == "thesis-parallel-double" || estimator == "thesis-parallel-double-gnss";
 }
 
@@ -115,7 +121,7 @@ void expect_heading_and_place_invariant(const std::string& scenario_name) {
       const double median = median_of_successes(runs);
       const auto failures = std::count_if(runs.begin(), runs.end(), [](double x) { return std::isnan(x); });
       table += fmt::format(" {:>8.3f} ({})", median, failures);
-      if (!held_to_contract(estimator)) continue;
+      if (!held_to_contract(estimator, scenario_name)) continue;
       for (std::size_t s = 0; s < seeds.size(); ++s)
         EXPECT_EQ(std::isnan(runs[s]), std::isnan(east[s]))
             << estimator << " seed " << seeds[s] << ": fails on one heading and not on the other (" << variant.name << ")";
