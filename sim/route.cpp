@@ -166,7 +166,31 @@ Route::Route(const RouteSpec& spec, const Vec3& start_n, double start_yaw_rad, d
   table_ = tabulate(pieces, start_yaw_rad, start_n);
   lap_length_m_ = length;
   lap_shift_ = table_.back().p_n - table_.front().p_n;
-  arrive_s_ = depart_s_ + length_m() / speed_mps_ + ramp_s_;
+  // the stops: where each straight meets a corner, over every lap
+  std::vector<double> stops;
+  if (spec.stop_at_corners_s > 0.0) {
+    for (int lap = 0; lap < laps_; ++lap) {
+      double at = lap * length;
+      for (std::size_t i = 0; i + 1 < pieces.size(); ++i) {
+        at += pieces[i].length_m;
+        const bool straight = pieces[i].kappa0 == 0.0 && pieces[i].kappa1 == 0.0;
+        const bool turning = pieces[i + 1].kappa0 != 0.0 || pieces[i + 1].kappa1 != 0.0;
+        if (straight && turning) stops.push_back(at);
+      }
+    }
+  }
+  stops.push_back(length_m());
+  double from = 0.0, t = depart_s_;
+  for (const double to : stops) {
+    const double leg = to - from;
+    if (leg < speed_mps_ * ramp_s_)
+      throw InputError(fmt::format("route: a leg of {:.2f} m between stops is too short to ramp to {} m/s and back in {} s", leg,
+                                   speed_mps_, ramp_s_));
+    legs_.push_back({from, leg, t, t + leg / speed_mps_ + ramp_s_});
+    t = legs_.back().arrive_s + spec.stop_at_corners_s;
+    from = to;
+  }
+  arrive_s_ = legs_.back().arrive_s;
 }
 
 RoutePoint Route::at_distance(double d) const {
@@ -188,7 +212,13 @@ RoutePoint Route::at_distance(double d) const {
 }
 
 Kin Route::distance(double t, Kin* intensity) const {
-  return ramped_distance(t, depart_s_, arrive_s_, ramp_s_, speed_mps_, length_m(), intensity);
+  // the leg under way at t, or the last one that arrived before it
+  std::size_t i = 0;
+  while (i + 1 < legs_.size() && t >= legs_[i + 1].depart_s) ++i;
+  const Leg& leg = legs_[i];
+  Kin d = ramped_distance(t, leg.depart_s, leg.arrive_s, ramp_s_, speed_mps_, leg.length_m, intensity);
+  d.p += leg.start_m;
+  return d;
 }
 
 }  // namespace navbench::sim

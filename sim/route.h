@@ -5,7 +5,8 @@
 // line-plus-arc corners the yaw rate jumps and the board is jolted (DESIGN.md). The route
 // is tabulated by arc length (1 cm) from its curvature profile; the board departs at rest,
 // ramps up (quintic smoothstep in speed, as the legs do), goes round `laps` times and
-// stops where it started.
+// stops where it started. With stop_at_corners_s it also comes to rest before every corner
+// (rectangle, polygon) and stands that long, as a trolley pushed round a room does.
 #include <string>
 #include <vector>
 
@@ -26,6 +27,7 @@ struct RouteSpec {
   int laps = 1;                   // times round (1)
   double speed_mps = 1.3;         // cruise speed (m/s)
   double depart_s = 2.0;          // leaves the start at rest (s)
+  double stop_at_corners_s = 0.0; // rectangle and polygon: stand this long before each corner (s); 0 = no stops
   template <class V> void visit(V& v) {
     v("shape", shape, "rectangle | circle | figure_eight | polygon (empty: use legs)");
     v("length_m", length_m, "rectangle: side along the start heading (m)", 1.0, 1e5);
@@ -38,6 +40,7 @@ struct RouteSpec {
     v("laps", laps, "times round", 1, 10000);
     v("speed_mps", speed_mps, "cruise speed (m/s)", 0.05, 100.0);
     v("depart_s", depart_s, "departure time, from rest (s)", 0.0, 1e6);
+    v("stop_at_corners_s", stop_at_corners_s, "rectangle and polygon: stand this long before each corner (s); 0 = no stops", 0.0, 1e4);
   }
 };
 
@@ -61,7 +64,12 @@ class Route {
   double cruise_speed_mps() const { return speed_mps_; }
 
  private:
+  // one leg between stops: it departs at rest, ramps, cruises and comes to rest again
+  struct Leg {
+    double start_m, length_m, depart_s, arrive_s;
+  };
   std::vector<RoutePoint> table_;  // one lap (a polygon: the whole route), every kStep_m
+  std::vector<Leg> legs_;          // the whole route: one leg without stops
   double lap_length_m_ = 0.0, speed_mps_, depart_s_, ramp_s_, arrive_s_;
   int laps_;
   Vec3 lap_shift_ = Vec3::Zero();  // where one lap ends relative to where it began (0 when it closes)

@@ -340,8 +340,9 @@ TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
   const bench::Scenario spec = bench::load_scenario("trolley_rectangle");
   const Truth truth = simulate(spec, 1);
   EXPECT_LT(max_tilt_deg(truth), 0.3);
-  // after the first corner (20 m at 0.8 m/s, from 3 s) the board faces north
-  const Vec3 x_n = interpolate_truth(truth, from_seconds(32.0)).q_nb * Vec3::UnitX();
+  // after the first corner (16 m at 0.8 m/s from 3 s, 3 s standing before it, then round it)
+  // the board faces north
+  const Vec3 x_n = interpolate_truth(truth, from_seconds(36.0)).q_nb * Vec3::UnitX();
   EXPECT_GT(x_n.y(), 0.99);
   const TruthSample end = truth.samples.back();
   EXPECT_LT((end.p_n - truth.samples.front().p_n).head<2>().norm(), 0.05);

@@ -191,3 +191,53 @@ TEST(Route, PolygonsThatCannotBeWalkedAreAnError) {
 
 }  // namespace
 }  // namespace navbench::sim
+
+namespace navbench::sim {
+namespace {
+
+// With stops, the carrier comes to rest where each straight meets a corner, stands there for
+// stop_at_corners_s, and starts again; the distance is continuous and each leg takes its
+// length at cruise speed plus one ramp.
+TEST(Route, StopsBeforeEveryCornerAndStandsThere) {
+  RouteSpec spec;
+  spec.shape = "rectangle";
+  spec.length_m = 20;
+  spec.width_m = 10;
+  spec.corner_radius_m = 1.5;
+  spec.transition_m = 1.0;
+  spec.laps = 2;
+  spec.speed_mps = 0.8;
+  spec.depart_s = 3.0;
+  spec.stop_at_corners_s = 3.0;
+  const Route route(spec, Vec3::Zero(), 0.0, 2.0);
+  RouteSpec plain = spec;
+  plain.stop_at_corners_s = 0.0;
+  const Route without(plain, Vec3::Zero(), 0.0, 2.0);
+  // 8 corners: 8 stops of 3 s and 8 more ramps of 2 s than the run without stops
+  EXPECT_NEAR(route.arrive_s() - without.arrive_s(), 8 * 3.0 + 8 * 2.0, 1e-9);
+  int standing_spells = 0;
+  bool standing = false;
+  double last = 0.0, stood_from = 0.0;
+  for (double t = 3.01; t < route.arrive_s() - 0.01; t += 0.01) {
+    const Kin d = route.distance(t);
+    EXPECT_GE(d.p, last - 1e-9) << "the distance never goes back, t = " << t;
+    EXPECT_LT(std::abs(d.p - last), 0.8 * 0.01 + 1e-6) << "no jump, t = " << t;
+    last = d.p;
+    const bool now = std::abs(d.v) < 1e-12;
+    if (now && !standing) {
+      ++standing_spells;
+      stood_from = t;
+      // at rest where a straight meets a corner: no curvature yet, but just ahead
+      EXPECT_NEAR(route.at_distance(d.p).curvature, 0.0, 0.01);  // within the 1 cm table step of the clothoid's start
+      EXPECT_GT(std::abs(route.at_distance(d.p + 0.5).curvature), 0.0);
+    }
+    if (!now && standing) {
+      EXPECT_NEAR(t - stood_from, 3.0, 0.02);
+    }
+    standing = now;
+  }
+  EXPECT_EQ(standing_spells, 8);
+}
+
+}  // namespace
+}  // namespace navbench::sim
