@@ -25,6 +25,8 @@ add_library(navbench_estimator
   zupt/stance_detector.cpp
   zupt/zupt_ins.cpp
   ins/eskf.cpp
+  ins/eskf_filter.cpp
+  ins/eskf_start.cpp
   pdr.cpp
   carried_calibration_io.cpp
   ins/eskf_output.cpp

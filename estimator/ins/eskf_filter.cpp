@@ -1,0 +1,155 @@
+#include "estimator/ins/eskf_filter.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "estimator/ins/mag_field_fusion.h"
+#include "estimator/ins/mag_heading_fusion.h"
+#include "estimator/ins/nonholonomic_fusion.h"
+#include "estimator/ins/position_fusion.h"
+#include "estimator/ins/step_fusion.h"
+#include "estimator/ins/tilt_fusion.h"
+#include "estimator/ins/zero_motion_fusion.h"
+
+namespace navbench::estimator::ins {
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+}  // namespace
+
+bool ForwardFilter::fuse(const Measurement& m, double gate_nis) {
+  const UpdateResult u = kalman_update(x_, P_, m, gate_nis);
+  if (u.accepted) correction_ += u.correction;
+  return u.accepted;
+}
+
+void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step) {
+  const double t_s = static_cast<double>(k) * dt_s_;
+  if (o_.dead_reckoning && t_s > o_.static_start_s) return;
+  const std::size_t half = static_cast<std::size_t>(std::max(1.0, 0.25 / dt_s_));
+  Vec3 w = Vec3::Zero(), f = Vec3::Zero();
+  if (still) {
+    // window means of the rate and force around k (the detector's own window, causal up to it)
+    const std::size_t lo = k > half ? k - half : 0, hi = std::min(r_.imu.size(), k + half + 1);
+    for (std::size_t i = lo; i < hi; ++i) w += r_.imu[i].omega_b_rads, f += r_.imu[i].f_b_mps2;
+    w /= static_cast<double>(hi - lo), f /= static_cast<double>(hi - lo);
+    // a board starting to move slowly (a walker's first step, a car pulling away) looks still
+    // to the detector, but its force is no longer gravity where the filter expects it
+    still = tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2).residual.norm() < o_.still_force_tolerance_mps2;
+  }
+  if (still) {
+    fuse(zero_velocity_measurement(x_, o_.zero_velocity_sigma_mps), 0.0);
+    if (detector_still) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
+    fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
+  } else if (carrier_ == "wheeled") {
+    fuse(nonholonomic_measurement(x_, true, o_.nonholonomic_sigma_mps), 0.0);
+  } else if (carrier_ == "pedestrian" || carrier_ == "pedestrian-free") {
+    // a walker moves along the board's x and, on level ground, not up. Known defect: fused
+    // every epoch these damp the gait's own sway and bob, and through their correlation with
+    // the accelerometer's scale errors the filter learns scales that shrink the gait (the y
+    // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
+    // model on cloned positions avoids that but scored worse on position so far.
+    if (carrier_ == "pedestrian") fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
+    if (o_.walker_vertical_sigma_mps > 0) fuse(level_walk_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
+    // the speed says nothing of the direction: only once the filter's own velocity has one
+    // (twice its uncertainty) is a step taken, and one that disagrees too much is not
+    const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
+    if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma)
+      fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+  }
+  const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
+  if (o_.use_magnetometer && mag_due) {
+    const Vec3 b_earth = r_.b_b[k] - x_.hard_iron_b_uT;
+    const FieldTest test = test_field(x_, b_earth, field_.field_n_uT);
+    // while the hard iron is uncertain, so is the earth field's norm and dip the board sees
+    const double slack = 2.0 * std::sqrt(P_.block<3, 3>(kMag, kMag).trace()) / field_.field_n_uT.norm();
+    if (std::abs(test.norm_ratio - 1.0) <= o_.mag_norm_tolerance + slack &&
+        std::abs(test.dip_error_deg) <= o_.mag_dip_tolerance_deg + slack * 180.0 / std::numbers::pi) {
+      if (o_.mag_model == MagModel::kVector)
+        // no innovation gate: the norm and dip test above is the disturbance test, and while
+        // the hard iron is being learned the first turn's large innovation is the information
+        fuse_iterated([&](const NominalState& x) { return mag_field_measurement(x, r_.b_b[k], field_.field_n_uT, o_.mag_field_sigma_uT); },
+                      0.0);
+      else
+        fuse(mag_heading_measurement(x_, b_earth, field_.heading_rad, o_.mag_heading_sigma_deg * kRadPerDeg),
+             chi_square_quantile(1, o_.gate_probability));
+    }
+    last_mag_ = k;
+    mag_started_ = true;
+  }
+}
+
+std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessNoise& q, const std::vector<bool>& still,
+                                      const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes) {
+  x_ = x;
+  P_ = P;
+  const std::size_t n = r_.imu.size();
+  const auto epoch_samples = static_cast<std::size_t>(std::max(1.0, std::round(o_.epoch_s / dt_s_)));
+  std::vector<Epoch> epochs;
+  epochs.reserve(n / epoch_samples + fixes.size() + 2);
+  const double gate3 = chi_square_quantile(3, o_.gate_probability);
+  const double gnss_decay = gnss_error_decay(q, dt_s_);
+  ErrorCov Phi = ErrorCov::Identity(), Q = ErrorCov::Zero();
+  std::size_t next_fix = 0, next_step = 0, last_epoch = 0;
+  int rejected_fixes = 0;
+  const Step* pending_step = nullptr;
+  for (std::size_t k = 0; k < n; ++k) {
+    if (k > 0) {
+      accumulate_transition(x_, r_.imu[k], dt_s_, Phi);
+      Phi.middleRows<3>(kGnss) *= gnss_decay;
+      x_.gnss_error_n *= gnss_decay;
+      add_process_noise(q, dt_s_, Q);
+      propagate_nominal(x_, r_.imu[k - 1], r_.imu[k], dt_s_, g_n_);
+    }
+    while (next_step < steps.size() && steps[next_step].sample <= k) pending_step = &steps[next_step++];
+    const bool fix_due = next_fix < fixes.size() && fixes[next_fix].sample <= k;
+    if (k == 0 || fix_due || k - last_epoch >= epoch_samples || k + 1 == n) {
+      P_ = propagate_covariance(Phi, P_) + Q;
+      correction_.setZero();
+      for (; next_fix < fixes.size() && fixes[next_fix].sample <= k; ++next_fix) {
+        const PositionEvent& e = fixes[next_fix];
+        if (o_.dead_reckoning && (e.gated || static_cast<double>(k) * dt_s_ > o_.static_start_s)) continue;
+        // a filter that has drifted away rejects every fix after: the run of rejections ends it
+        const bool test = e.gated && rejected_fixes < o_.gate_reset_fixes;
+        const bool taken = fuse(position_measurement(x_, e.p_n, e.sigma_h_m, e.sigma_v_m, e.gated), test ? gate3 : 0.0);
+        if (e.gated) rejected_fixes = taken ? 0 : rejected_fixes + 1;
+      }
+      fuse_pseudo(k, still[k] || k < static_n_, still[k], pending_step);
+      pending_step = nullptr;
+      Epoch epoch;
+      epoch.sample = k;
+      epoch.x = x_;
+      epoch.P = P_.cast<float>();
+      epoch.Phi = Phi.cast<float>();
+      epoch.Q_diag = Q.diagonal();
+      epoch.correction = correction_;
+      epochs.push_back(std::move(epoch));
+      Phi.setIdentity();
+
+      Q.setZero();
+      last_epoch = k;
+    }
+  }
+  return epochs;
+}
+
+std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& refs, const std::vector<GnssPosition>& gnss,
+                                           const EskfOptions& o, const SampleClock& clock) {
+  std::vector<PositionEvent> events;
+  const auto sample_at = [&](TimeNs t) {
+    const double k = std::round(to_seconds(t) / clock.dt_s() - 0.5);
+    return static_cast<std::size_t>(std::clamp(k, 0.0, static_cast<double>(clock.samples() - 1)));
+  };
+  for (const auto& r : refs) {
+    const double sigma = std::max(r.sigma_m, 1e-3);
+    events.push_back({sample_at(r.t_ns), r.p_n, sigma, sigma, false});
+  }
+  for (const auto& g : gnss)
+    events.push_back({sample_at(g.t_ns), g.p_n, o.gnss_sigma_h_m * std::max(1.0, g.hdop), o.gnss_sigma_v_m * std::max(1.0, g.hdop), true});
+  std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.sample < b.sample; });
+  return events;
+}
+
+}  // namespace navbench::estimator::ins

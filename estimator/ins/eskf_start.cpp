@@ -1,0 +1,126 @@
+#include "estimator/ins/eskf_start.h"
+
+#include <algorithm>
+#include <cmath>
+#include <numbers>
+
+#include "common/earth_field.h"
+#include "estimator/board_readings.h"
+#include "estimator/start_frame.h"
+
+namespace navbench::estimator::ins {
+
+Readings board_readings(const BoardDatasheet& sheet, const std::vector<CountRow>& rows) {
+  const BoardReadings nominal(sheet, sheet.gyro.zero_counts);
+  Readings r;
+  r.imu.reserve(rows.size());
+  r.b_b.reserve(rows.size());
+  for (const auto& row : rows) {
+    r.imu.push_back({sheet.gyro.to_si(nominal.gyro_counts(row)), sheet.accel.to_si(nominal.accel_counts(row))});
+    r.b_b.push_back(nominal.b_b(row));
+  }
+  return r;
+}
+
+
+// A hand-held board is never as still as a table: over the seed's one-second "static" start
+// the hand tilts it by a degree or more (degrees per second), which the mean rate takes for
+// gyro bias and the heading then drifts by as much per second. The accelerometer sees the
+// tilting part: gravity's direction in board axes turns by -theta, so between the first and
+// the last quarter f_last - f_first = f_first x theta and theta_perp = -f_first x (f_last -
+// f_first) / |f|^2. That rate is taken out of the zero; the turn about gravity it cannot see
+// is left in the zero's uncertainty, as large as the tilt rate.
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+
+void remove_tilt_rate(const Readings& r, std::size_t n, double dt_s, double f_sample_sigma, StaticStart& s) {
+  const std::size_t quarter = n / 4;
+  if (quarter < 2) return;
+  Vec3 first = Vec3::Zero(), last = Vec3::Zero();
+  for (std::size_t k = 0; k < quarter; ++k) first += r.imu[k].f_b_mps2, last += r.imu[n - 1 - k].f_b_mps2;
+  first /= static_cast<double>(quarter), last /= static_cast<double>(quarter);
+  const double span_s = static_cast<double>(n - quarter) * dt_s;
+  const Vec3 tilt_rate = -first.cross(last - first) / first.squaredNorm() / span_s;
+  s.omega_b -= tilt_rate;
+  const double seen_sigma = std::sqrt(2.0 / static_cast<double>(quarter)) * f_sample_sigma / first.norm() / span_s;
+  s.gyro_mean_sigma = std::sqrt(s.gyro_mean_sigma * s.gyro_mean_sigma + seen_sigma * seen_sigma + tilt_rate.squaredNorm());
+}
+
+}  // namespace
+
+StaticStart static_start(const Readings& r, std::size_t n, double dt_s, const BoardDatasheet& sheet) {
+  StaticStart s;
+  for (std::size_t k = 0; k < n; ++k) s.f_b += r.imu[k].f_b_mps2, s.omega_b += r.imu[k].omega_b_rads, s.b_b += r.b_b[k];
+  const double N = static_cast<double>(n);
+  s.f_b /= N, s.omega_b /= N, s.b_b /= N;
+  Vec3 var_f = Vec3::Zero(), var_w = Vec3::Zero();
+  for (std::size_t k = 0; k < n; ++k) {
+    var_f += (r.imu[k].f_b_mps2 - s.f_b).cwiseAbs2();
+    var_w += (r.imu[k].omega_b_rads - s.omega_b).cwiseAbs2();
+  }
+  // a quiet channel still has its quantisation: one count's uniform spread at least
+  const double accel_lsb = 1.0 / sheet.accel.counts_per_si(), gyro_lsb = 1.0 / sheet.gyro.counts_per_si();
+  const double sf = std::max(std::sqrt(var_f.maxCoeff() / N), accel_lsb / std::sqrt(12.0));
+  const double sw = std::max(std::sqrt(var_w.maxCoeff() / N), gyro_lsb / std::sqrt(12.0));
+  s.accel_density = sf * std::sqrt(dt_s);
+  s.gyro_density = sw * std::sqrt(dt_s);
+  s.gyro_mean_sigma = sw / std::sqrt(N);
+  remove_tilt_rate(r, n, dt_s, sf, s);
+  return s;
+}
+
+// The attitude at the start: levelled by the mean specific force, its heading the
+// magnetometer's against the model (start_frame.h).
+Quat start_attitude(const StaticStart& s, const SessionInfo& session) {
+  const Quat q_level = Quat::FromTwoVectors(s.f_b.normalized(), Vec3::UnitZ());
+  const Vec3 x_level = q_level * Vec3::UnitX();
+  const double heading = start_heading_rad(s.f_b, s.b_b, session, true);
+  const double turn = heading - std::atan2(x_level.y(), x_level.x());
+  return (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * q_level).normalized();
+}
+
+// The prior 1-sigma of a triad's zero in SI: the datasheet's, else the option's.
+double zero_sigma_si(const TriadDatasheet& triad, double fallback) {
+  return triad.zero_sigma_counts > 0 ? triad.zero_sigma_counts / triad.counts_per_si() : fallback;
+}
+
+ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet) {
+  ErrorCov P = ErrorCov::Zero();
+  const auto set = [&](int at, int n, double sigma) {
+    for (int i = at; i < at + n; ++i) P(i, i) = sigma * sigma;
+  };
+  set(kP, 3, o.initial_position_sigma_m);
+  set(kV, 3, o.initial_velocity_sigma_mps);
+  set(kTh, 2, o.initial_tilt_sigma_deg * kRadPerDeg);
+  set(kTh + 2, 1, o.initial_heading_sigma_deg * kRadPerDeg);
+  set(kBa, 3, zero_sigma_si(sheet.accel, o.accel_bias_sigma_mps2));
+  set(kBg, 3, std::hypot(o.gyro_bias_sigma_dps * kRadPerDeg, s.gyro_mean_sigma));
+  set(kKa, 3, o.accel_scale_sigma);
+  set(kKg, 3, o.gyro_scale_sigma);
+  set(kStep, 1, o.step_length_sigma_m);
+  set(kGnss, 2, o.gnss_correlated_sigma_h_m);
+  set(kGnss + 2, 1, o.gnss_correlated_sigma_v_m);
+  const double hard_iron = o.mag_model == MagModel::kVector ? zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT) : 0.0;
+  set(kMag, 3, hard_iron);
+  // the start heading is the magnetometer's: its hard iron turns it by up to atan(h / B_h)
+  const double horizontal_uT = std::max(1.0, s.b_b.norm() * 0.3);
+  const double heading_sigma = std::hypot(o.initial_heading_sigma_deg * kRadPerDeg, std::atan(hard_iron / horizontal_uT));
+  P(kTh + 2, kTh + 2) = heading_sigma * heading_sigma;
+  return P;
+}
+
+
+FieldModel field_model(const SessionInfo& session, const StaticStart& s, const Quat& q0) {
+  FieldModel m;
+  if (session.has_origin) {
+    m.field_n_uT = EarthField().field_n_uT(session.origin_lat_deg, session.origin_lon_deg, session.origin_height_m, session.date_year);
+    m.heading_rad = std::atan2(m.field_n_uT.y(), m.field_n_uT.x());
+  } else {
+    const Vec3 b_n = q0 * s.b_b;
+    m.field_n_uT = Vec3(0.0, b_n.head<2>().norm(), b_n.z());
+  }
+  return m;
+}
+
+}  // namespace navbench::estimator::ins
