@@ -90,9 +90,9 @@ nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t 
 }
 
 // What recording.json tells the user's estimator about the carrier (common/recording.h).
-std::string carrier_name(const bench::Scenario& scenario) {
-  if (scenario.platform == sim::Platform::kTrolley || scenario.platform == sim::Platform::kCar) return "wheeled";
-  return scenario.walker.hold == sim::Hold::kFree ? "pedestrian-free" : "pedestrian";
+Carrier carrier_of(const bench::Scenario& scenario) {
+  if (scenario.platform == sim::Platform::kTrolley || scenario.platform == sim::Platform::kCar) return Carrier::kWheeled;
+  return scenario.walker.hold == sim::Hold::kFree ? Carrier::kPedestrianFree : Carrier::kPedestrian;
 }
 
 }  // namespace
@@ -122,7 +122,7 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
   start = std::chrono::steady_clock::now();
   const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
   auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
-  recording.session.carrier = carrier_name(scenario);  // a user knows what carries the board
+  recording.session.carrier = carrier_of(scenario);  // a user knows what carries the board
   result.sensors_s = seconds_since(start);
   result.samples = static_cast<long>(recording.samples.size());
 

@@ -132,10 +132,6 @@ std::string svg_plot(const Plot& p) {
       "font-family=\"sans-serif\" font-size=\"11\">\n<title>{}</title>\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n"
       "<text x=\"{}\" y=\"18\" font-size=\"13\" font-weight=\"bold\">{}</text>\n",
       p.width, p.height, p.width, p.height, escape(p.title), kLeft, escape(p.title));
-  static int clip_id = 0;  // one clip rectangle per plot, named uniquely within the report
-  const std::string clip = fmt::format("frame{}", clip_id++);
-  svg += fmt::format("<clipPath id=\"{}\"><rect x=\"{}\" y=\"{}\" width=\"{}\" height=\"{}\"/></clipPath>\n", clip, kLeft, kTop,
-                     p.width - kLeft - kRight, p.height - kTop - kBottom);
   for (const auto& [a, b] : p.shaded_x)
     svg += fmt::format("<rect class=\"shade\" x=\"{:.1f}\" y=\"{:.1f}\" width=\"{:.1f}\" height=\"{:.1f}\" fill=\"#f2d0a4\" opacity=\"0.6\"/>\n",
                        px(std::max(a, xr.lo)), kTop, std::max(0.0, px(std::min(b, xr.hi)) - px(std::max(a, xr.lo))), h);
@@ -153,26 +149,28 @@ std::string svg_plot(const Plot& p) {
   svg += fmt::format("<text x=\"{}\" y=\"{}\" text-anchor=\"middle\">{}</text>\n", kLeft + w / 2, p.height - 8, escape(p.x_label));
   svg += fmt::format("<text transform=\"translate(14,{}) rotate(-90)\" text-anchor=\"middle\">{}</text>\n", kTop + h / 2,
                      escape(p.y_label));
-  // series
-  for (std::size_t k = 0; k < p.series.size(); ++k) {
-    const Series& s = p.series[k];
+  // series, in a nested viewport of the frame (same coordinates): it clips what runs off
+  // the scale, with no clip-path id to keep unique across the report's plots
+  svg += fmt::format("<svg x=\"{0}\" y=\"{1}\" width=\"{2}\" height=\"{3}\" viewBox=\"{0} {1} {2} {3}\" overflow=\"hidden\">\n", kLeft, kTop, w, h);
+  for (const Series& s : p.series) {
     const std::size_t n = std::min(s.x.size(), s.y.size());
     const std::vector<std::size_t> drawn = drawn_points(s.y, n);
     if (s.markers) {
       for (std::size_t i : drawn)
-        svg += fmt::format("<circle class=\"series\" clip-path=\"url(#{})\" cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"3.5\" fill=\"{}\"/>\n", clip,
-                           px(s.x[i]), py(s.y[i]), s.color);
+        svg += fmt::format("<circle class=\"series\" cx=\"{:.0f}\" cy=\"{:.0f}\" r=\"3.5\" fill=\"{}\"/>\n", px(s.x[i]), py(s.y[i]), s.color);
     } else {
       std::string points;
       for (std::size_t i : drawn)
         if (std::isfinite(s.x[i]) && std::isfinite(s.y[i])) points += fmt::format("{:.0f},{:.0f} ", px(s.x[i]), py(s.y[i]));
-      svg += fmt::format("<polyline class=\"series\" clip-path=\"url(#{})\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{} points=\"{}\"/>\n",
-                         clip, s.color, s.dashed ? " stroke-dasharray=\"5,3\"" : "", points);
+      svg += fmt::format("<polyline class=\"series\" fill=\"none\" stroke=\"{}\" stroke-width=\"1.4\"{} points=\"{}\"/>\n", s.color,
+                         s.dashed ? " stroke-dasharray=\"5,3\"" : "", points);
     }
-    svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"3\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n",
-                       kLeft + w - 170, kTop + 10 + 14 * k, s.color, kLeft + w - 154, kTop + 14 + 14 * k,
-                       escape(on[k] ? s.name : s.name + " (off scale)"));
   }
+  svg += "</svg>\n";
+  for (std::size_t k = 0; k < p.series.size(); ++k)
+    svg += fmt::format("<rect x=\"{}\" y=\"{}\" width=\"12\" height=\"3\" fill=\"{}\"/><text x=\"{}\" y=\"{}\">{}</text>\n",
+                       kLeft + w - 170, kTop + 10 + 14 * k, p.series[k].color, kLeft + w - 154, kTop + 14 + 14 * k,
+                       escape(on[k] ? p.series[k].name : p.series[k].name + " (off scale)"));
   return svg + "</svg>\n";
 }
 

@@ -45,6 +45,16 @@ struct ReferencePoint {
   double sigma_m = 0.0;     // standard deviation of each coordinate (m)
 };
 
+// What carries the board, as its user knows (recording.json "carrier").
+enum class Carrier {
+  kUnstated,        // "" or absent
+  kPedestrian,      // "pedestrian": held by someone walking or running, facing the way they go
+  kPedestrianFree,  // "pedestrian-free": held as a phone is looked at, turned and tilted freely: its axes do not say the way
+  kWheeled,         // "wheeled": a trolley, a car: no sideways sliding
+};
+const char* carrier_name(Carrier carrier);  // "", "pedestrian", "pedestrian-free", "wheeled"
+inline bool is_pedestrian(Carrier c) { return c == Carrier::kPedestrian || c == Carrier::kPedestrianFree; }
+
 // What the user of the board knows about the session (recording.json).
 struct SessionInfo {
   std::string board;         // board preset name (its datasheet is public)
@@ -55,11 +65,7 @@ struct SessionInfo {
   double origin_lat_deg = 0.0, origin_lon_deg = 0.0, origin_height_m = 0.0;
   double start_utc_s = 0.0;  // UTC time of day at t = 0 (s)
   double date_year = 2026.0; // decimal year of the session (yr): with the origin, the magnetic model's field there
-  // what carries the board, as its user knows: "pedestrian" (held by someone walking or
-  // running, facing the way they go), "pedestrian-free" (held as a phone is looked at,
-  // turned and tilted freely: its axes do not say the way), "wheeled" (a trolley, a car: no
-  // sideways sliding), or "" (not stated)
-  std::string carrier;
+  Carrier carrier = Carrier::kUnstated;
 };
 
 }  // namespace navbench

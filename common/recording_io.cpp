@@ -41,6 +41,16 @@ std::vector<ReferencePoint> read_reference_points(const std::filesystem::path& p
   return points;
 }
 
+const char* carrier_name(Carrier carrier) {
+  switch (carrier) {
+    case Carrier::kPedestrian: return "pedestrian";
+    case Carrier::kPedestrianFree: return "pedestrian-free";
+    case Carrier::kWheeled: return "wheeled";
+    case Carrier::kUnstated: break;
+  }
+  return "";
+}
+
 void write_session_info(const std::filesystem::path& path, const SessionInfo& info) {
   nlohmann::ordered_json j = {{"board", info.board},
                               {"duration_s", info.duration_s},
@@ -50,7 +60,7 @@ void write_session_info(const std::filesystem::path& path, const SessionInfo& in
     j["start_utc_s"] = info.start_utc_s;
     j["date_year"] = info.date_year;
   }
-  if (!info.carrier.empty()) j["carrier"] = info.carrier;
+  if (info.carrier != Carrier::kUnstated) j["carrier"] = carrier_name(info.carrier);
   write_file_atomic(path, j.dump(2) + "\n");
 }
 
@@ -94,9 +104,11 @@ SessionInfo read_session_info(const std::filesystem::path& path) {
   if (j.contains("carrier")) {
     constexpr const char* kKnown = "\"pedestrian\", \"pedestrian-free\", \"wheeled\" or \"\"";
     if (!j["carrier"].is_string()) throw InputError(file, 0, "carrier", fmt::format("expected {}", kKnown));
-    info.carrier = j["carrier"].get<std::string>();
-    if (info.carrier != "pedestrian" && info.carrier != "pedestrian-free" && info.carrier != "wheeled" && !info.carrier.empty())
-      throw InputError(file, 0, "carrier", fmt::format("'{}' is not {}", info.carrier, kKnown));
+    const std::string name = j["carrier"].get<std::string>();
+    bool known = false;
+    for (const Carrier c : {Carrier::kUnstated, Carrier::kPedestrian, Carrier::kPedestrianFree, Carrier::kWheeled})
+      if (name == carrier_name(c)) info.carrier = c, known = true;
+    if (!known) throw InputError(file, 0, "carrier", fmt::format("'{}' is not {}", name, kKnown));
   }
   return info;
 }

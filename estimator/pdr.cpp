@@ -18,7 +18,7 @@ void Pdr::start(const BoardDatasheet& sheet, const SessionInfo& session) {
 
 Estimate Pdr::finish() {
   if (!samples_.any_valid()) throw SolveError("pdr: the board log holds no valid sample");
-  if (session_.carrier == "wheeled") throw SolveError("pdr counts steps: recording.json says the board rides on wheels");
+  if (session_.carrier == Carrier::kWheeled) throw SolveError("pdr counts steps: recording.json says the board rides on wheels");
   const auto& rows = samples_.rows();
   const SampleClock clock(session_.duration_s, rows.size());
   const std::size_t static_n = static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, "pdr");

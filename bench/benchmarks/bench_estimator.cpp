@@ -173,7 +173,7 @@ void BM_EskfHour100Hz(benchmark::State& state) {
   const BoardDatasheet sheet = load_board_datasheet_by_name("modern-mems");
   SessionInfo session;
   session.board = sheet.name;
-  session.carrier = "wheeled";
+  session.carrier = Carrier::kWheeled;
   const std::size_t n = static_cast<std::size_t>(state.range(0));
   session.duration_s = static_cast<double>(n) / sheet.sample_rate_hz;
   RandomStream rng(11, "bench.eskf");

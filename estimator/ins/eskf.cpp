@@ -96,7 +96,7 @@ Estimate Eskf::finish() {
   std::vector<Vec3> f(rows.size()), w(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) f[k] = readings.imu[k].f_b_mps2, w[k] = readings.imu[k].omega_b_rads - at_rest.omega_b;
   std::vector<bool> still = detect_still(f, w, dt, at_rest.f_b.norm(), options_.still);
-  const std::vector<Step> steps = session_.carrier.rfind("pedestrian", 0) == 0 ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
+  const std::vector<Step> steps = is_pedestrian(session_.carrier) ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
   if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
@@ -104,7 +104,7 @@ Estimate Eskf::finish() {
   const std::vector<Epoch> epochs = filter.run(x0, P0, q, still, steps, position_events(references_, gnss_, options_, clock));
   const std::vector<SmoothedEpoch> smoothed = options_.dead_reckoning ? std::vector<SmoothedEpoch>{} : rts_smooth(epochs);
   Estimate estimate = eskf_estimate(epochs, smoothed, clock, sheet_);
-  estimate.carried = carried_out(epochs.back(), sheet_.name, carried_ ? carried_->recordings + 1 : 1, session_.carrier.rfind("pedestrian", 0) == 0);
+  estimate.carried = carried_out(epochs.back(), sheet_.name, carried_ ? carried_->recordings + 1 : 1, is_pedestrian(session_.carrier));
   return estimate;
 }
 

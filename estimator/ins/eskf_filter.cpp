@@ -43,15 +43,15 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     fuse(zero_velocity_measurement(x_, o_.zero_velocity_sigma_mps), 0.0);
     if (detector_still) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
     fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
-  } else if (carrier_ == "wheeled") {
+  } else if (carrier_ == Carrier::kWheeled) {
     fuse(nonholonomic_measurement(x_, true, o_.nonholonomic_sigma_mps), 0.0);
-  } else if (carrier_ == "pedestrian" || carrier_ == "pedestrian-free") {
+  } else if (is_pedestrian(carrier_)) {
     // a walker moves along the board's x and, on level ground, not up. Known defect: fused
     // every epoch these damp the gait's own sway and bob, and through their correlation with
     // the accelerometer's scale errors the filter learns scales that shrink the gait (the y
     // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
     // model on cloned positions avoids that but scored worse on position so far.
-    if (carrier_ == "pedestrian") fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
+    if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
     if (o_.walker_vertical_sigma_mps > 0) fuse(level_walk_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     // the speed says nothing of the direction: only once the filter's own velocity has one
     // (twice its uncertainty) is a step taken, and one that disagrees too much is not

@@ -32,7 +32,7 @@ std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& re
 class ForwardFilter {
  public:
   ForwardFilter(const EskfOptions& o, const Readings& r, double dt_s, double gravity_mps2, const FieldModel& field,
-                const std::string& carrier, std::size_t static_n)
+                Carrier carrier, std::size_t static_n)
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
         static_n_(static_n) {}
 
@@ -59,7 +59,7 @@ class ForwardFilter {
   Vec3 g_n_;
   double gravity_;
   FieldModel field_;
-  std::string carrier_;
+  Carrier carrier_;
   std::size_t static_n_;  // the user's static start (samples): the carrier stands, the hand may tilt
   NominalState x_;
   ErrorCov P_;

@@ -22,6 +22,9 @@ Readings board_readings(const BoardDatasheet& sheet, const std::vector<CountRow>
   return r;
 }
 
+namespace {
+
+constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A hand-held board is never as still as a table: over the seed's one-second "static" start
 // the hand tilts it by a degree or more (degrees per second), which the mean rate takes for
@@ -30,10 +33,6 @@ Readings board_readings(const BoardDatasheet& sheet, const std::vector<CountRow>
 // the last quarter f_last - f_first = f_first x theta and theta_perp = -f_first x (f_last -
 // f_first) / |f|^2. That rate is taken out of the zero; the turn about gravity it cannot see
 // is left in the zero's uncertainty, as large as the tilt rate.
-namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
-
 void remove_tilt_rate(const Readings& r, std::size_t n, double dt_s, double f_sample_sigma, StaticStart& s) {
   const std::size_t quarter = n / 4;
   if (quarter < 2) return;
@@ -70,8 +69,6 @@ StaticStart static_start(const Readings& r, std::size_t n, double dt_s, const Bo
   return s;
 }
 
-// The attitude at the start: levelled by the mean specific force, its heading the
-// magnetometer's against the model (start_frame.h).
 Quat start_attitude(const StaticStart& s, const SessionInfo& session) {
   const Quat q_level = Quat::FromTwoVectors(s.f_b.normalized(), Vec3::UnitZ());
   const Vec3 x_level = q_level * Vec3::UnitX();
@@ -80,7 +77,6 @@ Quat start_attitude(const StaticStart& s, const SessionInfo& session) {
   return (Quat(Eigen::AngleAxisd(turn, Vec3::UnitZ())) * q_level).normalized();
 }
 
-// The prior 1-sigma of a triad's zero in SI: the datasheet's, else the option's.
 double zero_sigma_si(const TriadDatasheet& triad, double fallback) {
   return triad.zero_sigma_counts > 0 ? triad.zero_sigma_counts / triad.counts_per_si() : fallback;
 }
@@ -109,7 +105,6 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   P(kTh + 2, kTh + 2) = heading_sigma * heading_sigma;
   return P;
 }
-
 
 FieldModel field_model(const SessionInfo& session, const StaticStart& s, const Quat& q0) {
   FieldModel m;

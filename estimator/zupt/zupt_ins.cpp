@@ -6,6 +6,7 @@
 #include <Eigen/Dense>
 
 #include "common/error.h"
+#include "estimator/ins/nav_state.h"
 
 namespace navbench::estimator {
 namespace {
@@ -15,16 +16,8 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // error-state blocks: position, velocity, attitude (navigation frame), accelerometer bias, gyro bias
 constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12;
 
-Mat3 skew(const Vec3& v) {
-  Mat3 m;
-  m << 0, -v.z(), v.y(), v.z(), 0, -v.x(), -v.y(), v.x(), 0;
-  return m;
-}
-
-Quat rotation(const Vec3& rv) {
-  const double a = rv.norm();
-  return a > 0 ? Quat(Eigen::AngleAxisd(a, rv / a)) : Quat::Identity();
-}
+using ins::skew;
+const auto rotation = ins::rotation_from_vector;
 
 struct Nominal {
   Vec3 p_n = Vec3::Zero(), v_n = Vec3::Zero(), ba_b = Vec3::Zero(), bg_b = Vec3::Zero();

@@ -199,8 +199,7 @@ namespace {
 // stop_at_corners_s, and starts again; the distance is continuous and each leg takes its
 // length at cruise speed plus one ramp.
 TEST(Route, StopsBeforeEveryCornerAndStandsThere) {
-  RouteSpec spec;
-  spec.shape = "rectangle";
+  RouteSpec spec = rectangle();  // as trolley_rectangle: 20 m x 10 m, twice, 0.8 m/s
   spec.length_m = 20;
   spec.width_m = 10;
   spec.corner_radius_m = 1.5;
