@@ -6,9 +6,12 @@ add_library(navbench_bench
   calibration_errors.cpp
   detection_metrics.cpp
   metrics.cpp
+  track_scoring.cpp
   pipeline.cpp
   scoreboard.cpp
   suite_runner.cpp
+  run_marker.cpp
+  interrupt.cpp
   external_estimator.cpp
   gate.cpp
   outputs.cpp

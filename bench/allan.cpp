@@ -21,7 +21,7 @@ std::vector<AllanPoint> overlapping_allan(const std::vector<double>& rate, doubl
   if (n < 9) throw SolveError("Allan deviation: fewer than 9 samples");
   // theta_j = dt * sum_{i<j} rate_i, in long double: 1e6 samples of a large mean
   std::vector<long double> theta(n + 1, 0.0L);
-  for (std::size_t i = 0; i < n; ++i) theta[i + 1] = theta[i] + static_cast<long double>(rate[i]) * dt_s;
+  for (std::size_t i = 0; i < n; ++i) theta[i + 1] = theta[i] + static_cast<long double>(rate[i]) * static_cast<long double>(dt_s);
   std::vector<std::size_t> ms;
   for (double m = 1; m <= static_cast<double>(n) / 3.0; m *= std::pow(10.0, 0.1)) {
     const auto mi = static_cast<std::size_t>(std::llround(m));
@@ -36,7 +36,7 @@ std::vector<AllanPoint> overlapping_allan(const std::vector<double>& rate, doubl
       const long double d = theta[k + 2 * m] - 2.0L * theta[k + m] + theta[k];
       sum += d * d;
     }
-    const double avar = static_cast<double>(sum / (2.0L * tau * tau * static_cast<long double>(terms)));
+    const double avar = static_cast<double>(sum / (2.0L * static_cast<long double>(tau) * static_cast<long double>(tau) * static_cast<long double>(terms)));
     out.push_back({tau, std::sqrt(avar), static_cast<double>(n) / static_cast<double>(m)});
   }
   return out;

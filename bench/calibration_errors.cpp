@@ -7,11 +7,9 @@
 namespace navbench::bench {
 namespace {
 
-// The true signal per triad in board axes, averaged over the truth (SI units).
-Vec3 mean_input(const std::string& triad, const Truth& truth) {
-  Vec3 sum = Vec3::Zero();
-  for (const auto& s : truth.samples) sum += triad == "accel" ? s.f_b : triad == "gyro" ? s.omega_b : Vec3(Vec3::Zero());
-  return truth.samples.empty() ? sum : Vec3(sum / static_cast<double>(truth.samples.size()));
+// The true signal of a triad (the magnetometer's is not a mean-input datum).
+Vec3 mean_input(const std::string& triad, const MeanInputs& truth) {
+  return triad == "accel" ? truth.f_b_mps2 : triad == "gyro" ? truth.omega_b_rads : Vec3(Vec3::Zero());
 }
 
 // SI units in one of the answer key's "counts per unit" units: g, deg/s, uT.
@@ -23,8 +21,21 @@ double si_per_key_unit(const std::string& triad) {
 
 }  // namespace
 
+MeanInputs mean_inputs(const Truth& truth) {
+  MeanInputs m;
+  for (const auto& s : truth.samples) {
+    m.f_b_mps2 += s.f_b;
+    m.omega_b_rads += s.omega_b;
+  }
+  if (!truth.samples.empty()) {
+    m.f_b_mps2 /= static_cast<double>(truth.samples.size());
+    m.omega_b_rads /= static_cast<double>(truth.samples.size());
+  }
+  return m;
+}
+
 std::vector<AxisCalibrationError> calibration_errors(const estimator::Calibration& calibration, const nlohmann::json& meta,
-                                                     const Truth& truth) {
+                                                     const MeanInputs& truth) {
   std::vector<AxisCalibrationError> out;
   if (!meta.is_object() || !meta.contains("answer_key")) return out;
   const auto& key = meta["answer_key"];

@@ -30,8 +30,18 @@ struct AxisCalibrationError {
   double bias_err_counts() const { return estimated_bias_counts - true_bias_counts; }
 };
 
+// The true inputs in board axes, averaged over the truth (SI units).
+struct MeanInputs {
+  Vec3 f_b_mps2 = Vec3::Zero(), omega_b_rads = Vec3::Zero();
+};
+MeanInputs mean_inputs(const Truth& truth);
+
 // meta: the answer folder's meta.json (its "answer_key"); empty when it holds no key.
 std::vector<AxisCalibrationError> calibration_errors(const estimator::Calibration& calibration, const nlohmann::json& meta,
-                                                     const Truth& truth);
+                                                     const MeanInputs& truth);
+inline std::vector<AxisCalibrationError> calibration_errors(const estimator::Calibration& calibration, const nlohmann::json& meta,
+                                                            const Truth& truth) {
+  return calibration_errors(calibration, meta, mean_inputs(truth));
+}
 
 }  // namespace navbench::bench

@@ -13,6 +13,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "bench/interrupt.h"
 #include "common/error.h"
 #include "common/track_io.h"
 #include "estimator/estimate_io.h"
@@ -66,6 +67,11 @@ int run_with_timeout(const std::string& command, const std::filesystem::path& cw
   while (true) {
     const pid_t done = ::waitpid(pid, &status, WNOHANG);
     if (done == pid) return status;
+    if (interrupt_requested()) {  // the run is stopping: the program's whole group goes with it
+      ::kill(-pid, SIGKILL);
+      ::waitpid(pid, &status, 0);
+      throw Interrupted();
+    }
     if (std::chrono::steady_clock::now() > deadline) {
       ::kill(-pid, SIGKILL);
       ::waitpid(pid, &status, 0);
@@ -124,6 +130,8 @@ void run_external_estimator(const ExternalEstimator& estimator, const std::files
   int status = 0;
   try {
     status = run_with_timeout(command, scratch.root(), log, estimator.timeout_s);
+  } catch (const Interrupted&) {
+    throw;
   } catch (const std::runtime_error& e) {
     throw std::runtime_error(fmt::format("{} {}; output: {}", prefix, e.what(), tail_of(log, 400)));
   }

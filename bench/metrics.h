@@ -2,6 +2,7 @@
 // Metrics, defined once. Position error e(t) = |p_est(t) - p_true(t)| in the local ENU
 // frame, with no alignment (the fixes give the frame); truth is interpolated at the
 // estimate's times (cubic Hermite on the 100 Hz truth).
+#include <deque>
 #include <string>
 #include <utility>
 #include <vector>
@@ -76,7 +77,43 @@ struct RigidAlignment {
 };
 RigidAlignment umeyama_alignment(const std::vector<Vec3>& est, const std::vector<Vec3>& truth);
 
+// The same from running sums (moments about the first pair, so that positions far from the
+// origin lose no precision), fed one pair at a time; and the aligned residual sum of squares
+// sum |R est_i + t - true_i|^2 from the same sums. Fewer than 3 pairs: no alignment.
+class AlignmentMoments {
+ public:
+  void add(const Vec3& est, const Vec3& truth);
+  RigidAlignment alignment() const;
+  double aligned_sum_sq() const;
+
+ private:
+  long n_ = 0;
+  Vec3 shift_est_ = Vec3::Zero(), shift_true_ = Vec3::Zero(), sx_ = Vec3::Zero(), sy_ = Vec3::Zero();
+  double sxx_ = 0.0, syy_ = 0.0, sum_sq_ = 0.0;
+  Mat3 cyx_ = Mat3::Zero();
+};
+
 // RMSE of |(est_j - est_i) - (true_j - true_i)| over pairs whose truth travels delta_m.
 double rpe_rmse_m(const std::vector<Vec3>& est, const std::vector<Vec3>& truth, double delta_m);
+
+// The same fed one pair at a time: only the samples still waiting for their partner are
+// kept (those within delta_m of travel; all of them while the truth stands still).
+class DisplacementPairs {
+ public:
+  explicit DisplacementPairs(double delta_m) : delta_m_(delta_m) {}
+  void add(const Vec3& est, const Vec3& truth);
+  double rmse() const;  // NaN without a pair
+
+ private:
+  struct Waiting {
+    Vec3 est, truth;
+    double travelled;
+  };
+  double delta_m_, travelled_ = 0.0, sum_sq_ = 0.0;
+  std::size_t pairs_ = 0;
+  bool have_last_ = false;
+  Vec3 last_true_ = Vec3::Zero();
+  std::deque<Waiting> waiting_;
+};
 
 }  // namespace navbench::bench

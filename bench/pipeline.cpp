@@ -1,5 +1,7 @@
 #include "bench/pipeline.h"
 
+#include "bench/track_scoring.h"
+
 #include <chrono>
 #include <utility>
 #include <cmath>
@@ -8,6 +10,7 @@
 
 #include "bench/calibration_errors.h"
 #include "bench/detection_metrics.h"
+#include "bench/track_scoring.h"
 #include "common/atomic_file.h"
 #include "common/board_datasheet.h"
 #include "common/error.h"
@@ -127,13 +130,17 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
   result.samples = static_cast<long>(recording.samples.size());
 
   start = std::chrono::steady_clock::now();
-  std::filesystem::create_directories(dirs.recording);
-  std::filesystem::create_directories(dirs.answer);
-  sensormodel::write_recording(dirs.recording.string(), recording);
-  sensormodel::write_disturbance_key(dirs.answer.string(), recording);
+  // both folders are written aside and moved in whole: a full disk leaves the earlier ones
+  StagedFolders staging(out);
+  const SimulationDirs staged{staging.staged(dirs.recording.filename()), staging.staged(dirs.answer.filename())};
+  std::filesystem::create_directories(staged.recording);
+  std::filesystem::create_directories(staged.answer);
+  sensormodel::write_recording(staged.recording.string(), recording);
+  sensormodel::write_disturbance_key(staged.answer.string(), recording);
   const Truth truth_out = sim::decimate(std::move(truth), scenario.truth_rate_hz);  // the recording is made
-  write_truth_files(dirs.answer / "truth.csv", dirs.answer / "truth.tum", truth_out);
-  write_file_atomic(dirs.answer / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
+  write_truth_files(staged.answer / "truth.csv", staged.answer / "truth.tum", truth_out);
+  write_file_atomic(staged.answer / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
+  staging.commit({dirs.recording.filename(), dirs.answer.filename()});
   result.write_s = seconds_since(start);
   return result;
 }
@@ -208,7 +215,7 @@ nlohmann::json read_json_or_null(const std::filesystem::path& file) {
 // cal_..._scale_undetermined = 1 where the estimator's own sigma says the data did not
 // determine it) and cal_..._offset_err_counts (against the true zero, plus the mean input
 // where the bias is counted from it: a parallel board's accelerometer offsets).
-Metrics calibration_metrics(const estimator::Calibration& calibration, const nlohmann::json& meta, const Truth& truth) {
+Metrics calibration_metrics(const estimator::Calibration& calibration, const nlohmann::json& meta, const MeanInputs& truth) {
   Metrics m;
   for (const auto& e : calibration_errors(calibration, meta, truth)) {
     if (e.scale_determined())
@@ -239,32 +246,39 @@ std::filesystem::path track_file(const std::filesystem::path& dir, const std::st
   return {};
 }
 
-Metrics track_metrics(const std::filesystem::path& file, const Truth& truth, const nlohmann::json& meta,
-                      const std::vector<Interval>& outages) {
-  const Track track = read_track(file);
-  const double coverage = track_coverage(track, truth);
-  if (coverage < kMinTrackCoverage)
-    throw InputError(file.string(), 0, "",
-                     fmt::format("the track covers {:.0f} % of the recording's time (a sample within 1 s of each truth "
-                                 "sample); at least {:.0f} % is needed to be scored",
-                                 100.0 * coverage, 100.0 * kMinTrackCoverage));
-  Metrics metrics = position_metrics(track, truth);
-  for (auto& m : vertical_and_attitude_metrics(track, truth, floor_height_of(meta))) metrics.push_back(std::move(m));
-  for (auto& m : outage_metrics(track, truth, outages)) metrics.push_back(std::move(m));
-  for (auto& m : consistency_metrics(track, truth)) metrics.push_back(std::move(m));
-  return metrics;
-}
-
 // A truth cut short would score an estimate over the part it covers only: the truth must
 // reach the end of the recording its meta.json states (within a truth sample or two).
-void check_truth_covers_the_recording(const Truth& truth, const nlohmann::json& meta, const std::filesystem::path& file) {
+void check_truth_covers_the_recording(const TruthSummary& truth, const nlohmann::json& meta, const std::filesystem::path& file) {
   if (!meta.is_object() || !meta.contains("duration_s") || !meta["duration_s"].is_number()) return;
   const double duration_s = meta["duration_s"].get<double>();
-  const double first_s = to_seconds(truth.samples.front().t_ns), last_s = to_seconds(truth.samples.back().t_ns);
+  const double first_s = to_seconds(truth.first_t_ns), last_s = to_seconds(truth.last_t_ns);
   constexpr double kSlack_s = 0.05;
   if (first_s > kSlack_s || last_s < duration_s - kSlack_s)
     throw InputError(file.string(), 0, "t_s",
                      fmt::format("the truth covers {:.3f}-{:.3f} s of a {:.3f} s recording (meta.json duration_s)", first_s, last_s, duration_s));
+}
+
+// One pass over truth.csv per track (bench/track_scoring.h): no whole truth in memory.
+TrackScores scored_track(const std::filesystem::path& file, const std::filesystem::path& truth_csv, const nlohmann::json& meta,
+                         const std::vector<Interval>& outages) {
+  const Track track = read_track(file);
+  if (track.samples.empty()) throw InputError(file.string(), 0, "", "holds no track samples");
+  TruthFromFile truth(truth_csv);
+  TrackScores scores = score_track(track, truth, {floor_height_of(meta), outages, 1.0});
+  check_truth_covers_the_recording(scores.truth, meta, truth_csv);
+  if (scores.coverage < kMinTrackCoverage)
+    throw InputError(file.string(), 0, "",
+                     fmt::format("the track covers {:.0f} % of the recording's time (a sample within 1 s of each truth "
+                                 "sample); at least {:.0f} % is needed to be scored",
+                                 100.0 * scores.coverage, 100.0 * kMinTrackCoverage));
+  return scores;
+}
+
+Metrics track_metrics(const TrackScores& scores) {
+  Metrics metrics = scores.position;
+  for (const Metrics* part : {&scores.vertical_and_attitude, &scores.outages, &scores.consistency})
+    metrics.insert(metrics.end(), part->begin(), part->end());
+  return metrics;
 }
 
 }  // namespace
@@ -283,14 +297,15 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
   std::vector<TrackScore> scores(1);
   scores[0].kind = file.primary;
   if (!primary.empty()) {
-    const Truth truth = read_truth_csv(answer_dir / "truth.csv");
+    const auto truth_csv = answer_dir / "truth.csv";
     const auto meta = read_json_or_null(answer_dir / "meta.json");
-    check_truth_covers_the_recording(truth, meta, answer_dir / "truth.csv");
     const auto outages = read_outages(answer_dir / "meta.json");  // once for every track
-    scores[0].metrics = track_metrics(primary, truth, meta, outages);
-    for (auto& m : calibration_metrics(file.calibration, meta, truth)) scores[0].metrics.push_back(std::move(m));
+    const TrackScores primary_scores = scored_track(primary, truth_csv, meta, outages);
+    scores[0].metrics = track_metrics(primary_scores);
+    const MeanInputs mean_in{primary_scores.truth.mean_f_b_mps2, primary_scores.truth.mean_omega_b_rads};
+    for (auto& m : calibration_metrics(file.calibration, meta, mean_in)) scores[0].metrics.push_back(std::move(m));
     for (auto& m : solver_metrics(file.diagnostics)) scores[0].metrics.push_back(std::move(m));
-    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(causal, truth, meta, outages)});
+    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(scored_track(causal, truth_csv, meta, outages))});
   }
   const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && std::filesystem::exists(key))

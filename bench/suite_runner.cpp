@@ -20,7 +20,9 @@
 #include <sys/resource.h>
 #include <unistd.h>
 
+#include "bench/interrupt.h"
 #include "bench/pipeline.h"
+#include "common/atomic_file.h"
 #include "bench/scenario_transform.h"
 #include "common/error.h"
 #include "bench/scenario.h"
@@ -60,12 +62,77 @@ class Progress {
   bool enabled_;
 };
 
+nlohmann::ordered_json run_json(const RunResult& r) {
+  nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", r.track}};
+  if (r.error.empty())
+    j["metrics"] = metrics_json(r.metrics);  // NaN (undefined metric) is written as null
+  else
+    j["error"] = r.error;
+  return j;
+}
+
+// nlohmann writes doubles in their shortest round-trip form: a run read back equals the run
+RunResult run_from_json(const nlohmann::ordered_json& r) {
+  RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
+                r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string()), r.value("track", std::string("smoothed"))};
+  if (r.contains("metrics"))
+    for (const auto& [name, value] : r.at("metrics").items())
+      run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
+  return run;
+}
+
+nlohmann::ordered_json timing_of_job_json(const JobTiming& t) {
+  return {{"scenario", t.scenario}, {"seed", t.seed}, {"samples", t.samples}, {"simulated_s", t.duration_s},
+          {"physics_s", t.physics_s}, {"sensors_s", t.sensors_s}, {"write_s", t.write_s},
+          {"estimate_s", t.estimate_s}, {"score_s", t.score_s}};
+}
+
+JobTiming job_timing_from_json(const nlohmann::ordered_json& j) {
+  return {j.at("scenario").get<std::string>(), j.at("seed").get<std::uint64_t>(), j.at("simulated_s").get<double>(),
+          j.at("physics_s").get<double>(), j.at("sensors_s").get<double>(), j.at("write_s").get<double>(),
+          j.at("estimate_s").get<double>(), j.at("score_s").get<double>(), j.at("samples").get<long>()};
+}
+
+std::filesystem::path job_dir(const SuiteOptions& options, const Job& job) {
+  return options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
+}
+
+// A finished job's results, written last in its folder: what --resume keeps instead of
+// running the job again. It names the plan it belongs to, so a job of another run in the
+// same folder is never taken for one of this run.
+void write_job_file(const SuiteOptions& options, const Job& job, const std::vector<RunResult>& runs, const JobTiming& timing) {
+  nlohmann::ordered_json list = nlohmann::ordered_json::array();
+  for (const auto& r : runs) list.push_back(run_json(r));
+  const nlohmann::ordered_json j = {{"plan", plan_to_json(options.plan)}, {"scenario", job.scenario.name}, {"seed", job.seed},
+                                    {"runs", list}, {"timing", timing_of_job_json(timing)}};
+  write_file_atomic(job_dir(options, job) / "job.json", j.dump(1) + "\n");
+}
+
+// The job's results when an earlier, interrupted run of the same plan finished it.
+bool read_finished_job(const SuiteOptions& options, const Job& job, std::vector<RunResult>& runs, JobTiming& timing) {
+  const auto path = job_dir(options, job) / "job.json";
+  std::ifstream in(path);
+  if (!in) return false;
+  try {
+    const auto j = nlohmann::ordered_json::parse(in);
+    if (j.at("plan") != plan_to_json(options.plan) || j.at("scenario") != job.scenario.name || j.at("seed") != job.seed) return false;
+    std::vector<RunResult> read;
+    for (const auto& r : j.at("runs")) read.push_back(run_from_json(r));
+    timing = job_timing_from_json(j.at("timing"));
+    runs = std::move(read);
+    return true;
+  } catch (const nlohmann::ordered_json::exception&) {
+    return false;  // a damaged file (the disk filled while it was written): run the job again
+  }
+}
+
 void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>& runs, JobTiming& timing) {
-  const auto dir = options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
+  const auto dir = job_dir(options, job);
   const auto [recording, answer] = simulation_dirs(dir);
   const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, dir);
   timing = {job.scenario.name, job.seed, job.scenario.duration_s, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
   for (const auto& name : options.plan.estimators) {
+    throw_if_interrupted();
     RunResult run{job.scenario.name, name, job.seed, {}, {}};
     std::vector<TrackScore> scores;
     try {
@@ -79,6 +146,8 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
       start = std::chrono::steady_clock::now();
       scores = score_estimate(answer, out);
       timing.score_s += seconds_since(start);
+    } catch (const Interrupted&) {
+      throw;  // the run stops; not the estimator's failure
     } catch (const std::exception& e) {
       run.error = e.what();
     }
@@ -93,6 +162,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
       runs.push_back(std::move(scored));
     }
   }
+  write_job_file(options, job, runs, timing);
 }
 
 // A name that becomes a folder of the run: letters, digits, '.', '_', '-', not "." or "..".
@@ -139,14 +209,24 @@ long peak_memory_kb() {
   return usage.ru_maxrss;
 }
 
-nlohmann::ordered_json plan_json(const RunPlan& plan) {
+}  // namespace
+
+nlohmann::ordered_json plan_to_json(const RunPlan& plan) {
   nlohmann::ordered_json j = {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
   if (plan.turn_deg != 0.0) j["turn_deg"] = plan.turn_deg;  // only when set: untransformed runs' files stay as they were
   if (plan.move_to) j["move_to"] = {plan.move_to->first, plan.move_to->second};
   return j;
 }
 
-}  // namespace
+RunPlan plan_from_json(const nlohmann::ordered_json& plan) {
+  RunPlan p;
+  p.scenarios = plan.at("scenarios").get<std::vector<std::string>>();
+  p.estimators = plan.at("estimators").get<std::vector<std::string>>();
+  p.seeds = plan.at("seeds").get<int>();
+  p.turn_deg = plan.value("turn_deg", 0.0);
+  if (plan.contains("move_to")) p.move_to = std::pair{plan.at("move_to").at(0).get<double>(), plan.at("move_to").at(1).get<double>()};
+  return p;
+}
 
 std::vector<std::string> scenario_names(const RunPlan& plan) {
   std::vector<std::string> names;
@@ -166,12 +246,18 @@ SuiteResult run_suite(const SuiteOptions& options) {
   std::vector<std::vector<RunResult>> runs(jobs.size());
   std::vector<JobTiming> timings(jobs.size());
   std::vector<std::string> failures(jobs.size());
+  std::vector<char> finished(jobs.size(), 0);
+  if (std::filesystem::exists(options.out)) remove_stale_temporaries(options.out);  // a killed run's debris
   Progress progress(jobs.size(), options.quiet);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
-    for (std::size_t j; (j = next++) < jobs.size();) {
+    for (std::size_t j; !interrupt_requested() && (j = next++) < jobs.size();) {
       try {
-        run_job(jobs[j], options, runs[j], timings[j]);
+        if (!(options.resume && read_finished_job(options, jobs[j], runs[j], timings[j])))
+          run_job(jobs[j], options, runs[j], timings[j]);
+        finished[j] = 1;
+      } catch (const Interrupted&) {
+        break;
       } catch (const std::exception& e) {
         failures[j] = fmt::format("{} seed {}: {}", jobs[j].scenario.name, jobs[j].seed, e.what());
       }
@@ -186,6 +272,10 @@ SuiteResult run_suite(const SuiteOptions& options) {
   std::vector<std::thread> pool;
   for (std::size_t t = 0; t < std::min(threads, jobs.size()); ++t) pool.emplace_back(worker);
   for (auto& t : pool) t.join();
+  if (interrupt_requested()) {
+    const auto done = std::count(finished.begin(), finished.end(), 1);
+    throw Interrupted(fmt::format("{} of {} jobs finished and kept in {}", done, jobs.size(), options.out.string()));
+  }
   for (const auto& f : failures)
     if (!f.empty()) throw std::runtime_error(f);  // a scenario that cannot be simulated is a bench error
 
@@ -202,15 +292,8 @@ SuiteResult run_suite(const SuiteOptions& options) {
 
 std::string results_json(const SuiteResult& result) {
   nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  for (const auto& r : result.runs) {
-    nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", r.track}};
-    if (r.error.empty())
-      j["metrics"] = metrics_json(r.metrics);  // NaN (undefined metric) is written as null
-    else
-      j["error"] = r.error;
-    runs.push_back(std::move(j));
-  }
-  return nlohmann::ordered_json{{"plan", plan_json(result.plan)}, {"runs", runs}}.dump(2) + "\n";
+  for (const auto& r : result.runs) runs.push_back(run_json(r));
+  return nlohmann::ordered_json{{"plan", plan_to_json(result.plan)}, {"runs", runs}}.dump(2) + "\n";
 }
 
 SuiteResult read_results_json(const std::filesystem::path& path) {
@@ -219,21 +302,8 @@ SuiteResult read_results_json(const std::filesystem::path& path) {
   SuiteResult result;
   try {
     const auto j = nlohmann::ordered_json::parse(in);  // ordered: metrics keep their order
-    const auto& plan = j.at("plan");
-    result.plan.scenarios = plan.at("scenarios").get<std::vector<std::string>>();
-    result.plan.estimators = plan.at("estimators").get<std::vector<std::string>>();
-    result.plan.seeds = plan.at("seeds").get<int>();
-    result.plan.turn_deg = plan.value("turn_deg", 0.0);
-    if (plan.contains("move_to"))
-      result.plan.move_to = std::pair{plan.at("move_to").at(0).get<double>(), plan.at("move_to").at(1).get<double>()};
-    for (const auto& r : j.at("runs")) {
-      RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
-                    r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string()), r.value("track", std::string("smoothed"))};
-      if (r.contains("metrics"))
-        for (const auto& [name, value] : r.at("metrics").items())
-          run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
-      result.runs.push_back(std::move(run));
-    }
+    result.plan = plan_from_json(j.at("plan"));
+    for (const auto& r : j.at("runs")) result.runs.push_back(run_from_json(r));
   } catch (const nlohmann::ordered_json::exception& e) {
     throw InputError(path.string(), 0, "", std::string("not a navbench results file: ") + e.what());
   }
@@ -287,10 +357,7 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
 
 std::string timing_json(const SuiteResult& result, int threads) {
   nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
-  for (const auto& t : result.timings)
-    jobs.push_back({{"scenario", t.scenario}, {"seed", t.seed}, {"samples", t.samples}, {"simulated_s", t.duration_s},
-                    {"physics_s", t.physics_s}, {"sensors_s", t.sensors_s}, {"write_s", t.write_s},
-                    {"estimate_s", t.estimate_s}, {"score_s", t.score_s}});
+  for (const auto& t : result.timings) jobs.push_back(timing_of_job_json(t));
   return nlohmann::ordered_json{{"wall_s", result.wall_s}, {"threads", threads}, {"peak_memory_kb", result.peak_memory_kb},
                                 {"jobs", jobs}}
              .dump(2) + "\n";

@@ -10,6 +10,8 @@
 #include <utility>
 #include <vector>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include "bench/external_estimator.h"
 #include "bench/metrics.h"
 
@@ -34,6 +36,9 @@ struct SuiteOptions {
   std::filesystem::path out = "results";
   int threads = 0;    // 0: all cores
   bool quiet = false;  // no progress bar
+  // Keep the jobs an interrupted run of the same plan finished (their job.json) and run
+  // only the others: the results are those of an uninterrupted run, byte for byte.
+  bool resume = false;
 };
 
 struct RunResult {
@@ -63,7 +68,12 @@ struct SuiteResult {
   long peak_memory_kb = 0;
 };
 
+// Throws Interrupted (bench/interrupt.h) when SIGINT or SIGTERM stopped it: the finished
+// jobs' job.json files stay for a resume.
 SuiteResult run_suite(const SuiteOptions& options);
+
+nlohmann::ordered_json plan_to_json(const RunPlan& plan);
+RunPlan plan_from_json(const nlohmann::ordered_json& plan);
 
 // The scenarios' names (as runs and directories carry them) for the plan's entries, which
 // may be names or files.

@@ -26,16 +26,51 @@ std::vector<std::string> split(const std::string& line) {
   return cells;
 }
 
-}  // namespace
-
-int CsvTable::column(const std::string& name) const {
+int column_in(const std::vector<std::string>& header, const std::string& file, const std::string& name) {
   const auto it = std::find(header.begin(), header.end(), name);
   if (it == header.end()) throw InputError(file, 1, name, "column missing from the header");
   return static_cast<int>(it - header.begin());
 }
 
+}  // namespace
+
+int CsvTable::column(const std::string& name) const { return column_in(header, file, name); }
+
 bool CsvTable::has_column(const std::string& name) const {
   return std::find(header.begin(), header.end(), name) != header.end();
+}
+
+CsvRowReader::CsvRowReader(const std::filesystem::path& path) : in_(path, std::ios::binary), file_(path.string()) {
+  if (!in_) throw InputError(file_, 0, "", "cannot open");
+  if (!next_line()) throw InputError(file_, 0, "", "empty file (no header)");
+  header_ = split(line_);
+}
+
+int CsvRowReader::column(const std::string& name) const { return column_in(header_, file_, name); }
+
+bool CsvRowReader::has_column(const std::string& name) const {
+  return std::find(header_.begin(), header_.end(), name) != header_.end();
+}
+
+// The next line that is neither empty nor a comment, without its CR (as for_each_data_line).
+bool CsvRowReader::next_line() {
+  while (std::getline(in_, line_)) {
+    ++line_no_;
+    if (!line_.empty() && line_.back() == '\r') line_.pop_back();
+    if (!line_.empty() && line_.front() != '#') return true;
+  }
+  return false;
+}
+
+bool CsvRowReader::next(std::vector<double>& row, long& line) {
+  if (!next_line()) return false;
+  const auto cells = split(line_);
+  if (cells.size() != header_.size())
+    throw InputError(file_, line_no_, "", fmt::format("expected {} values, found {}", header_.size(), cells.size()));
+  row.resize(cells.size());
+  for (std::size_t c = 0; c < cells.size(); ++c) row[c] = parse_number(cells[c], file_, line_no_, header_[c]);
+  line = line_no_;
+  return true;
 }
 
 void for_each_data_line(std::istream& in, const std::function<void(long, const std::string&)>& fn) {
@@ -58,25 +93,15 @@ double parse_number(const std::string& text, const std::string& file, long line,
 }
 
 CsvTable read_csv(const std::filesystem::path& path) {
-  std::ifstream in(path, std::ios::binary);
+  CsvRowReader reader(path);
   CsvTable table;
-  table.file = path.string();
-  if (!in) throw InputError(table.file, 0, "", "cannot open");
-  for_each_data_line(in, [&](long line_no, const std::string& line) {
-    auto cells = split(line);
-    if (table.header.empty()) {
-      table.header = std::move(cells);
-      return;
-    }
-    if (cells.size() != table.header.size())
-      throw InputError(table.file, line_no, "",
-                       fmt::format("expected {} values, found {}", table.header.size(), cells.size()));
-    std::vector<double> row(cells.size());
-    for (std::size_t c = 0; c < cells.size(); ++c) row[c] = parse_number(cells[c], table.file, line_no, table.header[c]);
-    table.rows.push_back(std::move(row));
-    table.row_lines.push_back(line_no);
-  });
-  if (table.header.empty()) throw InputError(table.file, 0, "", "empty file (no header)");
+  table.file = reader.file();
+  table.header = reader.header();
+  std::vector<double> row;
+  for (long line = 0; reader.next(row, line);) {
+    table.rows.push_back(row);
+    table.row_lines.push_back(line);
+  }
   return table;
 }
 

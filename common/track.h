@@ -4,6 +4,7 @@
 #include <string>
 #include <vector>
 
+#include "common/boxed.h"
 #include "common/frames.h"
 #include "common/time.h"
 
@@ -12,11 +13,11 @@ namespace navbench {
 struct TrackSample {
   TimeNs t_ns = 0;
   Vec3 p_n = Vec3::Zero();    // ENU (m)
-  std::optional<Quat> q_nb;   // board-to-ENU, when estimated
+  Boxed<Quat> q_nb;           // board-to-ENU, when estimated
   // the estimator's own uncertainty, when it reports one: the position's covariance (m^2)
   // and the attitude error's, as a rotation vector in ENU, q_true = Exp(dtheta) q_nb (rad^2)
-  std::optional<Mat3> P_p_m2 = std::nullopt;
-  std::optional<Mat3> P_th_rad2 = std::nullopt;
+  Boxed<Mat3> P_p_m2 = std::nullopt;
+  Boxed<Mat3> P_th_rad2 = std::nullopt;
 };
 
 struct Track {

@@ -27,21 +27,21 @@ constexpr const char* kPositionCov[6] = {"var_e_m2", "cov_en_m2", "cov_eu_m2", "
 constexpr const char* kAttitudeCov[6] = {"var_th_e_rad2", "cov_th_en_rad2", "cov_th_eu_rad2", "var_th_n_rad2", "cov_th_nu_rad2", "var_th_u_rad2"};
 constexpr int kRow[6] = {0, 0, 0, 1, 1, 2}, kCol[6] = {0, 1, 2, 1, 2, 2};
 
-bool has_covariance(const Track& track, std::optional<Mat3> TrackSample::*member) {
+bool has_covariance(const Track& track, Boxed<Mat3> TrackSample::*member) {
   for (const auto& s : track.samples)
     if (!(s.*member)) return false;
   return !track.samples.empty();
 }
 
-Mat3 read_covariance(const CsvTable& table, std::size_t r, const char* const (&names)[6]) {
+Mat3 read_covariance(const CsvRowReader& csv, const std::vector<double>& row, long line, const char* const (&names)[6]) {
   Mat3 P;
   for (int i = 0; i < 6; ++i) {
-    const double v = table.rows[r][static_cast<std::size_t>(table.column(names[i]))];
-    if (!std::isfinite(v)) throw InputError(table.file, table.row_lines[r], names[i], "not finite");
+    const double v = row[static_cast<std::size_t>(csv.column(names[i]))];
+    if (!std::isfinite(v)) throw InputError(csv.file(), line, names[i], "not finite");
     P(kRow[i], kCol[i]) = P(kCol[i], kRow[i]) = v;
   }
   for (int i = 0; i < 3; ++i)
-    if (!(P(i, i) > 0.0)) throw InputError(table.file, table.row_lines[r], names[i == 0 ? 0 : i == 1 ? 3 : 5], "a variance must be > 0");
+    if (!(P(i, i) > 0.0)) throw InputError(csv.file(), line, names[i == 0 ? 0 : i == 1 ? 3 : 5], "a variance must be > 0");
   return P;
 }
 
@@ -58,25 +58,26 @@ void check_sample(const std::string& file, long line, const TrackSample& s, cons
     throw InputError(file, line, "t", "time does not increase");
 }
 
+// Row by row: a 10.5-hour track is 2.8 M rows, read straight into its samples.
 Track read_track_csv(const std::filesystem::path& path) {
-  const CsvTable table = read_csv(path);
-  const int t = table.column("t_s"), e = table.column("p_e_m"), n = table.column("p_n_m"),
-            u = table.column("p_u_m");
-  const bool quat = table.has_column("qw");
+  CsvRowReader csv(path);
+  const int t = csv.column("t_s"), e = csv.column("p_e_m"), n = csv.column("p_n_m"), u = csv.column("p_u_m");
+  const bool quat = csv.has_column("qw");
+  const int qw = quat ? csv.column("qw") : -1, qx = quat ? csv.column("qx") : -1, qy = quat ? csv.column("qy") : -1,
+            qz = quat ? csv.column("qz") : -1;
+  const bool pos_cov = csv.has_column(kPositionCov[0]), att_cov = csv.has_column(kAttitudeCov[0]);
   Track track;
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
+  std::vector<double> row;
+  for (long line = 0; csv.next(row, line);) {
     auto at = [&](int c) { return row[static_cast<std::size_t>(c)]; };
     TrackSample s;
     s.t_ns = from_seconds(at(t));
     s.p_n = {at(e), at(n), at(u)};
-    if (quat)
-      s.q_nb = Quat(at(table.column("qw")), at(table.column("qx")), at(table.column("qy")),
-                    at(table.column("qz"))).normalized();
-    if (table.has_column(kPositionCov[0])) s.P_p_m2 = read_covariance(table, r, kPositionCov);
-    if (table.has_column(kAttitudeCov[0])) s.P_th_rad2 = read_covariance(table, r, kAttitudeCov);
-    check_sample(table.file, table.row_lines[r], s, track);
-    track.samples.push_back(s);
+    if (quat) s.q_nb = Quat(at(qw), at(qx), at(qy), at(qz)).normalized();
+    if (pos_cov) s.P_p_m2 = read_covariance(csv, row, line, kPositionCov);
+    if (att_cov) s.P_th_rad2 = read_covariance(csv, row, line, kAttitudeCov);
+    check_sample(csv.file(), line, s, track);
+    track.samples.push_back(std::move(s));
   }
   return track;
 }

@@ -86,36 +86,42 @@ void write_truth_files(const std::filesystem::path& csv_path, const std::filesys
   write_truth(&csv_path, &tum_path, truth);
 }
 
-Truth read_truth_csv(const std::filesystem::path& path) {
-  const CsvTable table = read_csv(path);
-  std::vector<int> col;
+TruthCsvReader::TruthCsvReader(const std::filesystem::path& path) : reader_(path) {
   // distance_m came later: files without it read as 0
-  for (const auto& name : kTruthHeader) col.push_back(name == "distance_m" && !table.has_column(name) ? -1 : table.column(name));
-  Truth truth;
-  truth.samples.reserve(table.rows.size());
-  for (std::size_t r = 0; r < table.rows.size(); ++r) {
-    const auto& row = table.rows[r];
-    auto at = [&](int i) { return row[static_cast<std::size_t>(col[static_cast<std::size_t>(i)])]; };
-    // a non-finite truth value would turn every score into NaN and pass as "undefined"
-    for (std::size_t i = 0; i < col.size(); ++i)
-      if (col[i] >= 0 && !std::isfinite(at(static_cast<int>(i))))
-        throw InputError(table.file, table.row_lines[r], kTruthHeader[i], "not a finite number");
-    TruthSample s;
-    s.t_ns = from_seconds(at(0));
-    s.p_n = {at(1), at(2), at(3)};
-    s.v_n = {at(4), at(5), at(6)};
-    s.q_nb = Quat(at(7), at(8), at(9), at(10)).normalized();
-    s.f_b = {at(11), at(12), at(13)};
-    s.omega_b = {at(14), at(15), at(16)};
-    s.temperature_degC = at(17);
-    s.stationary = at(18) != 0.0;
-    s.floor = static_cast<int>(std::lround(at(19)));
-    s.distance_m = col[20] < 0 ? 0.0 : at(20);
-    if (!truth.samples.empty() && s.t_ns <= truth.samples.back().t_ns)
-      throw InputError(table.file, table.row_lines[r], "t_s", "time does not increase");
-    truth.samples.push_back(s);
+  for (const auto& name : kTruthHeader) col_.push_back(name == "distance_m" && !reader_.has_column(name) ? -1 : reader_.column(name));
+}
+
+bool TruthCsvReader::next(TruthSample& s) {
+  long line = 0;
+  if (!reader_.next(row_, line)) {
+    if (!last_t_ns_) throw InputError(reader_.file(), 0, "", "no truth samples");
+    return false;
   }
-  if (truth.samples.empty()) throw InputError(table.file, 0, "", "no truth samples");
+  auto at = [&](int i) { return row_[static_cast<std::size_t>(col_[static_cast<std::size_t>(i)])]; };
+  // a non-finite truth value would turn every score into NaN and pass as "undefined"
+  for (std::size_t i = 0; i < col_.size(); ++i)
+    if (col_[i] >= 0 && !std::isfinite(at(static_cast<int>(i))))
+      throw InputError(reader_.file(), line, kTruthHeader[i], "not a finite number");
+  s = TruthSample{};
+  s.t_ns = from_seconds(at(0));
+  s.p_n = {at(1), at(2), at(3)};
+  s.v_n = {at(4), at(5), at(6)};
+  s.q_nb = Quat(at(7), at(8), at(9), at(10)).normalized();
+  s.f_b = {at(11), at(12), at(13)};
+  s.omega_b = {at(14), at(15), at(16)};
+  s.temperature_degC = at(17);
+  s.stationary = at(18) != 0.0;
+  s.floor = static_cast<int>(std::lround(at(19)));
+  s.distance_m = col_[20] < 0 ? 0.0 : at(20);
+  if (last_t_ns_ && s.t_ns <= *last_t_ns_) throw InputError(reader_.file(), line, "t_s", "time does not increase");
+  last_t_ns_ = s.t_ns;
+  return true;
+}
+
+Truth read_truth_csv(const std::filesystem::path& path) {
+  TruthCsvReader reader(path);
+  Truth truth;
+  for (TruthSample s; reader.next(s);) truth.samples.push_back(s);
   return truth;
 }
 

@@ -22,7 +22,7 @@ std::vector<double> matlab_moving_average(const std::vector<double>& y, int span
   return out;
 }
 
-std::vector<CountRow> seed_block_average(const std::vector<CountRow>& rows, int size) {
+CountRows seed_block_average(const CountRows& rows, int size) {
   if (size < 1) throw std::invalid_argument("smooth size must be at least 1 (the seed's check)");
   if (size == 1) return rows;
   const auto blocks = static_cast<long>(std::lround(static_cast<double>(rows.size()) / size)) - 1;
@@ -37,11 +37,10 @@ std::vector<CountRow> seed_block_average(const std::vector<CountRow>& rows, int 
       out[k][static_cast<std::size_t>(c)] = sum / size;
     }
   }
-  return out;
+  return CountRows(std::move(out));
 }
 
-const std::vector<CountRow>& seed_block_average(const std::vector<CountRow>& rows, int size,
-                                                std::vector<CountRow>& averaged) {
+const CountRows& seed_block_average(const CountRows& rows, int size, CountRows& averaged) {
   if (size == 1) return rows;
   averaged = seed_block_average(rows, size);
   return averaged;

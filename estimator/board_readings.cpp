@@ -47,7 +47,7 @@ Vec3 BoardReadings::b_b(const CountRow& row) const {
   return sheet_->mag.to_si(triad(row, LogColumn::kMagX, LogColumn::kMagY, LogColumn::kMagZ));
 }
 
-StaticMeans static_means(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_samples) {
+StaticMeans static_means(const BoardReadings& readings, const CountRows& rows, std::size_t static_samples) {
   StaticMeans means;
   for (std::size_t k = 0; k < static_samples; ++k) {
     means.f_b += readings.f_b(rows[k]);

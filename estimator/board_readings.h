@@ -40,7 +40,7 @@ struct StaticMeans {
   Vec3 f_b = Vec3::Zero();
   Vec3 b_b = Vec3::Zero();
 };
-StaticMeans static_means(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_samples);
+StaticMeans static_means(const BoardReadings& readings, const CountRows& rows, std::size_t static_samples);
 
 // The number of samples in the first `seconds` of a recording of n samples over duration_s;
 // SolveError naming `who` when that is under 10 samples or the whole recording.

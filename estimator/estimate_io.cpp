@@ -1,6 +1,7 @@
 #include "estimator/estimate_io.h"
 
 #include <cmath>
+#include <limits>
 #include <fstream>
 
 #include <fmt/format.h>
@@ -15,16 +16,23 @@ const char* bias_datum_name(BiasDatum datum) { return datum == BiasDatum::kZeroI
 namespace {
 
 nlohmann::ordered_json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
+// A 1-sigma the data did not bound (an axis that never moved between the known positions)
+// is infinite; JSON has no infinity, so it is written as null and read back as infinity.
+nlohmann::ordered_json sigma_json(double s) { return std::isfinite(s) ? nlohmann::ordered_json(s) : nlohmann::ordered_json(nullptr); }
+nlohmann::ordered_json sigma_json(const Vec3& v) { return {sigma_json(v.x()), sigma_json(v.y()), sigma_json(v.z())}; }
+nlohmann::ordered_json sigma_json(const Mat3& m) {
+  return {sigma_json(Vec3(m.row(0))), sigma_json(Vec3(m.row(1))), sigma_json(Vec3(m.row(2)))};
+}
 nlohmann::ordered_json mat_json(const Mat3& m) { return {vec_json(m.row(0)), vec_json(m.row(1)), vec_json(m.row(2))}; }
 
 nlohmann::ordered_json triad_json(const TriadCalibration& t) {
   nlohmann::ordered_json j = {{"bias_counts", vec_json(t.bias_counts)},
-                              {"bias_sigma_counts", vec_json(t.bias_sigma_counts)},
+                              {"bias_sigma_counts", sigma_json(t.bias_sigma_counts)},
                               {"scale_si_per_count", vec_json(t.scale_si_per_count)},
-                              {"scale_sigma_si_per_count", vec_json(t.scale_sigma_si_per_count)},
+                              {"scale_sigma_si_per_count", sigma_json(t.scale_sigma_si_per_count)},
                               {"bias_datum", bias_datum_name(t.datum)}};
   if (t.misalignment) j["misalignment_rad"] = mat_json(*t.misalignment);
-  if (t.misalignment_sigma) j["misalignment_sigma_rad"] = mat_json(*t.misalignment_sigma);
+  if (t.misalignment_sigma) j["misalignment_sigma_rad"] = sigma_json(*t.misalignment_sigma);
   return j;
 }
 
@@ -44,11 +52,26 @@ class Reader {
     if (!j.is_array() || j.size() != 3) fail(field, "expected [x, y, z]");
     return {number(j[0], field + "[0]"), number(j[1], field + "[1]"), number(j[2], field + "[2]")};
   }
-  Mat3 mat(const nlohmann::json& j, const std::string& field) const {
+  Mat3 mat(const nlohmann::json& j, const std::string& field, bool sigmas = false) const {
     if (!j.is_array() || j.size() != 3) fail(field, "expected three rows [[..], [..], [..]]");
     Mat3 m;
-    for (int r = 0; r < 3; ++r) m.row(r) = vec(j[static_cast<std::size_t>(r)], fmt::format("{}[{}]", field, r)).transpose();
+    for (int r = 0; r < 3; ++r) {
+      const auto& row = j[static_cast<std::size_t>(r)];
+      const std::string name = fmt::format("{}[{}]", field, r);
+      m.row(r) = (sigmas ? sigma_vec(row, name) : vec(row, name)).transpose();
+    }
     return m;
+  }
+  // A 1-sigma: a non-negative number, or null for one the data did not bound (infinity).
+  double sigma(const nlohmann::json& j, const std::string& field) const {
+    if (j.is_null()) return std::numeric_limits<double>::infinity();
+    const double s = number(j, field);
+    if (s < 0) fail(field, "a 1-sigma cannot be negative");
+    return s;
+  }
+  Vec3 sigma_vec(const nlohmann::json& j, const std::string& field) const {
+    if (!j.is_array() || j.size() != 3) fail(field, "expected [x, y, z]");
+    return {sigma(j[0], field + "[0]"), sigma(j[1], field + "[1]"), sigma(j[2], field + "[2]")};
   }
   void only_keys(const nlohmann::json& j, const std::string& field, std::initializer_list<const char*> known) const {
     if (!j.is_object()) fail(field, "expected an object");
@@ -70,9 +93,9 @@ class Reader {
       if (!j.contains(required)) fail(field + "." + required, "missing");
     t.bias_counts = vec(j["bias_counts"], field + ".bias_counts");
     t.scale_si_per_count = vec(j["scale_si_per_count"], field + ".scale_si_per_count");
-    if (j.contains("bias_sigma_counts")) t.bias_sigma_counts = vec(j["bias_sigma_counts"], field + ".bias_sigma_counts");
+    if (j.contains("bias_sigma_counts")) t.bias_sigma_counts = sigma_vec(j["bias_sigma_counts"], field + ".bias_sigma_counts");
     if (j.contains("scale_sigma_si_per_count"))
-      t.scale_sigma_si_per_count = vec(j["scale_sigma_si_per_count"], field + ".scale_sigma_si_per_count");
+      t.scale_sigma_si_per_count = sigma_vec(j["scale_sigma_si_per_count"], field + ".scale_sigma_si_per_count");
     if (j.contains("bias_datum")) {
       const auto& d = j["bias_datum"];
       if (d == "zero_input") t.datum = BiasDatum::kZeroInput;
@@ -80,7 +103,7 @@ class Reader {
       else fail(field + ".bias_datum", "expected \"zero_input\" or \"mean_input\"");
     }
     if (j.contains("misalignment_rad")) t.misalignment = mat(j["misalignment_rad"], field + ".misalignment_rad");
-    if (j.contains("misalignment_sigma_rad")) t.misalignment_sigma = mat(j["misalignment_sigma_rad"], field + ".misalignment_sigma_rad");
+    if (j.contains("misalignment_sigma_rad")) t.misalignment_sigma = mat(j["misalignment_sigma_rad"], field + ".misalignment_sigma_rad", true);
     return t;
   }
 
@@ -99,7 +122,7 @@ nlohmann::ordered_json estimate_json(const Estimate& estimate) {
   if (c.gyro) cal["gyro"] = triad_json(*c.gyro);
   if (c.mag) cal["mag"] = triad_json(*c.mag);
   if (c.gravity_n_mps2) cal["gravity_n_mps2"] = vec_json(*c.gravity_n_mps2);
-  if (c.gravity_sigma_n_mps2) cal["gravity_sigma_n_mps2"] = vec_json(*c.gravity_sigma_n_mps2);
+  if (c.gravity_sigma_n_mps2) cal["gravity_sigma_n_mps2"] = sigma_json(*c.gravity_sigma_n_mps2);
   j["calibration"] = cal;
   nlohmann::ordered_json d = nlohmann::ordered_json::object();
   const Diagnostics& g = estimate.diagnostics;
@@ -131,7 +154,7 @@ EstimateFile parse_estimate_json(const nlohmann::json& j, const std::string& fil
     if (c.contains("mag")) out.calibration.mag = r.triad(c["mag"], "calibration.mag");
     if (c.contains("gravity_n_mps2")) out.calibration.gravity_n_mps2 = r.vec(c["gravity_n_mps2"], "calibration.gravity_n_mps2");
     if (c.contains("gravity_sigma_n_mps2"))
-      out.calibration.gravity_sigma_n_mps2 = r.vec(c["gravity_sigma_n_mps2"], "calibration.gravity_sigma_n_mps2");
+      out.calibration.gravity_sigma_n_mps2 = r.sigma_vec(c["gravity_sigma_n_mps2"], "calibration.gravity_sigma_n_mps2");
   }
   if (j.contains("diagnostics")) {
     const auto& d = j["diagnostics"];

@@ -5,7 +5,7 @@
 #include <vector>
 
 #include "common/board_log.h"
-#include "estimator/block_average.h"
+#include "estimator/count_rows.h"
 
 namespace navbench::estimator {
 
@@ -13,19 +13,21 @@ class HeldSamples {
  public:
   void feed(const LogSlot& slot) {
     if (slot.valid) {
-      for (std::size_t c = 0; c < last_valid_.size(); ++c) last_valid_[c] = slot.sample.counts[c];
-      if (!have_valid_)
-        for (auto& row : rows_) row = last_valid_;
+      last_valid_ = slot.sample.counts;
+      if (!have_valid_) rows_.fill(last_valid_);
       have_valid_ = true;
     }
     rows_.push_back(last_valid_);
   }
   bool any_valid() const { return have_valid_; }
-  const std::vector<CountRow>& rows() const { return rows_; }
+  const CountRows& rows() const { return rows_; }
+  // Frees the rows (an estimator's finish() that no longer needs them, before it builds a
+  // track as long).
+  void release() { rows_ = CountRows(); }
 
  private:
-  std::vector<CountRow> rows_;
-  CountRow last_valid_{};
+  CountRows rows_;
+  RawCountRow last_valid_{};
   bool have_valid_ = false;
 };
 

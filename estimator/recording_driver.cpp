@@ -93,6 +93,9 @@ DriverResult run_on_recording(Estimator& estimator, const std::filesystem::path&
     if (k % 65536 == 0) report_reading();
   }
   feed_until(std::numeric_limits<TimeNs>::max());
+  if (reader.report().samples == 0)  // said here, where the file is known, not by the estimator
+    throw InputError((dir / "board.log").string(), 0, "",
+                     fmt::format("holds no valid sample ({} lines, {} of them damaged)", reader.report().lines_read, reader.report().damaged));
   if (progress) progress("reading board.log", 1.0);
   if (progress) progress("estimating", 0.0);
   result.estimate = estimator.finish();

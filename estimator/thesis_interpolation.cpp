@@ -17,7 +17,7 @@ namespace {
 constexpr double kRad = std::numbers::pi / 180.0;
 
 // The seed's attitude: the change of the eq 4.14-4.17 angles since the start, into eq 2.4.
-std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const std::vector<CountRow>& rows) {
+std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const CountRows& rows) {
   const SeedAngles start = seed_magnetometer_angles(readings.b_b(rows.front()));
   std::vector<Quat> out;
   out.reserve(rows.size());
@@ -29,7 +29,7 @@ std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const std:
   return out;
 }
 
-std::vector<Quat> filter_attitudes(const BoardReadings& readings, const std::vector<CountRow>& rows, std::size_t static_n,
+std::vector<Quat> filter_attitudes(const BoardReadings& readings, const CountRows& rows, std::size_t static_n,
                                    double dt_s, AttitudeFilterGains gains) {
   const StaticMeans at_rest = static_means(readings, rows, static_n);
   AttitudeFilter filter(at_rest.f_b, at_rest.b_b, readings.omega_b(rows.front()), gains);
@@ -107,7 +107,7 @@ double ThesisInterpolation::heading_of_start(const KnownPositions& known, const 
   return std::remainder(std::atan2(to_fix.y(), to_fix.x()) - axis_in_board, 2.0 * std::numbers::pi);
 }
 
-std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const {
+std::vector<Quat> ThesisInterpolation::attitudes(const CountRows& rows, double dt_s, std::size_t static_n) const {
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
   if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
   return filter_attitudes(readings, rows, static_n, dt_s, {options_.tilt_time_s, 1.0, options_.field_time_s});
@@ -115,8 +115,8 @@ std::vector<Quat> ThesisInterpolation::attitudes(const std::vector<CountRow>& ro
 
 Estimate ThesisInterpolation::finish() {
   if (!samples_.any_valid()) throw SolveError(fmt::format("{}: the board log holds no valid sample", name_));
-  std::vector<CountRow> averaged;
-  const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
+  CountRows averaged;
+  const CountRows& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   InterpolationProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
   pb.dt_s = SampleClock(session_.duration_s, samples_.rows().size()).dt_s() * options_.smooth;

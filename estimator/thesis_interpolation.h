@@ -64,7 +64,7 @@ class ThesisInterpolation final : public Estimator {
 
  private:
   double heading_of_start(const KnownPositions& known, const StaticMeans& at_rest) const;
-  std::vector<Quat> attitudes(const std::vector<CountRow>& rows, double dt_s, std::size_t static_n) const;
+  std::vector<Quat> attitudes(const CountRows& rows, double dt_s, std::size_t static_n) const;
   std::string name_;
   bool free_board_;
   Integration integration_;

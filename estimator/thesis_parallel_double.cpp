@@ -37,8 +37,12 @@ void ThesisParallelDouble::feed_gnss(const GnssPosition& fix) {
 
 Estimate ThesisParallelDouble::finish() {
   if (!samples_.any_valid()) throw SolveError("the board log holds no valid sample");
-  std::vector<CountRow> averaged;
-  const std::vector<CountRow>& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
+  // the static start over the samples as logged: the seed's smoothing leaves too few in a 1 s start
+  const auto& logged = samples_.rows();
+  const std::size_t static_n = static_start_samples(logged.size(), session_.duration_s, options_.static_start_s, "thesis-parallel-double");
+  const StaticMeans at_rest = static_means(BoardReadings(sheet_, Vec3::Zero()), logged, static_n);
+  CountRows averaged;
+  const CountRows& rows = seed_block_average(samples_.rows(), options_.smooth, averaged);
   ParallelDoubleProblem pb;
   // the log has no timestamps: dt = duration / number of samples (Listing B.4)
   pb.dt_s = SampleClock(session_.duration_s, samples_.rows().size()).dt_s() * options_.smooth;
@@ -53,12 +57,12 @@ Estimate ThesisParallelDouble::finish() {
     }
     pb.counts.push_back(a);
   }
+  // the rows are in pb.counts now: freed before the track, which is as long (a 10.5 h log's
+  // estimate fits in 300 MB only so)
+  averaged = CountRows();
+  samples_.release();
   KnownPositions known = known_positions(references_, gnss_, "thesis-parallel-double");
   // solved in the board's start frame: the board keeps its attitude, so its axes are that frame's
-  // (over the samples as logged: the seed's smoothing leaves too few in a 1 s static start)
-  const auto& logged = samples_.rows();
-  const std::size_t static_n = static_start_samples(logged.size(), session_.duration_s, options_.static_start_s, "thesis-parallel-double");
-  const StaticMeans at_rest = static_means(BoardReadings(sheet_, Vec3::Zero()), logged, static_n);
   const StartFrame frame(known.start_n, options_.known_positions_in_board_frame
                                             ? 0.0
                                             : start_heading_rad(at_rest.f_b, at_rest.b_b, session_, false));
@@ -68,6 +72,7 @@ Estimate ThesisParallelDouble::finish() {
   pb.fixes = std::move(known.fixes);
 
   const ParallelDoubleSolution solution = solve_parallel_double(pb, options_.solver);
+  std::vector<Vec3>().swap(pb.counts);
   Estimate estimate;
   Track& track = estimate.smoothed.emplace();  // through every fix: an interpolation
   track.samples.reserve(solution.path_n.size());

@@ -17,7 +17,6 @@
 namespace navbench::sim {
 namespace {
 
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 constexpr double kTorsoTrackingHz = 4.0;  // bandwidth of the torso's tracking loop (Hz)
 
 constexpr int kWristDofs = kMountDofs;
@@ -223,6 +222,7 @@ Truth simulate_carrier(const PhysicsSpec& spec, const PlatformMotion& platform, 
       const CarrierReference& r = cached.at(d->time);
       controller.apply(m, d, r);
       mj_step2(m, d);
+      check_mujoco_warnings(d);
       // after mj_step2 every sensor describes the state at t_ns (before the integration)
       truth.samples.push_back(reader.read(d, t_ns, r));
     }
@@ -236,7 +236,11 @@ Truth simulate_carrier(const PhysicsSpec& spec, const PlatformMotion& platform, 
   for (std::size_t n = 0; n <= steps; ++n) {
     const TimeNs t_ns = static_cast<TimeNs>(n) * dt_ns;
     stepper.evaluate();
+    check_mujoco_warnings(d);
     truth.samples.push_back(reader.read(d, t_ns, cached.at(d->time)));
+    if (!truth.samples.back().p_n.allFinite() || !truth.samples.back().f_b.allFinite())
+      throw std::runtime_error(fmt::format("the physics diverged at t = {:.3f} s: the scenario asks for motion the model cannot follow",
+                                           to_seconds(t_ns)));
     if (n < steps) stepper.step(to_seconds(dt_ns), to_seconds(t_ns + dt_ns));
   }
   return truth;

@@ -1,5 +1,7 @@
 #include "sim/mujoco_model.h"
 
+#include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <mutex>
 #include <stdexcept>
@@ -7,6 +9,36 @@
 #include <fmt/format.h>
 
 namespace navbench::sim {
+namespace {
+
+// MuJoCo's default handlers append to MUJOCO_LOG.TXT in the current directory (a user's
+// folder) and, for errors, exit. Warnings go to stderr instead; the simulation then stops
+// with an error of its own (check_mujoco_warnings). An error (MuJoCo's own bug or memory
+// exhausted) cannot be thrown through MuJoCo's C frames, so it is said and the process ends.
+extern "C" void on_mujoco_warning(const char* message) { std::fprintf(stderr, "navbench: MuJoCo warning: %s\n", message); }
+extern "C" void on_mujoco_error(const char* message) {
+  std::fprintf(stderr, "navbench: MuJoCo error: %s\n", message);
+  std::fflush(stderr);
+  std::_Exit(1);
+}
+
+}  // namespace
+
+void install_mujoco_handlers() {
+  static std::once_flag once;
+  std::call_once(once, [] {
+    mju_user_warning = on_mujoco_warning;
+    mju_user_error = on_mujoco_error;
+  });
+}
+
+void check_mujoco_warnings(const mjData* d) {
+  for (int w : {mjWARN_BADQPOS, mjWARN_BADQVEL, mjWARN_BADQACC, mjWARN_BADCTRL, mjWARN_INERTIA})
+    if (d->warning[w].number > 0)
+      throw std::runtime_error(fmt::format("the physics became unstable at t = {:.3f} s (MuJoCo warning {}, at index {}): "
+                                           "the scenario asks for motion the model cannot follow",
+                                           d->time, w, d->warning[w].lastinfo));
+}
 
 ModelPtr load_mjcf_string(const std::string& xml, const std::string& virtual_name) {
   // mjVFS holds the file table inline (about 2 MB): keep it on the heap.
@@ -16,6 +48,7 @@ ModelPtr load_mjcf_string(const std::string& xml, const std::string& virtual_nam
     throw std::runtime_error("MuJoCo VFS: cannot create " + virtual_name);
   const int index = mj_findFileVFS(vfs.get(), virtual_name.c_str());
   std::memcpy(vfs->filedata[index], xml.data(), xml.size());
+  install_mujoco_handlers();
   char error[1024] = "";
   // the MJCF parser keeps global state (the "last XML" model): one load at a time
   static std::mutex parser_mutex;

@@ -17,6 +17,13 @@ struct DataDeleter {
 using ModelPtr = std::unique_ptr<mjModel, ModelDeleter>;
 using DataPtr = std::unique_ptr<mjData, DataDeleter>;
 
+// Routes MuJoCo's warnings to stderr and its errors to stderr and exit code 1, never to
+// MUJOCO_LOG.TXT in the current directory. load_mjcf_string installs them (once).
+void install_mujoco_handlers();
+// Throws when MuJoCo flagged a bad number or a singular inertia in d: it would otherwise
+// reset the state (mj_checkAcc) and the truth would silently jump.
+void check_mujoco_warnings(const mjData* d);
+
 // Compiles an MJCF document; throws std::runtime_error with MuJoCo's message on failure.
 ModelPtr load_mjcf_string(const std::string& xml, const std::string& virtual_name);
 

@@ -191,6 +191,10 @@ struct PhysicsSpec {
 
 // Checks what the declaration's ranges cannot (platform and hold names, leg and route
 // timing, ambient times); errors name the file, line and key. root: the scenario file's YAML.
+// The most truth a simulation may hold in memory at its physics step (GB): 8 GB, a third of
+// the 24 GB machines the bench runs on, is 10.5 hours at the 5 ms step with room to spare.
+inline constexpr double kMaxTruthMemoryGb = 8.0;
+
 void validate_physics(const PhysicsSpec& physics, const YAML::Node& root);
 
 }  // namespace navbench::sim

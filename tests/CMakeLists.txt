@@ -23,7 +23,8 @@ navbench_test(test_sim
   sim/path_test.cpp
   sim/rk4_stepper_test.cpp
   sim/route_test.cpp
-  sim/carrier_test.cpp)
+  sim/carrier_test.cpp
+  sim/mujoco_model_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/gnss_receiver_test.cpp
@@ -56,6 +57,7 @@ navbench_test(test_bench
   bench/gate_test.cpp
   bench/external_test.cpp
   bench/shard_test.cpp
+  bench/resume_test.cpp
   bench/report_test.cpp
   bench/detection_metrics_test.cpp
   bench/allan_test.cpp
@@ -84,3 +86,7 @@ add_test(NAME Layers.CleanEstimatorConfigures
           -DNAVBENCH_SOURCE_DIR=${NAVBENCH_SOURCE_DIR} -DPROBE_LEAK=OFF)
 add_test(NAME Layers.EstimatorSourcesIncludeNoTruthHeader
   COMMAND ${CMAKE_COMMAND} -DNAVBENCH_SOURCE_DIR=${NAVBENCH_SOURCE_DIR} -P ${CMAKE_CURRENT_SOURCE_DIR}/layers/check_includes.cmake)
+
+if(NAVBENCH_BUILD_FUZZERS)
+  add_subdirectory(fuzz)
+endif()

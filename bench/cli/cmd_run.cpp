@@ -1,3 +1,4 @@
+#include <csignal>
 #include <iostream>
 #include <cmath>
 #include <filesystem>
@@ -11,6 +12,8 @@
 #include "common/data_paths.h"
 #include "common/error.h"
 #include "bench/gate.h"
+#include "bench/interrupt.h"
+#include "bench/run_marker.h"
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"
 #include "estimator/registry.h"
@@ -73,6 +76,62 @@ int run_real_data_suite(const Options& opt, const std::string& suite) {
   return opt.check && !result.problems.empty() ? 1 : 0;
 }
 
+// Runs the plan into out (marked incomplete until its last output is in place), then the
+// real-data suites when asked; SIGINT/SIGTERM stop it with the finished jobs kept.
+template <class Options>
+int execute_run(const bench::RunMarker& run, const std::filesystem::path& out, const Options& opt, bool resuming) {
+  bench::SuiteOptions so;
+  so.plan = run.plan;
+  so.external = run.external;
+  so.out = out;
+  so.threads = opt.threads;
+  so.quiet = opt.quiet;
+  so.shard_index = run.shard.first;
+  so.shard_count = run.shard.second;
+  so.resume = resuming;
+  bench::install_interrupt_handlers();
+  if (!resuming) bench::begin_run(out, run);
+  try {
+    const auto result = bench::run_suite(so);
+    std::vector<realdata::RealSuiteResult> real;
+    Options with_real = opt;
+    with_real.real_data = run.real_data;
+    if (!run.real_data.empty())
+      for (const auto& suite_name : realdata::real_suites()) {
+        bench::throw_if_interrupted();
+        real.push_back(run_real_suite_into(with_real, suite_name, so.out / suite_name));
+      }
+    bench::throw_if_interrupted();
+    bench::OutputOptions oo{so.out, run.check, run.update_baseline, run.baseline, opt.timing, so.threads, true, {}};
+    for (const auto& r : real) oo.extra_sections.push_back(realdata::real_report_page(r));
+    int code = bench::write_outputs(result, oo);
+    bench::finish_run(out);
+    for (const auto& r : real) {
+      std::cout << realdata::real_suite_table(r, true);
+      if (run.check && !r.problems.empty()) code = 1;
+    }
+    return code;
+  } catch (const bench::Interrupted& e) {
+    std::cerr << fmt::format("\nnavbench: interrupted ({}): {}.\nThe run is incomplete ({}); complete it with:\n  navbench run --resume {}\n",
+                             bench::interrupt_signal() == SIGTERM ? "SIGTERM" : "SIGINT", e.what(),
+                             bench::run_marker_path(out).string(), out.string());
+    return 128 + (bench::interrupt_signal() > 0 ? bench::interrupt_signal() : SIGINT);
+  }
+}
+
+// --resume OUT: the plan and options from OUT's marker, read from the folder the run started in.
+template <class Options>
+int resume_run(const Options& opt) {
+  const auto out = std::filesystem::absolute(opt.resume);
+  const bench::RunMarker run = bench::read_run_marker(out);
+  std::error_code ec;
+  std::filesystem::current_path(run.cwd, ec);
+  if (ec)
+    throw InputError(bench::run_marker_path(out).string(), 0, "cwd",
+                     fmt::format("the run started in {}, which cannot be entered: {}", run.cwd.string(), ec.message()));
+  return execute_run(run, out, opt, true);
+}
+
 }  // namespace
 
 void add_run(CLI::App& app, Action& action) {
@@ -80,7 +139,7 @@ void add_run(CLI::App& app, Action& action) {
     std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
     double turn_deg = 0.0;
-    std::string move_to, real_data;
+    std::string move_to, real_data, resume;
     double estimator_timeout_s = 300;
     bool quiet = false, check = false, update_baseline = false, timing = false, seeds_mismatch_ok = false;
   };
@@ -116,36 +175,49 @@ void add_run(CLI::App& app, Action& action) {
                   "score as it does unturned")
       ->check(CLI::Range(-360.0, 360.0));
   sub->add_option("--move-to", opt->move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
-  sub->callback([opt, &action, scenarios, seeds] {
+  auto* resume = sub->add_option("--resume", opt->resume,
+                                 "complete the interrupted run in this folder (its plan and options come from the folder's "
+                                 "run-incomplete.json; finished jobs are kept)")
+                     ->excludes(suite)
+                     ->excludes(scenarios);
+  for (const char* plan_option : {"--estimators", "--estimator-cmd", "--estimator-name", "--estimator-timeout", "--seeds", "--shard",
+                                  "--out", "--check", "--update-baseline", "--baseline", "--turn-deg", "--move-to", "--real-data",
+                                  "--seeds-mismatch-ok"})
+    resume->excludes(sub->get_option(plan_option));
+  sub->callback([opt, &action, scenarios, seeds, resume] {
+    if (resume->count() > 0) {
+      action = [opt] { return resume_run(*opt); };
+      return;
+    }
     const auto [shard_k, shard_n] = opt->shard.empty() ? std::pair{1, 1} : parse_shard(opt->shard);
     const std::optional<std::pair<double, double>> move_to =
         opt->move_to.empty() ? std::nullopt : std::optional(parse_lat_lon(opt->move_to));
     const bool scenarios_given = scenarios->count() > 0, seeds_given = seeds->count() > 0;
     action = [opt, shard_k = shard_k, shard_n = shard_n, move_to, scenarios_given, seeds_given] {
       if (realdata::is_real_suite(opt->suite)) return run_real_data_suite(*opt, opt->suite);
-      bench::SuiteOptions so;
+      bench::RunMarker run;
       if (scenarios_given && split_list(opt->scenarios).empty())
         throw InputError("--scenarios names no scenario (give NAME[,NAME...], or --suite)");
-      so.plan.scenarios = scenarios_given ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
+      run.plan.scenarios = scenarios_given ? split_list(opt->scenarios) : bench::load_suite(opt->suite.empty() ? "standard" : opt->suite);
       const bool builtin_default = opt->estimators.empty() && opt->estimator_cmd.empty();
-      so.plan.estimators = builtin_default ? estimator::default_estimators() : split_list(opt->estimators);
-      for (const auto& e : so.plan.estimators) estimator::make_estimator(e);  // unknown names fail before any work
+      run.plan.estimators = builtin_default ? estimator::default_estimators() : split_list(opt->estimators);
+      for (const auto& e : run.plan.estimators) estimator::make_estimator(e);  // unknown names fail before any work
       if (!opt->estimator_cmd.empty()) {
         for (const auto& builtin : estimator::list_estimators())
           if (builtin.name == opt->estimator_name)
             throw InputError("--estimator-name '" + opt->estimator_name +
                              "' is a built-in estimator's name: the external program's results would pass for its");
-        so.external = bench::ExternalEstimator{opt->estimator_name, opt->estimator_cmd, opt->estimator_timeout_s};
-        so.plan.estimators.push_back(opt->estimator_name);
+        run.external = bench::ExternalEstimator{opt->estimator_name, opt->estimator_cmd, opt->estimator_timeout_s};
+        run.plan.estimators.push_back(opt->estimator_name);
       }
-      for (const auto& s : so.plan.scenarios) bench::load_scenario(s);  // bad scenario files fail before any work
-      so.plan.seeds = opt->seeds;
+      for (const auto& s : run.plan.scenarios) bench::load_scenario(s);  // bad scenario files fail before any work
+      run.plan.seeds = opt->seeds;
       if (opt->check && !opt->update_baseline) {
         // the baseline is read before any work: a bad file, or medians over another number
         // of seeds (which differ by chance), is said at once, not after the whole run
         const auto path = opt->baseline.empty() ? bench::default_baseline_path() : std::filesystem::path(opt->baseline);
         const bench::Baseline baseline = bench::read_baseline(path);
-        if (!seeds_given && baseline.seeds > 0) so.plan.seeds = baseline.seeds;
+        if (!seeds_given && baseline.seeds > 0) run.plan.seeds = baseline.seeds;
         if (seeds_given && baseline.seeds > 0 && baseline.seeds != opt->seeds && !opt->seeds_mismatch_ok)
           throw InputError(path.string(), 0, "seeds",
                            fmt::format("the baseline's medians are over {} seeds and --seeds is {}: medians over another number "
@@ -153,25 +225,15 @@ void add_run(CLI::App& app, Action& action) {
                                        "or --seeds-mismatch-ok to gate anyway",
                                        baseline.seeds, opt->seeds, baseline.seeds));
       }
-      so.plan.turn_deg = opt->turn_deg;
-      so.plan.move_to = move_to;
-      so.out = opt->out;
-      so.threads = opt->threads;
-      so.quiet = opt->quiet;
-      so.shard_index = shard_k;
-      so.shard_count = shard_n;
-      const auto result = bench::run_suite(so);
-      std::vector<realdata::RealSuiteResult> real;
-      if (!opt->real_data.empty())
-        for (const auto& suite_name : realdata::real_suites()) real.push_back(run_real_suite_into(*opt, suite_name, so.out / suite_name));
-      bench::OutputOptions oo{so.out, opt->check, opt->update_baseline, opt->baseline, opt->timing, so.threads, true, {}};
-      for (const auto& r : real) oo.extra_sections.push_back(realdata::real_report_page(r));
-      int code = bench::write_outputs(result, oo);
-      for (const auto& r : real) {
-        std::cout << realdata::real_suite_table(r, true);
-        if (opt->check && !r.problems.empty()) code = 1;
-      }
-      return code;
+      run.plan.turn_deg = opt->turn_deg;
+      run.plan.move_to = move_to;
+      run.shard = {shard_k, shard_n};
+      run.check = opt->check;
+      run.update_baseline = opt->update_baseline;
+      run.baseline = opt->baseline;
+      run.real_data = opt->real_data;
+      run.cwd = std::filesystem::current_path();
+      return execute_run(run, opt->out, *opt, false);
     };
   });
 }

@@ -87,7 +87,7 @@ void MadgwickReference::update(const Vec3& omega_b_rads, const Vec3& f_b, const 
 Quat MadgwickReference::q_nb_enu() const {
   // NWU to ENU: 90 degrees about up, left-multiplied
   const Quat nwu_to_enu(Eigen::AngleAxisd(std::numbers::pi / 2.0, Vec3::UnitZ()));
-  return (nwu_to_enu * Quat(q_[0], q_[1], q_[2], q_[3])).normalized();
+  return (nwu_to_enu * Quat(static_cast<double>(q_[0]), static_cast<double>(q_[1]), static_cast<double>(q_[2]), static_cast<double>(q_[3]))).normalized();
 }
 
 }  // namespace navbench::estimator

@@ -10,7 +10,7 @@
 
 namespace navbench::estimator::ins {
 
-Readings board_readings(const BoardDatasheet& sheet, const std::vector<CountRow>& rows) {
+Readings board_readings(const BoardDatasheet& sheet, const CountRows& rows) {
   const BoardReadings nominal(sheet, sheet.gyro.zero_counts);
   Readings r;
   r.imu.reserve(rows.size());

@@ -18,7 +18,7 @@ struct Readings {
   std::vector<ImuReading> imu;
   std::vector<Vec3> b_b;  // field (uT)
 };
-Readings board_readings(const BoardDatasheet& sheet, const std::vector<CountRow>& rows);
+Readings board_readings(const BoardDatasheet& sheet, const CountRows& rows);
 
 // Means and white noise of the static start.
 struct StaticStart {

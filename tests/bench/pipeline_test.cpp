@@ -8,6 +8,7 @@
 #include <utility>
 #include <vector>
 
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
@@ -254,6 +255,57 @@ TEST(Pipeline, InconsistentRecordingsAreRefusedWithTheFileAndField) {
   j["duration_s"] = "38";
   write_file_atomic(rec / "recording.json", j.dump());
   EXPECT_NE(estimate_error().find("field 'duration_s': expected a number"), std::string::npos);
+}
+
+}  // namespace
+}  // namespace navbench
+
+namespace navbench {
+namespace {
+
+// A full disk, played by a file-size limit (writes past it fail with EFBIG; SIGXFSZ is
+// ignored): simulate fails naming the file, and the folder keeps the earlier recording
+// whole instead of a half-written one that later commands would accept.
+TEST(Pipeline, AFullDiskLeavesTheEarlierRecordingWholeAndNoPartialFolder) {
+  const auto dir = testing::fresh_dir("full_disk");
+  ASSERT_EQ(testing::run_navbench("simulate --scenario thesis_out_and_back --seed 7 --out " + dir.string()).exit_code, 0);
+  const std::string board_log = testing::read_file(dir / "recording/board.log"), truth = testing::read_file(dir / "answer/truth.csv");
+  const std::string command = fmt::format("sh -c \"trap '' XFSZ; ulimit -f 256; exec {} simulate --scenario thesis_out_and_back --seed 8 --out {}\" 2>&1",
+                                          NAVBENCH_CLI, dir.string());
+  FILE* pipe = popen(command.c_str(), "r");
+  ASSERT_NE(pipe, nullptr);
+  std::string said;
+  for (char buffer[512]; std::fgets(buffer, sizeof buffer, pipe);) said += buffer;
+  const int status = pclose(pipe);
+  EXPECT_EQ(WEXITSTATUS(status), 1) << said;
+  EXPECT_NE(said.find("write failed"), std::string::npos) << said;
+  EXPECT_EQ(testing::read_file(dir / "recording/board.log"), board_log);
+  EXPECT_EQ(testing::read_file(dir / "answer/truth.csv"), truth);
+  for (const auto& entry : std::filesystem::directory_iterator(dir))
+    EXPECT_TRUE(entry.path().filename() == "recording" || entry.path().filename() == "answer") << entry.path() << " left behind";
+}
+
+}  // namespace
+}  // namespace navbench
+
+namespace navbench {
+namespace {
+
+// An empty board log, and one whose every line is damaged: the error names the file.
+TEST(Pipeline, ABoardLogWithNoValidSampleIsNamed) {
+  const auto dir = testing::fresh_dir("no_valid_sample");
+  ASSERT_EQ(testing::run_navbench("simulate --scenario thesis_out_and_back --out " + (dir / "sim").string()).exit_code, 0);
+  const auto log_file = dir / "sim/recording/board.log";
+  const std::string good = testing::read_file(log_file);
+  std::string damaged;
+  for (char c : good) damaged += (c == '\r' || c == '\n') ? c : 'z';  // every line kept, none readable
+  for (const auto& [name, content] : {std::pair{"empty", std::string()}, std::pair{"damaged", damaged}}) {
+    write_file_atomic(log_file, content);
+    const auto r = testing::run_navbench("estimate --in " + (dir / "sim").string() + " --estimator thesis-parallel-double --out " +
+                                         (dir / name).string());
+    EXPECT_EQ(r.exit_code, 1) << name << ": " << r.output;
+    EXPECT_NE(r.output.find(log_file.string() + ": holds no valid sample"), std::string::npos) << name << ": " << r.output;
+  }
 }
 
 }  // namespace

@@ -32,6 +32,15 @@ TEST(Scenario, AnEmptyFileIsRefusedNotSimulatedWithDefaults) {
     EXPECT_NE(load_error(text).find("the scenario file is empty"), std::string::npos) << "'" << text << "'";
 }
 
+// The documented maximum duration at the default physics step would hold 32 GB of truth:
+// refused at load, naming the field and the memory, instead of a std::bad_alloc mid-run.
+TEST(Scenario, ARecordingTooLongToHoldIsRefusedWithItsMemory) {
+  const std::string e = load_error("duration_s: 1000000\nplatform: trolley\n");
+  EXPECT_NE(e.find("field 'duration_s'"), std::string::npos) << e;
+  EXPECT_NE(e.find("GB of truth in memory"), std::string::npos) << e;
+  EXPECT_EQ(load_error("duration_s: 37800\nplatform: trolley\n"), "");  // 10.5 h: the seed's longest log
+}
+
 TEST(Scenario, UnknownKeyNamesFileLineAndKey) {
   const std::string e = load_error("duration_s: 10\npath:\n  start: [0, 0, 0]\n  legz: []\n");
   EXPECT_NE(e.find("navbench_bad_scenario.yaml:4: field 'path.legz': unknown key"), std::string::npos) << e;

@@ -1,5 +1,8 @@
 #include "estimator/block_average.h"
 
+#include <cstdint>
+#include <vector>
+
 #include <gtest/gtest.h>
 
 namespace navbench::estimator {
@@ -15,8 +18,12 @@ TEST(BlockAverage, MovingAverageMatchesMatlabSmooth) {
 }
 
 TEST(BlockAverage, KeepsRoundNOverSizeMinusOneBlocks) {
-  std::vector<CountRow> rows(10);
-  for (std::size_t i = 0; i < rows.size(); ++i) rows[i].fill(static_cast<double>(i));
+  CountRows rows;  // raw codes, as a board log holds them
+  for (std::size_t i = 0; i < 10; ++i) {
+    RawCountRow row;
+    row.fill(static_cast<std::uint16_t>(i));
+    rows.push_back(row);
+  }
   const auto out = seed_block_average(rows, 3);
   ASSERT_EQ(out.size(), 2u);  // round(10 / 3) - 1
   // linear data is unchanged by the moving average; block means of 0..2 and 3..5
@@ -24,6 +31,26 @@ TEST(BlockAverage, KeepsRoundNOverSizeMinusOneBlocks) {
   EXPECT_DOUBLE_EQ(out[1][5], 4.0);
   EXPECT_EQ(seed_block_average(rows, 1).size(), rows.size());
   EXPECT_THROW(seed_block_average(rows, 0), std::invalid_argument);
+}
+
+// Rows kept as 16-bit codes read back as the doubles they are; block means are fractional.
+TEST(CountRows, RawCodesReadAsDoublesAndAveragesKeepTheirFractions) {
+  CountRows rows;
+  RawCountRow a{}, b{};
+  a.fill(4095);
+  b.fill(4094);
+  rows.push_back(b);
+  rows.fill(a);  // damaged lines before the first good one take it
+  rows.push_back(b);
+  rows.push_back(a);
+  ASSERT_EQ(rows.size(), 3u);
+  EXPECT_DOUBLE_EQ(rows[0][3], 4095.0);
+  EXPECT_DOUBLE_EQ(rows[1][11], 4094.0);
+  double sum = 0;
+  for (const auto& row : rows) sum += row[0];
+  EXPECT_DOUBLE_EQ(sum, 4095.0 + 4094.0 + 4095.0);
+  const CountRows averaged(std::vector<CountRow>{CountRow{0.25}});
+  EXPECT_DOUBLE_EQ(averaged[0][0], 0.25);
 }
 
 }  // namespace

@@ -1,4 +1,7 @@
 // estimate.json: the typed estimate round-trips, and malformed files name the field.
+#include <cmath>
+#include <limits>
+
 #include <gtest/gtest.h>
 
 #include "common/error.h"
@@ -41,6 +44,21 @@ TEST(EstimateIo, TheTypedEstimateRoundTripsThroughJson) {
   EXPECT_FALSE(*back.diagnostics.converged);
   EXPECT_DOUBLE_EQ(*back.diagnostics.start_heading_deg, 91.5);
   EXPECT_FALSE(back.diagnostics.cost);
+}
+
+// An axis that never moved between the known positions leaves its scale unbounded: the
+// estimate writes it (null) and reads it back (infinite), as a 10.5 h trolley log showed.
+TEST(EstimateIo, AnUnboundedSigmaRoundTripsAsNull) {
+  Estimate e = example();
+  e.calibration.accel->scale_sigma_si_per_count.z() = std::numeric_limits<double>::infinity();
+  const auto j = nlohmann::json::parse(estimate_json(e).dump());
+  EXPECT_TRUE(j["calibration"]["accel"]["scale_sigma_si_per_count"][2].is_null());
+  const EstimateFile back = parse_estimate_json(j, "estimate.json");
+  EXPECT_TRUE(std::isinf(back.calibration.accel->scale_sigma_si_per_count.z()));
+  EXPECT_DOUBLE_EQ(back.calibration.accel->scale_sigma_si_per_count.x(), 1e-4);
+  auto negative = j;
+  negative["calibration"]["accel"]["bias_sigma_counts"][0] = -1.0;
+  EXPECT_THROW(parse_estimate_json(negative, "estimate.json"), InputError);
 }
 
 TEST(EstimateIo, ACausalOnlyEstimateSaysSo) {
