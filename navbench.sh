@@ -4,7 +4,9 @@
 #                                                (10 seeds, gated on bench/baseline.json), then
 #                                                the real-data suites (../shared/data);
 #                                                options given replace those defaults
-#   ./navbench.sh test                           build (Release) and run the tests
+#   ./navbench.sh test                           build (Release) and run the tests, then the tests
+#                                                again under ASan+UBSan and the fuzzers (Clang,
+#                                                build-sanitized/; NAVBENCH_SANITIZERS=0 skips)
 # Missing Debian packages (cmake/packages.txt) are installed with apt-get first.
 set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")" && pwd)
@@ -52,6 +54,9 @@ case "$cmd" in
     install_missing_packages
     configure_and_build
     ctest --test-dir "$build" --output-on-failure -j "$jobs"
+    if [[ "${NAVBENCH_SANITIZERS:-1}" != 0 ]]; then
+      "$here/cmake/sanitized_tests.sh" "${NAVBENCH_SANITIZED_BUILD_DIR:-$here/build-sanitized}"
+    fi
     ;;
   *)
     echo "usage: ./navbench.sh suite [run options] | ./navbench.sh test" >&2
