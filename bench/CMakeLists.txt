@@ -11,6 +11,7 @@ add_library(navbench_bench
   scoreboard.cpp
   suite_runner.cpp
   run_marker.cpp
+  results_io.cpp
   interrupt.cpp
   external_estimator.cpp
   gate.cpp

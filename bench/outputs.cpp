@@ -8,6 +8,7 @@
 #include "bench/gate.h"
 #include "bench/headline.h"
 #include "bench/report.h"
+#include "bench/results_io.h"
 #include "bench/scoreboard.h"
 #include "common/atomic_file.h"
 

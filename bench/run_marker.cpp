@@ -4,6 +4,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/results_io.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
 

@@ -22,6 +22,7 @@
 
 #include "bench/interrupt.h"
 #include "bench/pipeline.h"
+#include "bench/results_io.h"
 #include "common/atomic_file.h"
 #include "bench/scenario_transform.h"
 #include "common/error.h"
@@ -62,68 +63,8 @@ class Progress {
   bool enabled_;
 };
 
-nlohmann::ordered_json run_json(const RunResult& r) {
-  nlohmann::ordered_json j = {{"scenario", r.scenario}, {"estimator", r.estimator}, {"seed", r.seed}, {"track", r.track}};
-  if (r.error.empty())
-    j["metrics"] = metrics_json(r.metrics);  // NaN (undefined metric) is written as null
-  else
-    j["error"] = r.error;
-  return j;
-}
-
-// nlohmann writes doubles in their shortest round-trip form: a run read back equals the run
-RunResult run_from_json(const nlohmann::ordered_json& r) {
-  RunResult run{r.at("scenario").get<std::string>(), r.at("estimator").get<std::string>(),
-                r.at("seed").get<std::uint64_t>(), {}, r.value("error", std::string()), r.value("track", std::string("smoothed"))};
-  if (r.contains("metrics"))
-    for (const auto& [name, value] : r.at("metrics").items())
-      run.metrics.emplace_back(name, value.is_null() ? std::numeric_limits<double>::quiet_NaN() : value.get<double>());
-  return run;
-}
-
-nlohmann::ordered_json timing_of_job_json(const JobTiming& t) {
-  return {{"scenario", t.scenario}, {"seed", t.seed}, {"samples", t.samples}, {"simulated_s", t.duration_s},
-          {"physics_s", t.physics_s}, {"sensors_s", t.sensors_s}, {"write_s", t.write_s},
-          {"estimate_s", t.estimate_s}, {"score_s", t.score_s}};
-}
-
-JobTiming job_timing_from_json(const nlohmann::ordered_json& j) {
-  return {j.at("scenario").get<std::string>(), j.at("seed").get<std::uint64_t>(), j.at("simulated_s").get<double>(),
-          j.at("physics_s").get<double>(), j.at("sensors_s").get<double>(), j.at("write_s").get<double>(),
-          j.at("estimate_s").get<double>(), j.at("score_s").get<double>(), j.at("samples").get<long>()};
-}
-
 std::filesystem::path job_dir(const SuiteOptions& options, const Job& job) {
   return options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
-}
-
-// A finished job's results, written last in its folder: what --resume keeps instead of
-// running the job again. It names the plan it belongs to, so a job of another run in the
-// same folder is never taken for one of this run.
-void write_job_file(const SuiteOptions& options, const Job& job, const std::vector<RunResult>& runs, const JobTiming& timing) {
-  nlohmann::ordered_json list = nlohmann::ordered_json::array();
-  for (const auto& r : runs) list.push_back(run_json(r));
-  const nlohmann::ordered_json j = {{"plan", plan_to_json(options.plan)}, {"scenario", job.scenario.name}, {"seed", job.seed},
-                                    {"runs", list}, {"timing", timing_of_job_json(timing)}};
-  write_file_atomic(job_dir(options, job) / "job.json", j.dump(1) + "\n");
-}
-
-// The job's results when an earlier, interrupted run of the same plan finished it.
-bool read_finished_job(const SuiteOptions& options, const Job& job, std::vector<RunResult>& runs, JobTiming& timing) {
-  const auto path = job_dir(options, job) / "job.json";
-  std::ifstream in(path);
-  if (!in) return false;
-  try {
-    const auto j = nlohmann::ordered_json::parse(in);
-    if (j.at("plan") != plan_to_json(options.plan) || j.at("scenario") != job.scenario.name || j.at("seed") != job.seed) return false;
-    std::vector<RunResult> read;
-    for (const auto& r : j.at("runs")) read.push_back(run_from_json(r));
-    timing = job_timing_from_json(j.at("timing"));
-    runs = std::move(read);
-    return true;
-  } catch (const nlohmann::ordered_json::exception&) {
-    return false;  // a damaged file (the disk filled while it was written): run the job again
-  }
 }
 
 void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>& runs, JobTiming& timing) {
@@ -162,7 +103,16 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
       runs.push_back(std::move(scored));
     }
   }
-  write_job_file(options, job, runs, timing);
+  write_job_file(dir, options.plan, job.scenario.name, job.seed, {runs, timing});  // last: the job is done
+}
+
+// The job's results when an earlier, interrupted run of the same plan finished it.
+bool read_finished_job(const SuiteOptions& options, const Job& job, std::vector<RunResult>& runs, JobTiming& timing) {
+  auto finished = read_job_file(job_dir(options, job), options.plan, job.scenario.name, job.seed);
+  if (!finished) return false;
+  runs = std::move(finished->runs);
+  timing = finished->timing;
+  return true;
 }
 
 // A name that becomes a folder of the run: letters, digits, '.', '_', '-', not "." or "..".
@@ -210,23 +160,6 @@ long peak_memory_kb() {
 }
 
 }  // namespace
-
-nlohmann::ordered_json plan_to_json(const RunPlan& plan) {
-  nlohmann::ordered_json j = {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
-  if (plan.turn_deg != 0.0) j["turn_deg"] = plan.turn_deg;  // only when set: untransformed runs' files stay as they were
-  if (plan.move_to) j["move_to"] = {plan.move_to->first, plan.move_to->second};
-  return j;
-}
-
-RunPlan plan_from_json(const nlohmann::ordered_json& plan) {
-  RunPlan p;
-  p.scenarios = plan.at("scenarios").get<std::vector<std::string>>();
-  p.estimators = plan.at("estimators").get<std::vector<std::string>>();
-  p.seeds = plan.at("seeds").get<int>();
-  p.turn_deg = plan.value("turn_deg", 0.0);
-  if (plan.contains("move_to")) p.move_to = std::pair{plan.at("move_to").at(0).get<double>(), plan.at("move_to").at(1).get<double>()};
-  return p;
-}
 
 std::vector<std::string> scenario_names(const RunPlan& plan) {
   std::vector<std::string> names;
@@ -290,26 +223,6 @@ SuiteResult run_suite(const SuiteOptions& options) {
   return result;
 }
 
-std::string results_json(const SuiteResult& result) {
-  nlohmann::ordered_json runs = nlohmann::ordered_json::array();
-  for (const auto& r : result.runs) runs.push_back(run_json(r));
-  return nlohmann::ordered_json{{"plan", plan_to_json(result.plan)}, {"runs", runs}}.dump(2) + "\n";
-}
-
-SuiteResult read_results_json(const std::filesystem::path& path) {
-  std::ifstream in(path);
-  if (!in) throw InputError(path.string(), 0, "", "cannot open");
-  SuiteResult result;
-  try {
-    const auto j = nlohmann::ordered_json::parse(in);  // ordered: metrics keep their order
-    result.plan = plan_from_json(j.at("plan"));
-    for (const auto& r : j.at("runs")) result.runs.push_back(run_from_json(r));
-  } catch (const nlohmann::ordered_json::exception& e) {
-    throw InputError(path.string(), 0, "", std::string("not a navbench results file: ") + e.what());
-  }
-  return result;
-}
-
 SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   if (shards.empty()) throw InputError("merge: no results to merge");
   const RunPlan& plan = shards.front().plan;
@@ -353,14 +266,6 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   merged.plan = plan;
   for (auto& [key, run] : ordered) merged.runs.push_back(run);
   return merged;
-}
-
-std::string timing_json(const SuiteResult& result, int threads) {
-  nlohmann::ordered_json jobs = nlohmann::ordered_json::array();
-  for (const auto& t : result.timings) jobs.push_back(timing_of_job_json(t));
-  return nlohmann::ordered_json{{"wall_s", result.wall_s}, {"threads", threads}, {"peak_memory_kb", result.peak_memory_kb},
-                                {"jobs", jobs}}
-             .dump(2) + "\n";
 }
 
 std::string timing_table(const SuiteResult& result) {

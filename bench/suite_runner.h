@@ -10,8 +10,6 @@
 #include <utility>
 #include <vector>
 
-#include <nlohmann/json_fwd.hpp>
-
 #include "bench/external_estimator.h"
 #include "bench/metrics.h"
 
@@ -72,22 +70,13 @@ struct SuiteResult {
 // jobs' job.json files stay for a resume.
 SuiteResult run_suite(const SuiteOptions& options);
 
-nlohmann::ordered_json plan_to_json(const RunPlan& plan);
-RunPlan plan_from_json(const nlohmann::ordered_json& plan);
-
 // The scenarios' names (as runs and directories carry them) for the plan's entries, which
 // may be names or files.
 std::vector<std::string> scenario_names(const RunPlan& plan);
 
-// results.json: the plan and the runs with their metrics; nothing that varies between
-// identical runs (wall times go to timing.json).
-std::string results_json(const SuiteResult& result);
-SuiteResult read_results_json(const std::filesystem::path& path);
-
 // Joins shard results (same plan) into the order an unsharded run gives.
 SuiteResult merge_results(const std::vector<SuiteResult>& shards);
 
-std::string timing_json(const SuiteResult& result, int threads);
 // Where the time went, for --timing.
 std::string timing_table(const SuiteResult& result);
 

@@ -8,7 +8,7 @@ set -euo pipefail
 here=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build="$1"
 jobs=$(nproc 2>/dev/null || echo 2)
-fuzz_seconds="${NAVBENCH_FUZZ_SECONDS:-7}"  # per target: 8 targets, about a minute in all
+fuzz_seconds="${NAVBENCH_FUZZ_SECONDS:-6}"  # per target: 8 targets, about a minute in all
 
 # line tables only: stack traces keep file and line, and the build is a quarter faster than with -g
 flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
@@ -21,11 +21,13 @@ export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:dete
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$here/cmake/lsan.supp:print_suppressions=0"
 # The few long end-to-end tests (the whole standard suite, the report rendered in Chromium,
-# three static hours for the Allan fit, the metamorphic turns, four shards) run the same code
-# as the shorter tests on more data; under the sanitizers' 2-5x slowdown they would take most
-# of CI's half hour, so they run only in the plain build above.
+# three static hours for the Allan fit, the metamorphic turns, four shards, the aided INS
+# through three outages, a two-hour solve) run the same code as the shorter tests on more
+# data; under the sanitizers' 2-5x slowdown they would take most of CI's half hour, so they
+# run only in the plain build above.
 heavy="Gate.StandardSuiteHoldsTheProjectBaseline|Report.RendersInHeadlessChromiumWithEveryPlotDrawn"
 heavy+="|Allan.RecoversTheModernPresetsNoiseFromThreeStaticHours|Metamorphic\.|Shards.FourShardsMerged"
+heavy+="|EskfScenario.OutagesAreBridged|InterpolationSolver.ConvergesToTheTruthOnATwoHourRecording"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$heavy"
 
 # Each fuzzer from its seeds (tests/fuzz/corpus/NAME, plus the shipped scenarios and boards)

@@ -38,12 +38,12 @@ std::optional<std::uint16_t> parse_code(std::string_view text, int column, int b
   for (char c : value) {
     const int digit = hex_digit(c);
     if (digit < 0) {
-      *why = fmt::format("field '{}' (column {}): '{}' is not hexadecimal", name, column + 1, value);
+      *why = fmt::format("field '{}' (column {}): '{}' is not hexadecimal", name, column + 1, printable_excerpt(value));
       return std::nullopt;
     }
     code = code * 16 + static_cast<unsigned>(digit);
     if (code > (1u << bits) - 1) {
-      *why = fmt::format("field '{}' (column {}): '{}' exceeds the {}-bit range", name, column + 1, value, bits);
+      *why = fmt::format("field '{}' (column {}): '{}' exceeds the {}-bit range", name, column + 1, printable_excerpt(value), bits);
       return std::nullopt;
     }
   }

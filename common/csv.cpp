@@ -88,7 +88,7 @@ double parse_number(const std::string& text, const std::string& file, long line,
   double value = 0.0;
   const auto [end, ec] = std::from_chars(text.data(), text.data() + text.size(), value);
   if (ec != std::errc() || end != text.data() + text.size())
-    throw InputError(file, line, field, fmt::format("'{}' is not a number", text));
+    throw InputError(file, line, field, fmt::format("'{}' is not a number", printable_excerpt(text)));
   return value;
 }
 

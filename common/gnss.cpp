@@ -55,7 +55,7 @@ double number(const std::string& text, const char* field) {
   try {
     return parse_number(text, "", 0, field);
   } catch (const InputError&) {
-    throw BadSentence{fmt::format("field '{}': '{}' is not a number", field, text)};
+    throw BadSentence{fmt::format("field '{}': '{}' is not a number", field, printable_excerpt(text))};
   }
 }
 
@@ -66,9 +66,9 @@ double in_range(double v, double lo, double hi, const char* field) {
 }
 
 double parse_time(const std::string& t) {
-  if (t.size() < 6) throw BadSentence{fmt::format("field 'time': '{}' is not hhmmss.ss", t)};
+  if (t.size() < 6) throw BadSentence{fmt::format("field 'time': '{}' is not hhmmss.ss", printable_excerpt(t))};
   const double h = number(t.substr(0, 2), "time"), m = number(t.substr(2, 2), "time"), s = number(t.substr(4), "time");
-  if (h > 23 || m > 59 || s >= 61) throw BadSentence{fmt::format("field 'time': '{}' out of range", t)};
+  if (h > 23 || m > 59 || s >= 61) throw BadSentence{fmt::format("field 'time': '{}' out of range", printable_excerpt(t))};
   return h * 3600 + m * 60 + s;
 }
 
@@ -78,12 +78,12 @@ double parse_angle(const std::string& value, const std::string& hemisphere, int 
   const std::size_t point = value.find('.');
   const std::size_t whole_digits = point == std::string::npos ? value.size() : point;
   if (whole_digits != static_cast<std::size_t>(degree_digits + 2))
-    throw BadSentence{fmt::format("field '{}': '{}' is not {}mm.mmmm", field, value, degree_digits == 2 ? "dd" : "ddd")};
+    throw BadSentence{fmt::format("field '{}': '{}' is not {}mm.mmmm", field, printable_excerpt(value), degree_digits == 2 ? "dd" : "ddd")};
   const double deg = number(value.substr(0, static_cast<std::size_t>(degree_digits)), field);
   const double min = number(value.substr(static_cast<std::size_t>(degree_digits)), field);
   if (min >= 60) throw BadSentence{fmt::format("field '{}': minutes {} >= 60", field, min)};
   if (hemisphere.size() != 1 || (hemisphere[0] != positive && hemisphere[0] != negative))
-    throw BadSentence{fmt::format("field '{}': hemisphere '{}' is not {} or {}", field, hemisphere, positive, negative)};
+    throw BadSentence{fmt::format("field '{}': hemisphere '{}' is not {} or {}", field, printable_excerpt(hemisphere), positive, negative)};
   const double a = deg + min / 60.0;
   const double limit = degree_digits == 2 ? 90.0 : 180.0;  // latitude, longitude
   if (!(min >= 0) || !(a <= limit)) throw BadSentence{fmt::format("field '{}': {} deg is outside [0, {}]", field, a, limit)};
@@ -124,7 +124,7 @@ void apply_rmc(const std::vector<std::string>& f, GnssFix& fix) {
   parse_time(f[1]);
   fix.speed_mps = in_range(number(f[7], "speed"), 0, 1000, "speed") / kKnotsPerMps;
   fix.course_deg = in_range(number(f[8], "course"), 0, 360, "course");
-  if (f[9].size() != 6) throw BadSentence{fmt::format("field 'date': '{}' is not ddmmyy", f[9])};
+  if (f[9].size() != 6) throw BadSentence{fmt::format("field 'date': '{}' is not ddmmyy", printable_excerpt(f[9]))};
   fix.day = static_cast<int>(in_range(number(f[9].substr(0, 2), "date"), 1, 31, "date"));
   fix.month = static_cast<int>(in_range(number(f[9].substr(2, 2), "date"), 1, 12, "date"));
   fix.year = 2000 + static_cast<int>(number(f[9].substr(4, 2), "date"));

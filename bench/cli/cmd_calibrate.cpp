@@ -9,6 +9,7 @@
 #include "bench/pipeline.h"
 #include "bench/svg_plot.h"
 #include "common/atomic_file.h"
+#include "common/error.h"
 #include "estimator/mag_calibration.h"
 #include "estimator/static_calibration.h"
 #include "bench/scenario.h"
@@ -23,6 +24,8 @@ constexpr const char* kAxes[3] = {"x", "y", "z"};
 BoardLog read_log_reporting(const std::string& file, int bits = 12) {
   BoardLog log = read_board_log(file, bits);
   if (log.report.damaged > 0) std::cerr << fmt::format("{}: {} damaged lines skipped:\n{}", file, log.report.damaged, describe_damage(file, log.report));
+  if (log.report.samples == 0)  // a mean of nothing would print NaN offsets and exit 0
+    throw InputError(file, 0, "", fmt::format("holds no valid sample ({} lines, {} of them damaged)", log.report.lines_read, log.report.damaged));
   return log;
 }
 

@@ -4,6 +4,7 @@
 
 #include "bench/cli/commands.h"
 #include "bench/compare.h"
+#include "bench/results_io.h"
 
 namespace navbench::cli {
 

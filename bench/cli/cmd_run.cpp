@@ -13,6 +13,7 @@
 #include "common/error.h"
 #include "bench/gate.h"
 #include "bench/interrupt.h"
+#include "bench/results_io.h"
 #include "bench/run_marker.h"
 #include "bench/outputs.h"
 #include "bench/suite_runner.h"

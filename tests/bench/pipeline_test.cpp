@@ -306,6 +306,10 @@ TEST(Pipeline, ABoardLogWithNoValidSampleIsNamed) {
     EXPECT_EQ(r.exit_code, 1) << name << ": " << r.output;
     EXPECT_NE(r.output.find(log_file.string() + ": holds no valid sample"), std::string::npos) << name << ": " << r.output;
   }
+  // the seed's calibrations likewise, instead of NaN offsets and exit 0
+  const auto gyro = testing::run_navbench("calibrate gyro --log " + log_file.string());
+  EXPECT_EQ(gyro.exit_code, 1) << gyro.output;
+  EXPECT_NE(gyro.output.find("holds no valid sample"), std::string::npos) << gyro.output;
 }
 
 }  // namespace

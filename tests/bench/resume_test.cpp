@@ -112,12 +112,18 @@ HangingRun start_until_it_hangs(const Plan& plan) {
   return h;
 }
 
+// The plan in a fresh folder, and its uninterrupted run in dir/whole to compare with.
+Plan plan_and_its_whole_run(const std::string& name) {
+  const Plan plan{fresh_dir(name)};
+  reset_calls(plan.dir);
+  const auto whole = run_navbench(plan.args(plan.dir / "whole"));
+  EXPECT_EQ(whole.exit_code, 0) << whole.output;
+  return plan;
+}
+
 TEST(Resume, SigintStopsCleanlyAndAResumeGivesTheUninterruptedResults) {
-  const auto dir = fresh_dir("resume");
-  reset_calls(dir);
-  const Plan plan{dir};
-  const auto whole = run_navbench(plan.args(dir / "whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const Plan plan = plan_and_its_whole_run("resume");
+  const auto& dir = plan.dir;
 
   auto [run, hanging] = start_until_it_hangs(plan);
   ASSERT_GT(hanging, 0) << read_file(dir / "cut.log");
@@ -144,11 +150,8 @@ TEST(Resume, SigintStopsCleanlyAndAResumeGivesTheUninterruptedResults) {
 }
 
 TEST(Resume, AfterSigkillTheMarkerStaysTheDebrisGoesAndAResumeCompletes) {
-  const auto dir = fresh_dir("resume_kill");
-  reset_calls(dir);
-  const Plan plan{dir};
-  const auto whole = run_navbench(plan.args(dir / "whole"));
-  ASSERT_EQ(whole.exit_code, 0) << whole.output;
+  const Plan plan = plan_and_its_whole_run("resume_kill");
+  const auto& dir = plan.dir;
   // an earlier run's outputs in the folder must not pass for this run's
   ASSERT_EQ(run_navbench(plan.args(dir / "cut")).exit_code, 0);
 

@@ -76,6 +76,18 @@ TEST(BoardLog, RejectsShortLinesAndOutOfRangeValues) {
   EXPECT_FALSE(parse_board_line("933,7F5,7F9,840,886,7FD,7FB,224,269,58E,7CC,5D9,1", &why));
 }
 
+// A junk file's bytes are quoted as printable text, shortened: never sent to the terminal raw.
+TEST(BoardLog, DamageMessagesQuoteBinaryBytesPrintably) {
+  std::string junk = "\x1b[2J";
+  for (int i = 0; i < 200; ++i) junk += static_cast<char>(0x80 + i % 100);
+  std::string why;
+  EXPECT_FALSE(parse_board_line(junk + ",7F5,7F9,840,886,7FD,7FB,224,269,58E,7CC,5D9", &why));
+  for (char c : why) EXPECT_TRUE(c >= 0x20 && c < 0x7f) << "raw byte " << int(static_cast<unsigned char>(c)) << " in: " << why;
+  EXPECT_NE(why.find("\\x1B[2J"), std::string::npos) << why;
+  EXPECT_NE(why.find("(204 bytes)"), std::string::npos) << why;
+  EXPECT_LT(why.size(), 200u) << why;
+}
+
 TEST(BoardLog, ReaderAcceptsBareLineFeeds) {
   std::string text = "cut\n";
   for (const char* line : kListing51) text += std::string(line) + "\n";
