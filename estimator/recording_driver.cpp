@@ -26,14 +26,31 @@ std::vector<GnssPosition> read_gnss(const std::filesystem::path& file, const Ses
   if (!session.has_origin) throw InputError(file.string(), 0, "", "GNSS needs the ENU origin: recording.json has no 'origin'");
   const NmeaLog log = read_nmea(file);
   const LocalFrame frame(session.origin_lat_deg, session.origin_lon_deg, session.origin_height_m);
+  result.gnss_damaged = log.damaged;
+  for (const auto& d : log.first_damages) result.gnss_damage += fmt::format("{}:{}: {}\n", file.string(), d.line, d.reason);
+  // a receiver's log may run on before and after the board's: fixes outside the recording are
+  // set aside and counted (a fix after the end would otherwise be fed at the end as if it were
+  // there); when none is inside, the start time is wrong, and that is said
+  constexpr double kSlack_s = 1.0;
+  long outside = 0;
   for (const auto& f : log.fixes) {
     double t = f.utc_time_of_day_s - session.start_utc_s;
     if (t < -43200.0) t += 86400.0;  // the recording ran over midnight
+    if (t < -kSlack_s || t > session.duration_s + kSlack_s) {
+      if (outside++ < 20)
+        result.gnss_damage += fmt::format("{}: the fix at {:.2f} s UTC of day lies {:.1f} s from the recording's start, outside its "
+                                          "{} s: set aside\n", file.string(), f.utc_time_of_day_s, t, session.duration_s);
+      continue;
+    }
     fixes.push_back({from_seconds(t), frame.to_enu(f.lat_deg, f.lon_deg, f.height_m), f.hdop, f.speed_mps, f.course_deg});
   }
+  if (!log.fixes.empty() && fixes.empty())
+    throw InputError((file.parent_path() / "recording.json").string(), 0, "start_utc_s",
+                     fmt::format("none of the {} fixes in {} falls inside the recording ({} s from start_utc_s = {} s): the "
+                                 "start time or the receiver's log is wrong",
+                                 log.fixes.size(), file.string(), session.duration_s, session.start_utc_s));
+  result.gnss_damaged += outside;
   result.gnss_fixes = static_cast<long>(fixes.size());
-  result.gnss_damaged = log.damaged;
-  for (const auto& d : log.first_damages) result.gnss_damage += fmt::format("{}:{}: {}\n", file.string(), d.line, d.reason);
   std::sort(fixes.begin(), fixes.end(), [](const auto& a, const auto& b) { return a.t_ns < b.t_ns; });
   return fixes;
 }

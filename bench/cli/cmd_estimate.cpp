@@ -52,7 +52,7 @@ void add_estimate(CLI::App& app, Action& action) {
         std::cerr << fmt::format("{}/board.log: {} damaged lines skipped (time slots kept):\n{}", in, r.log_report.damaged,
                                  describe_damage(in + "/board.log", r.log_report));
       if (r.gnss_damaged > 0)
-        std::cerr << fmt::format("{}/gnss.nmea: {} damaged sentences skipped:\n{}", in, r.gnss_damaged, r.gnss_damage);
+        std::cerr << fmt::format("{}/gnss.nmea: {} sentences skipped (damaged, or fixes outside the recording):\n{}", in, r.gnss_damaged, r.gnss_damage);
       if (!r.solver_warning.empty()) std::cerr << r.solver_warning << "\n";
       std::cout << fmt::format("{}: {} samples, {} GNSS fixes -> {} ({:.3f} s)\n", opt->estimator, r.log_report.samples,
                                r.gnss_fixes, opt->out, r.wall_s);

@@ -255,6 +255,19 @@ TEST(Pipeline, InconsistentRecordingsAreRefusedWithTheFileAndField) {
   j["duration_s"] = "38";
   write_file_atomic(rec / "recording.json", j.dump());
   EXPECT_NE(estimate_error().find("field 'duration_s': expected a number"), std::string::npos);
+
+  // GNSS fix times: the receiver's log starting 20 s before the board's is used from the
+  // board's start, the fixes before it set aside and said; one three hours off is refused
+  j = nlohmann::json::parse(session);
+  const double start_utc_s = j["start_utc_s"].get<double>();
+  j["start_utc_s"] = start_utc_s + 20.0;
+  write_file_atomic(rec / "recording.json", j.dump());
+  const auto late = run_navbench("estimate --in " + rec.string() + " --estimator thesis-parallel-double-gnss --out " + (sim / "est").string());
+  EXPECT_EQ(late.exit_code, 0) << late.output;
+  EXPECT_NE(late.output.find("outside its 38 s: set aside"), std::string::npos) << late.output;
+  j["start_utc_s"] = start_utc_s + 3 * 3600.0;
+  write_file_atomic(rec / "recording.json", j.dump());
+  EXPECT_NE(estimate_error().find("recording.json: field 'start_utc_s': none of the"), std::string::npos);
 }
 
 }  // namespace
