@@ -81,6 +81,7 @@ class OutageDistance {
     finish(back_p);
   }
   double distance() const { return distance_; }
+  bool contains(TimeNs t_ns) const { return t_ns >= a_ && t_ns < b_; }
 
  private:
   void finish(const Vec3& p_b) {
@@ -199,7 +200,7 @@ TrackScores score_track(const Track& track, TruthSource& source, const ScoringOp
     alignment.add(s.p_n, t.p_n);
     pairs.add(s.p_n, t.p_n);
     for (std::size_t o = 0; o < options.outages.size(); ++o)
-      if (s.t_ns >= from_seconds(options.outages[o].start_s) && s.t_ns < from_seconds(options.outages[o].end_s)) {
+      if (outage_distance[o].contains(s.t_ns)) {
         outage_max[o] = std::max(outage_max[o], e);
         outage_end[o] = e;  // the last sample before the fixes return
       }
