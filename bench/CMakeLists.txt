@@ -22,6 +22,7 @@ add_library(navbench_bench
   headline.cpp
   text_table.cpp
   compare.cpp
+  realism.cpp
   realdata/broad_import.cpp
   realdata/xio_import.cpp
   realdata/orientation_metrics.cpp
@@ -44,7 +45,8 @@ add_executable(navbench
   cli/cmd_allan.cpp
   cli/cmd_calibrate.cpp
   cli/cmd_import.cpp
-  cli/cmd_compare.cpp)
+  cli/cmd_compare.cpp
+  cli/cmd_realism.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 
 if(NAVBENCH_BUILD_BENCHMARKS)

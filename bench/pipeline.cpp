@@ -47,6 +47,7 @@ nlohmann::ordered_json triad_json(const sensormodel::TriadTruth& t) {
           {"nonlinearity_per_unit", vec_json(t.nonlinearity)},
           {"bias_temp_coeff_per_degC", vec_json(t.bias_temp_coeff)},
           {"scale_temp_coeff_per_degC", vec_json(t.scale_temp_coeff)},
+          {"temp_coeff_per_count", vec_json(t.temp_coeff_per_count)},
           {"noise_density", t.noise_density},
           {"bias_instability", t.bias_instability},
           {"random_walk", t.random_walk},
@@ -67,12 +68,19 @@ nlohmann::ordered_json gnss_json(const bench::Scenario& scenario, const sensormo
           {"outages", outages}};
 }
 
+nlohmann::ordered_json environment_json(const sensormodel::EnvironmentSpec& spec) {
+  const sensormodel::EnvironmentParams p = spec.resolved();
+  return {{"kind", enum_name(spec.kind)}, {"spread_uT", p.spread_uT}, {"spacing_m", p.spacing_m}, {"distance_m", p.distance_m},
+          {"storey_m", p.storey_m}};
+}
+
 nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t seed,
                                  const sensormodel::SensorRecording& rec) {
   const auto& k = rec.key;
   return {{"scenario", scenario.name},
           {"seed", seed},
           {"board", rec.session.board},
+          {"board_unit", scenario.board.unit},
           {"duration_s", scenario.duration_s},
           {"sample_rate_hz", k.sample_rate_hz},
           {"samples", rec.samples.size()},
@@ -89,7 +97,8 @@ nlohmann::ordered_json meta_json(const bench::Scenario& scenario, std::uint64_t 
             {"temperature_counts", k.temperature_counts},
             {"clock_ppm", k.clock_ppm},
             {"damaged_lines", k.damaged_lines}}},
-          {"gnss", gnss_json(scenario, rec)}};
+          {"gnss", gnss_json(scenario, rec)},
+          {"magnetic_environment", environment_json(scenario.magnetic.environment)}};
 }
 
 // What recording.json tells the user's estimator about the carrier (common/recording.h).
@@ -119,12 +128,14 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
   const SimulationDirs dirs = simulation_dirs(out);
   SimulateResult result;
   auto start = std::chrono::steady_clock::now();
-  Truth truth = sim::simulate(scenario, seed);
+  // keyed by the scenario: no two recordings share noise (common/random_stream.h)
+  const RecordingSeeds seeds = recording_seeds(scenario.name, scenario.board.unit, seed);
+  Truth truth = sim::simulate(scenario, seeds.recording);
   result.physics_s = seconds_since(start);
 
   start = std::chrono::steady_clock::now();
-  const auto preset = sensormodel::load_board_preset_by_name(scenario.board);
-  auto recording = sensormodel::record(scenario, scenario, truth, preset, seed);
+  const auto preset = sensormodel::load_board_preset_by_name(scenario.board.preset);
+  auto recording = sensormodel::record(scenario, scenario, truth, preset, seeds);
   recording.session.carrier = carrier_of(scenario);  // a user knows what carries the board
   result.sensors_s = seconds_since(start);
   result.samples = static_cast<long>(recording.samples.size());

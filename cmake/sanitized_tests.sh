@@ -28,6 +28,7 @@ export LSAN_OPTIONS="suppressions=$here/cmake/lsan.supp:print_suppressions=0"
 heavy="Gate.StandardSuiteHoldsTheProjectBaseline|Report.RendersInHeadlessChromiumWithEveryPlotDrawn"
 heavy+="|Allan.RecoversTheModernPresetsNoiseFromThreeStaticHours|Metamorphic\.|Shards.FourShardsMerged"
 heavy+="|EskfScenario.OutagesAreBridged|InterpolationSolver.ConvergesToTheTruthOnATwoHourRecording"
+heavy+="|Platforms.FullStrapdownOfTheTruth"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$heavy"
 
 # Each fuzzer from its seeds (tests/fuzz/corpus/NAME, plus the shipped scenarios and boards)

@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <numbers>
+#include <string>
 
 namespace navbench {
 namespace {
@@ -24,6 +25,16 @@ std::uint64_t stable_hash(std::string_view text) {
     h *= 0x100000001b3ULL;
   }
   return h;
+}
+
+std::uint64_t keyed_seed(std::uint64_t seed, std::string_view key) {
+  std::uint64_t x = seed ^ (stable_hash(key) * 0x9E3779B97F4A7C15ULL);
+  return splitmix64(x);
+}
+
+RecordingSeeds recording_seeds(std::string_view scenario, std::string_view unit, std::uint64_t seed) {
+  const std::string unit_key = unit.empty() ? "recording/" + std::string(scenario) : "unit/" + std::string(unit);
+  return {keyed_seed(seed, "scenario/" + std::string(scenario)), keyed_seed(seed, unit_key)};
 }
 
 RandomStream::RandomStream(std::uint64_t seed, std::string_view name) {

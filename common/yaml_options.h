@@ -15,6 +15,7 @@
 #include <limits>
 #include <map>
 #include <set>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -132,6 +133,19 @@ class YamlLoader {
           read(node[i], fmt::format("{}[{}]", key, i), item, min, max);
           value.push_back(std::move(item));
         }
+      } else if constexpr (requires { value.from_scalar(std::string()); }) {
+        // a struct that a scalar may stand for (`board: thesis2006` for `board: {preset: thesis2006}`)
+        if (node.IsScalar()) {
+          try {
+            value.from_scalar(node.as<std::string>());
+          } catch (const std::invalid_argument& e) {
+            throw_yaml_error(file_, node, key, e.what());
+          }
+          return;
+        }
+        YamlLoader nested(node, file_, key);
+        value.visit(nested);
+        nested.finish();
       } else {
         YamlLoader nested(node, file_, key);
         value.visit(nested);

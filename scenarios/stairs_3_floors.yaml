@@ -7,9 +7,10 @@ name: stairs_3_floors
 description: Up three floors of switchback stairs and down again, hand-held, turning at the landings.
 seed: 1
 duration_s: 115
-# Half turns at up to 170 deg/s: semi-implicit Euler's error is first order in the step
-# (1 ms: 17 cm truth inconsistency over the run, 0.5 ms: 8.7 cm, 0.25 ms: 4.6 cm).
+# Each flight is climbed in its 18 steps (sim/gait.h), 1.5-1.7 steps per second; the half
+# turns at the landings are turns on the spot (not labelled stationary).
 platform: walker
+truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 22.0
 floor_height_m: 3.0
@@ -43,4 +44,10 @@ v0_mps: [0, 0, 0]
 # CI gate (median over seeds; "min_" is a lower limit). The parallel method's horizontal
 # path fails once the board turns (as it must); its vertical channel finds the floor.
 expect:
-  thesis-parallel-double: {min_floor_correct_pct: 90.0, vertical_rmse_m: 0.5}
+  # issue 15 made the stairs steps: each rise's acceleration tilts the hand-held board, and a
+  # method that takes the board for level loses height on every flight (floor right 95.5 -> 65 %,
+  # vertical RMSE 0.27 -> 1.4 m, median of seeds 1-10)
+  thesis-parallel-double: {min_floor_correct_pct: 50.0, vertical_rmse_m: 2.5}
+# indoors: the building's steel perturbs the Earth field (sensormodel/magnetic_environment.h)
+magnetic:
+  environment: indoor

@@ -7,6 +7,7 @@ description: The seed's hand-held 10 m out-and-back walk (flat hold, no turn), 3
 seed: 1
 duration_s: 38
 platform: walker
+truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 25.88          # the seed's calibration temperature (indoors)
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}   # Zurich
@@ -40,4 +41,9 @@ v0_mps: [0, 0, 0]
 # final_error_m 0.04; the hand-held walk spreads widely between seeds (seed 3: 39.5 m, the
 # seed's "swings out to about 30 m"), so the median is gated, and tightly by the baseline.
 expect:
-  thesis-parallel-double: {max_error_m: 1.0, final_error_m: 0.1}
+  # issue 15 put the walk indoors (the start's magnetometer heading is off by the room's own
+  # field, 1.6 uT) and completed the board: the median over seeds 1-10 went from 0.79 to 1.78 m
+  thesis-parallel-double: {max_error_m: 2.5, final_error_m: 0.1}
+# indoors: the building's steel perturbs the Earth field (sensormodel/magnetic_environment.h)
+magnetic:
+  environment: indoor

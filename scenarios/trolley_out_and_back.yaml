@@ -7,6 +7,7 @@ description: The seed's 10 m out-and-back on a trolley (board fixed flat, smooth
 seed: 1
 duration_s: 38
 platform: trolley
+physics_dt_s: 0.002             # the wheels' 8-20 Hz vibration: 2.5 ms leaves 5.7 cm per minute in a full strapdown of the truth
 board: thesis2006
 temperature_degC: 25.88
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
@@ -40,4 +41,10 @@ v0_mps: [0, 0, 0]
 # CI gate (median over seeds): issue 5's target for a truly parallel board is 0.3 m.
 # Measured over seeds 1-10: max_error_m 0.15 (p90 0.21), final_error_m 0.04.
 expect:
-  thesis-parallel-double: {max_error_m: 0.3, final_error_m: 0.1}
+  # issue 15: indoors (the room's own field turns the start's heading) and the board complete
+  # (misalignment, in-run drift): the median over seeds 1-10 went from 0.13 to 0.58 m, that of
+  # seeds 1-2 (the gate's own tests) is 1.01 m
+  thesis-parallel-double: {max_error_m: 1.5, final_error_m: 0.1}
+# indoors: the building's steel perturbs the Earth field (sensormodel/magnetic_environment.h)
+magnetic:
+  environment: indoor

@@ -7,6 +7,7 @@ description: The serving trolley pushed round a 20 m x 10 m room twice, 0.8 m/s,
 seed: 1
 duration_s: 192
 platform: trolley
+physics_dt_s: 0.002             # the wheels' 8-20 Hz vibration: 2.5 ms leaves 5.7 cm per minute in a full strapdown of the truth
 board: thesis2006
 temperature_degC: 18.0
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
@@ -25,3 +26,6 @@ reference_points:
   - {t_s: 0, sigma_m: 0.02}
   - {t_s: 192, sigma_m: 0.02}
 v0_mps: [0, 0, 0]
+# indoors: the building's steel perturbs the Earth field (sensormodel/magnetic_environment.h)
+magnetic:
+  environment: indoor

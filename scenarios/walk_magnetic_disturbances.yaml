@@ -9,6 +9,7 @@ description: 60 m hand-held walk past a car, a door frame and a lamp post (magne
 seed: 1
 duration_s: 56
 platform: walker
+truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 25.88
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
@@ -34,4 +35,6 @@ reference_points:
 v0_mps: [0, 0, 0]
 # CI gate (median over seeds; "min_" is a lower limit). Measured, see bench/baseline.json.
 expect:
-  gyro-mag-consistency: {min_detection_f1: 0.6, min_detection_recall: 0.6, detection_false_alarms_per_min: 10.0}
+  # issue 15's heel strikes, in-run gyro drift and the place's own field cost the fixed 3 deg
+  # gate: false alarms per minute went from 6.4 to 31 (median of seeds 1-10); issue 17 replaces it
+  gyro-mag-consistency: {min_detection_f1: 0.6, min_detection_recall: 0.6, detection_false_alarms_per_min: 45.0}

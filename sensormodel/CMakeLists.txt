@@ -4,6 +4,7 @@ add_library(navbench_sensormodel
   board_preset.cpp
   gnss_receiver.cpp
   magnetic_disturbance.cpp
+  magnetic_environment.cpp
   sensor_spec.cpp
   triad.cpp)
 target_link_libraries(navbench_sensormodel

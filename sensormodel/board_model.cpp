@@ -18,20 +18,22 @@ namespace {
 
 constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
-// Noise streams, one per source, seeded from the run's seed and the name.
+// Noise streams of one recording, one per source (the triads hold their own).
 struct Streams {
   explicit Streams(std::uint64_t seed)
-      : accel_turn_on(seed, "accel.turn_on_bias"), accel_scale(seed, "accel.scale_error"),
-        accel_noise(seed, "accel.white_noise"), gyro_turn_on(seed, "gyro.turn_on_bias"),
-        gyro_scale(seed, "gyro.scale_error"), gyro_noise(seed, "gyro.white_noise"),
-        mag_turn_on(seed, "mag.turn_on_bias"), mag_scale(seed, "mag.scale_error"),
-        mag_noise(seed, "mag.white_noise"), temperature_noise(seed, "temperature.white_noise"),
-        gas_noise(seed, "gas.white_noise"), reference_points(seed, "reference_points") {}
-  RandomStream accel_turn_on, accel_scale, accel_noise;
-  RandomStream gyro_turn_on, gyro_scale, gyro_noise;
-  RandomStream mag_turn_on, mag_scale, mag_noise;
+      : accel_noise(seed, "accel.white_noise"), gyro_noise(seed, "gyro.white_noise"), mag_noise(seed, "mag.white_noise"),
+        temperature_noise(seed, "temperature.white_noise"), gas_noise(seed, "gas.white_noise"),
+        reference_points(seed, "reference_points") {}
+  RandomStream accel_noise, gyro_noise, mag_noise;
   RandomStream temperature_noise, gas_noise, reference_points;
 };
+
+// The board's heading at the start (ENU yaw of its x axis): the magnetic environment is laid
+// out relative to it.
+double initial_yaw_rad(const Truth& truth) {
+  const Vec3 x_n = truth.samples.front().q_nb * Vec3::UnitX();
+  return std::atan2(x_n.y(), x_n.x());
+}
 
 std::uint16_t quantise(double counts, int max_code) {
   const double rounded = std::nearbyint(counts);
@@ -47,18 +49,22 @@ struct Sampled {
 class BoardSampler {
  public:
   BoardSampler(const BoardPreset& preset, const Truth& truth, Streams& streams, const Vec3& field_n_uT,
-               const MagneticSpec& magnetic, std::uint64_t seed, double dt_s)
+               const MagneticSpec& magnetic, const RecordingSeeds& seeds, double dt_s)
       : sheet_(preset.datasheet), errors_(preset.errors), truth_(truth), streams_(streams),
-        accel_(sheet_.accel, errors_.accel, streams.accel_turn_on, streams.accel_scale, seed, "accel", dt_s),
-        gyro_(sheet_.gyro, errors_.gyro, streams.gyro_turn_on, streams.gyro_scale, seed, "gyro", dt_s),
-        mag_(sheet_.mag, errors_.mag, streams.mag_turn_on, streams.mag_scale, seed, "mag", dt_s),
-        field_n_uT_(field_n_uT), magnetic_(magnetic) {}
+        accel_(sheet_.accel, errors_.accel, seeds, "accel", dt_s),
+        gyro_(sheet_.gyro, errors_.gyro, seeds, "gyro", dt_s),
+        mag_(sheet_.mag, errors_.mag, seeds, "mag", dt_s),
+        field_n_uT_(field_n_uT), magnetic_(magnetic),
+        environment_(magnetic.environment.resolved(), truth.samples.front().p_n, initial_yaw_rad(truth), field_n_uT.head<2>().norm(),
+                     keyed_seed(seeds.recording, "magnetic.environment")) {}
 
   Sampled at(TimeNs t_ns) {
     const TruthSample s = interpolate_truth(truth_, t_ns);
     const Vec3 disturbance_n = disturbance_field_uT(magnetic_, s.p_n, to_seconds(t_ns), s.q_nb);
+    const Vec3 environment_n = environment_.field_uT(s.p_n);
+    const Vec3 local_n_uT = field_n_uT_ + environment_n;
     Sampled result;
-    result.disturbance = {to_seconds(t_ns), disturbance_n, heading_error_deg(field_n_uT_, disturbance_n), false};
+    result.disturbance = {to_seconds(t_ns), disturbance_n, environment_n, heading_error_deg(local_n_uT, disturbance_n), false};
     result.disturbance.disturbed = std::abs(result.disturbance.heading_error_deg) > magnetic_.label_threshold_deg;
     BoardSample& out = result.sample;
     const int max_code = sheet_.adc.max_code();
@@ -66,7 +72,7 @@ class BoardSampler {
     const Vec3 f_g = s.f_b / kStandardGravity_mps2;
     const Vec3 accel = accel_.counts({f_g, f_g, temperature_counts, s.temperature_degC}, streams_.accel_noise);
     const Vec3 gyro = gyro_.counts({s.omega_b * kRadToDeg, f_g, temperature_counts, s.temperature_degC}, streams_.gyro_noise);
-    const Vec3 mag = mag_.counts({s.q_nb.conjugate() * (field_n_uT_ + disturbance_n), f_g, temperature_counts, s.temperature_degC},
+    const Vec3 mag = mag_.counts({s.q_nb.conjugate() * (local_n_uT + disturbance_n), f_g, temperature_counts, s.temperature_degC},
                                  streams_.mag_noise);
     out[LogColumn::kTemperature] =
         quantise(temperature_counts + errors_.temperature.noise_sigma_counts * streams_.temperature_noise.normal(), max_code);
@@ -105,6 +111,7 @@ class BoardSampler {
   Triad accel_, gyro_, mag_;
   Vec3 field_n_uT_;
   const MagneticSpec& magnetic_;
+  MagneticEnvironment environment_;
 };
 
 std::vector<ReferencePoint> reference_points(const UserFacts& user, const Truth& truth, RandomStream& rng) {
@@ -165,7 +172,8 @@ std::string imu_csv(const SensorRecording& rec, const BoardDatasheet& sheet) {
 }  // namespace
 
 SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const Truth& truth, const BoardPreset& preset,
-                       std::uint64_t seed) {
+                       const RecordingSeeds& seeds) {
+  const std::uint64_t seed = seeds.recording;
   if (!(truth.duration_s > 0)) throw InputError("sensor model: the truth states no recording duration (Truth::duration_s)");
   Streams streams(seed);
   const auto& o = truth.origin;
@@ -175,7 +183,7 @@ SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const T
   RandomStream clock_rate(seed, "clock.rate"), clock_jitter(seed, "clock.jitter");
   const double ppm = clock.rate_ppm_sigma > 0 ? clock.rate_ppm_sigma * clock_rate.normal() : 0.0;
   const double rate_hz = clock.rate_ppm_sigma > 0 ? preset.datasheet.sample_rate_hz * (1.0 + 1e-6 * ppm) : preset.datasheet.sample_rate_hz;
-  BoardSampler sampler(preset, truth, streams, field_n_uT, sensors.magnetic, seed, 1.0 / rate_hz);
+  BoardSampler sampler(preset, truth, streams, field_n_uT, sensors.magnetic, seeds, 1.0 / rate_hz);
   SensorRecording out;
   const auto count = static_cast<long>(std::llround(truth.duration_s * rate_hz));
   auto sample_time = [&](long k) {
@@ -214,10 +222,12 @@ SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const T
 
 void write_disturbance_key(const std::string& dir, const SensorRecording& recording) {
   if (recording.disturbance.empty()) return;
-  std::string text = csv_line({"t_s", "b_dist_e_uT", "b_dist_n_uT", "b_dist_u_uT", "heading_error_deg", "disturbed"});
+  std::string text = csv_line({"t_s", "b_dist_e_uT", "b_dist_n_uT", "b_dist_u_uT", "heading_error_deg", "disturbed", "b_env_e_uT",
+                                "b_env_n_uT", "b_env_u_uT"});
   for (const auto& d : recording.disturbance)
     text += csv_line({csv_number(d.t_s), csv_number(d.field_n_uT.x()), csv_number(d.field_n_uT.y()), csv_number(d.field_n_uT.z()),
-                      csv_number(d.heading_error_deg), d.disturbed ? "1" : "0"});
+                      csv_number(d.heading_error_deg), d.disturbed ? "1" : "0", csv_number(d.environment_n_uT.x()),
+                      csv_number(d.environment_n_uT.y()), csv_number(d.environment_n_uT.z())});
   write_file_atomic(std::filesystem::path(dir) / "disturbance.csv", text);
 }
 

@@ -41,9 +41,10 @@ struct SensorRecording {
 };
 
 // The recording of `truth` (which says how long and where) by the board and receiver of
-// `sensors`, with the user's facts; every random draw from streams named by source.
+// `sensors`, with the user's facts; every random draw from streams named by source, of the
+// recording's seed or (the board's manufacturing errors) the unit's.
 SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const Truth& truth, const BoardPreset& preset,
-                       std::uint64_t seed);
+                       const RecordingSeeds& seeds);
 
 // Writes board.log, reference_points.csv, recording.json, (with GNSS) gnss.nmea and (when
 // asked) imu.csv into `dir`.

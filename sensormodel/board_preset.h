@@ -25,6 +25,8 @@ struct TriadErrors {
   double bandwidth_hz = 0.0;               // first-order low-pass corner of the sensor (Hz); 0 = none
   double bias_temp_coeff = 0.0;            // bias change per degC, 1 sigma per axis (input units per degC)
   double scale_temp_coeff = 0.0;           // sensitivity change per degC, 1 sigma per axis (1 per degC)
+  double scale_temp_coeff_mean = 0.0;      // sensitivity change per degC common to all parts (1 per degC)
+  double temp_coeff_rel_sigma = 0.0;       // eq 4.7 coefficient of a board around the datasheet's, 1 sigma per axis (1)
   double temp_ref_degC = 25.0;             // temperature the two coefficients refer to (degC)
   double hard_iron_sigma = 0.0;            // magnetometer: board-fixed field offset per axis, 1 sigma (uT)
   double soft_iron_sigma = 0.0;            // magnetometer: symmetric soft-iron matrix, per element (1)
@@ -41,6 +43,8 @@ struct TriadErrors {
     v("bandwidth_hz", bandwidth_hz, "first-order low-pass corner (Hz); 0 = none", 0.0, 1e5);
     v("bias_temp_coeff", bias_temp_coeff, "bias change per degC, 1 sigma per axis (input units per degC)", 0.0, 1e3);
     v("scale_temp_coeff", scale_temp_coeff, "sensitivity change per degC, 1 sigma per axis (1/degC)", 0.0, 1.0);
+    v("scale_temp_coeff_mean", scale_temp_coeff_mean, "sensitivity change per degC common to all parts of the type (1/degC)", -1.0, 1.0);
+    v("temp_coeff_rel_sigma", temp_coeff_rel_sigma, "eq 4.7 coefficient of a board around the datasheet's, 1 sigma per axis (1)", 0.0, 1.0);
     v("temp_ref_degC", temp_ref_degC, "temperature of zero temperature error (degC)", -100.0, 200.0);
     v("hard_iron_sigma", hard_iron_sigma, "magnetometer: board-fixed field offset per axis (uT)", 0.0, 1e4);
     v("soft_iron_sigma", soft_iron_sigma, "magnetometer: symmetric soft-iron matrix per element (1)", 0.0, 0.5);

@@ -20,12 +20,14 @@ Vec3 moving_dipole_position(const MovingDipoleSpec& source, double t_s);
 // Every source's field at the board (position p_n, attitude q_nb, time t), ENU (uT).
 Vec3 disturbance_field_uT(const MagneticSpec& spec, const Vec3& p_n, double t_s = 0.0, const Quat& q_nb = Quat::Identity());
 
-// Heading change (deg, wrapped to +-180) that a disturbance adds to the Earth field's.
+// Heading change (deg, wrapped to +-180) that a disturbance adds to the local field's (the
+// Earth field with the place's own perturbation).
 double heading_error_deg(const Vec3& earth_n_uT, const Vec3& disturbance_n_uT);
 
 struct DisturbanceSample {
   double t_s = 0.0;
-  Vec3 field_n_uT = Vec3::Zero();
+  Vec3 field_n_uT = Vec3::Zero();        // the sources' field (labelled), ENU (uT)
+  Vec3 environment_n_uT = Vec3::Zero();  // the place's own perturbation (not labelled), ENU (uT)
   double heading_error_deg = 0.0;
   bool disturbed = false;
 };

@@ -9,6 +9,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "common/frames.h"
+#include "sensormodel/magnetic_environment.h"
 
 namespace navbench::sensormodel {
 
@@ -110,12 +111,14 @@ struct BoardMagnetSpec {
 };
 
 struct MagneticSpec {
+  EnvironmentSpec environment;  // the place's own perturbation of the Earth field (unlabelled)
   std::vector<DipoleSpec> dipoles;
   std::vector<LineSourceSpec> structures;
   std::vector<MovingDipoleSpec> moving;
   std::vector<BoardMagnetSpec> board_magnets;
   double label_threshold_deg = 2.0;  // a sample is "disturbed" when the heading error exceeds this (deg)
   template <class V> void visit(V& v) {
+    v("environment", environment, "the place's perturbation of the Earth field: none, outdoor, indoor, industrial, or {kind, ...}");
     v("dipoles", dipoles, "static dipoles (closed-form dipole field)");
     v("structures", structures, "extended steel structures (lines of dipoles)");
     v("moving", moving, "moving sources (passing tram, elevator)");
@@ -134,14 +137,28 @@ struct RecorderSpec {
   }
 };
 
+// Which board records: a preset, and optionally the physical unit. Recordings that name the
+// same unit (and seed) are made with one board: its manufacturing errors are the same, its
+// turn-on bias is drawn anew at each power-up (common/random_stream.h, RecordingSeeds).
+// `board: NAME` is short for `board: {preset: NAME}`, a board of the recording's own.
+struct BoardSetting {
+  std::string preset = "thesis2006";  // board preset (sensormodel/boards/NAME.yaml)
+  std::string unit;                   // physical board shared with other recordings; empty: this recording's own
+  void from_scalar(const std::string& name) { preset = name; }
+  template <class V> void visit(V& v) {
+    v("preset", preset, "board preset (sensormodel/boards/NAME.yaml)");
+    v("unit", unit, "name of the physical board, shared by recordings that give the same name; empty: the recording's own");
+  }
+};
+
 struct SensorSpec {
-  std::string board = "thesis2006";  // board preset (sensormodel/boards/NAME.yaml)
+  BoardSetting board;                // board preset and unit
   double date_year = 2026.0;         // decimal year of the recording, for the magnetic model (yr)
   GnssSpec gnss;
   MagneticSpec magnetic;
   RecorderSpec recorder;
   template <class V> void visit(V& v) {
-    v("board", board, "board preset (sensormodel/boards/NAME.yaml)");
+    v("board", board, "the board: a preset name, or {preset, unit}");
     v("date_year", date_year, "decimal year of the recording, for WMM2025 (valid 2025-2030)", 2025.0, 2030.0);
     v("gnss", gnss, "GNSS receiver");
     v("magnetic", magnetic, "magnetic disturbances");

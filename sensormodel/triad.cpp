@@ -26,26 +26,30 @@ Mat3 perturbed_identity(RandomStream& rng, double sigma, bool symmetric, bool of
 
 }  // namespace
 
-Triad::Triad(const TriadDatasheet& sheet, const TriadErrors& errors, RandomStream& turn_on, RandomStream& scale,
-             std::uint64_t seed, const std::string& name, double dt_s)
-    : temp_coeff_per_count_(sheet.temp_coeff_per_count),
-      temp_cal_counts_(sheet.temp_cal_counts),
+Triad::Triad(const TriadDatasheet& sheet, const TriadErrors& errors, const RecordingSeeds& seeds, const std::string& name, double dt_s)
+    : temp_cal_counts_(sheet.temp_cal_counts),
       temp_ref_degC_(errors.temp_ref_degC),
       dt_s_(dt_s),
-      density_(seed, name + ".noise_density"),
-      flicker_(seed, name + ".bias_instability"),
-      walk_(seed, name + ".random_walk") {
+      density_(seeds.recording, name + ".noise_density"),
+      flicker_(seeds.recording, name + ".bias_instability"),
+      walk_(seeds.recording, name + ".random_walk") {
+  // each error from its own stream (NAME.misalignment, NAME.soft_iron, ...), so that enabling
+  // one term leaves every other term's draws as they were; manufacturing errors from the
+  // unit's seed, what changes at each power-up from the recording's
+  auto unit = [&](const char* term) { return RandomStream(seeds.unit, name + "." + term); };
+  RandomStream turn_on(seeds.recording, name + ".turn_on_bias"), scale = unit("scale_error");
   for (int i = 0; i < 3; ++i) {
     truth_.zero_counts[i] = sheet.zero_counts[i] + errors.turn_on_bias_sigma_counts * turn_on.normal();
     truth_.counts_per_unit[i] = sheet.axis_sign[i] * sheet.counts_per_unit * (1.0 + errors.scale_error_sigma * scale.normal());
   }
+  RandomStream misalignment = unit("misalignment"), soft_iron = unit("soft_iron"), hard_iron = unit("hard_iron"),
+               g_sensitivity = unit("g_sensitivity"), nonlinearity = unit("nonlinearity"), bias_temp = unit("bias_temp_coeff"),
+               scale_temp = unit("scale_temp_coeff"), temp_coeff = unit("temp_coeff_per_count");
+  // the eq 4.7 coefficient of this board, drawn around the datasheet's (which estimators get)
+  truth_.temp_coeff_per_count = Vec3::Constant(sheet.temp_coeff_per_count);
+  if (errors.temp_coeff_rel_sigma > 0)
+    truth_.temp_coeff_per_count = sheet.temp_coeff_per_count * (Vec3::Ones() + errors.temp_coeff_rel_sigma * normal3(temp_coeff));
   truth_.noise_sigma_counts = errors.noise_sigma_counts;
-  // each manufacturing error from its own stream (NAME.misalignment, NAME.soft_iron, ...), so
-  // that enabling one term leaves every other term's draws as they were
-  auto stream = [&](const char* term) { return RandomStream(seed, name + "." + term); };
-  RandomStream misalignment = stream("misalignment"), soft_iron = stream("soft_iron"), hard_iron = stream("hard_iron"),
-               g_sensitivity = stream("g_sensitivity"), nonlinearity = stream("nonlinearity"),
-               bias_temp = stream("bias_temp_coeff"), scale_temp = stream("scale_temp_coeff");
   truth_.misalignment = perturbed_identity(misalignment, errors.misalignment_sigma_rad, false, true);
   truth_.soft_iron = perturbed_identity(soft_iron, errors.soft_iron_sigma, true, false);
   truth_.input_matrix = truth_.misalignment * truth_.soft_iron;
@@ -55,7 +59,8 @@ Triad::Triad(const TriadDatasheet& sheet, const TriadErrors& errors, RandomStrea
       for (int c = 0; c < 3; ++c) truth_.g_sensitivity(r, c) = errors.g_sensitivity * g_sensitivity.normal();
   if (errors.nonlinearity_rel > 0 && sheet.range > 0) truth_.nonlinearity = errors.nonlinearity_rel / sheet.range * normal3(nonlinearity);
   if (errors.bias_temp_coeff > 0) truth_.bias_temp_coeff = errors.bias_temp_coeff * normal3(bias_temp);
-  if (errors.scale_temp_coeff > 0) truth_.scale_temp_coeff = errors.scale_temp_coeff * normal3(scale_temp);
+  truth_.scale_temp_coeff = Vec3::Constant(errors.scale_temp_coeff_mean);
+  if (errors.scale_temp_coeff > 0) truth_.scale_temp_coeff += errors.scale_temp_coeff * normal3(scale_temp);
   truth_.noise_density = errors.noise_density;
   truth_.bias_instability = errors.bias_instability;
   truth_.random_walk = errors.random_walk;
@@ -97,9 +102,9 @@ Vec3 Triad::counts(const TriadInput& in, RandomStream& noise) {
   v += truth_.nonlinearity.cwiseProduct(v.cwiseAbs2());
   v += bias(in.temperature_degC);
   // eq 4.7 corrects a raw reading by (1 + c (T - T_cal)); the sensor produces its inverse
-  const double temperature_gain = 1.0 / (1.0 + temp_coeff_per_count_ * (in.temperature_counts - temp_cal_counts_));
   Vec3 out;
   for (int i = 0; i < 3; ++i) {
+    const double temperature_gain = 1.0 / (1.0 + truth_.temp_coeff_per_count[i] * (in.temperature_counts - temp_cal_counts_));
     const double sensitivity = truth_.counts_per_unit[i] * (1.0 + truth_.scale_temp_coeff[i] * (in.temperature_degC - temp_ref_degC_));
     const double counts = truth_.zero_counts[i] + sensitivity * v[i] + truth_.noise_sigma_counts * noise.normal();
     out[i] = counts * temperature_gain;

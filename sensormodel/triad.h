@@ -32,6 +32,7 @@ struct TriadTruth {
   Vec3 nonlinearity = Vec3::Zero();     // k2: v + k2 v^2 (1 / input unit)
   Vec3 bias_temp_coeff = Vec3::Zero();  // (input units per degC)
   Vec3 scale_temp_coeff = Vec3::Zero(); // (1 per degC)
+  Vec3 temp_coeff_per_count = Vec3::Zero();  // realised eq 4.7 coefficient per axis (1 per temperature count)
   double noise_density = 0.0, bias_instability = 0.0, random_walk = 0.0, bandwidth_hz = 0.0;  // as configured
 };
 
@@ -45,10 +46,10 @@ struct TriadInput {
 
 class Triad {
  public:
-  // Draws this power-up's errors from `turn_on` (offsets) and `scale` (sensitivities) and
-  // the rest from streams named "<name>.<source>" of the run's seed; dt_s is the sample period.
-  Triad(const TriadDatasheet& sheet, const TriadErrors& errors, RandomStream& turn_on, RandomStream& scale, std::uint64_t seed,
-        const std::string& name, double dt_s);
+  // Draws the board's manufacturing errors (sensitivities, misalignment, iron, temperature
+  // coefficients) from streams "<name>.<source>" of the unit's seed, and this power-up's
+  // turn-on bias and the bias processes from the recording's seed; dt_s is the sample period.
+  Triad(const TriadDatasheet& sheet, const TriadErrors& errors, const RecordingSeeds& seeds, const std::string& name, double dt_s);
 
   // Real-valued counts for one sample, before quantisation. White count noise from `noise`.
   Vec3 counts(const TriadInput& in, RandomStream& noise);
@@ -59,7 +60,7 @@ class Triad {
   static constexpr int kFlickerTerms = 7;
   Vec3 bias(double temperature_degC);  // input units
   TriadTruth truth_;
-  double temp_coeff_per_count_, temp_cal_counts_, temp_ref_degC_, dt_s_;
+  double temp_cal_counts_, temp_ref_degC_, dt_s_;
   RandomStream density_, flicker_, walk_;
   std::array<Vec3, kFlickerTerms> flicker_state_{};
   std::array<double, kFlickerTerms> flicker_phi_{}, flicker_drive_{};

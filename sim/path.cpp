@@ -75,6 +75,9 @@ PathState LegPath::at(double t) const {
     out.a_n = s.dir_n * accel;
     out.intensity = g;
     out.stationary = false;
+    out.leg_distance = d;
+    out.leg_length_m = s.length_m;
+    out.leg_rise_m = s.dir_n.z() * s.length_m;
   }
   return out;
 }

@@ -21,6 +21,9 @@ struct PathState {
   int leg = -1;                // index of the leg whose interval holds t (-1: before any)
   bool stationary = true;      // at rest
   std::optional<Kin> route_yaw;  // on a route: the heading along it with its rates (rad, rad/s, rad/s^2)
+  Kin leg_distance;            // distance along the current leg with its rates (m, m/s, m/s^2)
+  double leg_length_m = 0.0;   // the current leg's length (m)
+  double leg_rise_m = 0.0;     // the current leg's change of height (m): a flight of stairs when steep
 };
 
 class LegPath {
@@ -32,6 +35,16 @@ class LegPath {
   double cruise_speed(int leg) const { return route_ ? route_->cruise_speed_mps() : legs_[static_cast<std::size_t>(leg)].cruise_mps; }
   // Start of the interval that belongs to the leg (the previous arrival, or 0).
   double interval_start(int leg) const { return route_ ? 0.0 : legs_[static_cast<std::size_t>(leg)].interval_start_s; }
+  // The leg's change of height and horizontal length (m); a route is level.
+  double rise(int leg) const { return route_ ? 0.0 : legs_[static_cast<std::size_t>(leg)].dir_n.z() * legs_[static_cast<std::size_t>(leg)].length_m; }
+  double run(int leg) const {
+    if (route_) return 0.0;
+    const Segment& s = legs_[static_cast<std::size_t>(leg)];
+    return s.dir_n.head<2>().norm() * s.length_m;
+  }
+  // Time the leg departs and arrives (s).
+  double depart(int leg) const { return route_ ? 0.0 : legs_[static_cast<std::size_t>(leg)].t0; }
+  double arrive(int leg) const { return route_ ? 0.0 : legs_[static_cast<std::size_t>(leg)].t1; }
   const std::optional<Route>& route() const { return route_; }
 
  private:

@@ -17,10 +17,9 @@ double yaw_rms_deg(const WalkerSpec& w) { return w.hold == Hold::kFree ? w.free_
 
 WalkerSpec Pedestrian::gait_of(const WalkerSpec& walker, bool running) {
   WalkerSpec w = walker;
-  if (running) {
-    w.bob_m = std::max(w.bob_m, 0.027);
-    w.surge_m = std::max(w.surge_m, 0.02);
-  }
+  // a runner's height comes from stance and flight (sim/gait.h); the fore-aft surge of
+  // running, braking then propulsion in each stance, about 0.4 g at 2.8 Hz
+  if (running) w.surge_m = std::min(w.surge_m, 0.009);
   return w;
 }
 

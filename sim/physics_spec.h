@@ -69,12 +69,17 @@ constexpr std::array<std::pair<const char*, Platform>, 4> enum_names(Platform) {
 // The walker: a torso tracking the path with gait oscillations, the board in the hand on a
 // compliant wrist (torso accelerations tilt it; a hand holds it level on average).
 struct WalkerSpec {
-  double leg_length_m = 0.9;          // sets the step length: L = 0.666 sqrt(leg_length * v) (m)
+  double leg_length_m = 0.9;          // scales the cadence: f = 2.2 Hz (v / 1.6 m/s)^0.46 sqrt(0.9 m / leg) (m)
   double cadence_jitter = 0.03;       // per-run relative spread of the cadence (1 sigma)
   double cadence_variation = 0.03;    // RMS relative change of the cadence along the walk, 0.1-1 Hz (1)
-  double bob_m = 0.025;               // vertical bob amplitude at 1.3 m/s, once per step (m)
+  double bob_m = 0.016;               // vertical bob amplitude at 1.3 m/s, once per step (m): 0.23 g at 1.9 Hz
   double sway_m = 0.02;               // lateral sway amplitude, once per stride (m)
   double surge_m = 0.015;             // forward surge amplitude, once per step (m)
+  double harmonic2_rel = 0.06;        // vertical displacement at twice the step frequency, relative to the bob (1)
+  double harmonic3_rel = 0.02;        // vertical displacement at three times the step frequency, relative to the bob (1)
+  double heel_strike_g = 0.2;         // peak upward acceleration of the heel-strike transient at the torso, at 1.3 m/s (g)
+  double heel_strike_s = 0.03;        // time constant of the heel-strike transient (s)
+  double stance_fraction = 0.6;       // runner: fraction of each step with a foot on the ground; the rest is flight (1)
   double tilt_wander_deg = 1.0;       // slow roll/pitch wander of the hand, RMS per axis (deg)
   double yaw_wander_deg = 0.5;        // slow yaw wander of the hand, RMS (deg)
   double wrist_natural_hz = 6.0;      // natural frequency of the compliant wrist (Hz)
@@ -94,12 +99,17 @@ struct WalkerSpec {
     v("free_yaw_deg", free_yaw_deg, "free hold: yaw wander, RMS (deg)", 0.0, 90.0);
     v("swing_deg", swing_deg, "swing hold: pitch amplitude of the arm swing (deg)", 0.0, 90.0);
     v("swing_m", swing_m, "swing hold: forward-backward amplitude of the hand (m)", 0.0, 0.6);
-    v("leg_length_m", leg_length_m, "leg length; step length L = 0.666 sqrt(leg_length v) (m)", 0.3, 1.5);
+    v("leg_length_m", leg_length_m, "leg length; walking cadence f = 2.2 Hz (v / 1.6 m/s)^0.46 sqrt(0.9 m / leg) (m)", 0.3, 1.5);
     v("cadence_jitter", cadence_jitter, "per-run relative spread of the cadence (1 sigma)", 0.0, 0.3);
     v("cadence_variation", cadence_variation, "RMS relative change of the cadence along the walk, 0.1-1 Hz (1)", 0.0, 0.2);
     v("bob_m", bob_m, "vertical bob amplitude at 1.3 m/s, once per step (m)", 0.0, 0.2);
     v("sway_m", sway_m, "lateral sway amplitude, once per stride (m)", 0.0, 0.2);
     v("surge_m", surge_m, "forward surge amplitude, once per step (m)", 0.0, 0.2);
+    v("harmonic2_rel", harmonic2_rel, "vertical displacement at twice the step frequency, relative to the bob (1)", 0.0, 1.0);
+    v("harmonic3_rel", harmonic3_rel, "vertical displacement at three times the step frequency, relative to the bob (1)", 0.0, 1.0);
+    v("heel_strike_g", heel_strike_g, "peak upward acceleration of the heel-strike transient at the torso, at 1.3 m/s (g)", 0.0, 5.0);
+    v("heel_strike_s", heel_strike_s, "time constant of the heel-strike transient (s)", 0.002, 0.1);
+    v("stance_fraction", stance_fraction, "runner: fraction of each step with a foot on the ground, the rest flight (1)", 0.3, 1.0);
     v("tilt_wander_deg", tilt_wander_deg, "slow roll/pitch wander of the hand, RMS per axis (deg)", 0.0, 45.0);
     v("yaw_wander_deg", yaw_wander_deg, "slow yaw wander of the hand, RMS (deg)", 0.0, 45.0);
     v("wrist_natural_hz", wrist_natural_hz, "natural frequency of the compliant wrist (Hz)", 0.5, 50.0);
@@ -157,7 +167,7 @@ struct AmbientPoint {
 struct PhysicsSpec {
   std::string file;               // where it was loaded from (for messages)
   double duration_s = 60.0;       // length of the recording (s)
-  double physics_dt_s = 0.005;    // physics step (s)
+  double physics_dt_s = 0.0025;   // physics step (s): RK4 at 2.5 ms keeps a full strapdown of the truth within 5 cm per minute with heel strikes
   std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
   double truth_rate_hz = 100.0;   // rate of truth.csv (Hz)
   Platform platform = Platform::kWalker;  // what carries the board

@@ -50,7 +50,8 @@ CarrierReference PlatformPath::reference(double t_s, const Frame& f, const GaitO
   r.mount[0] = gate * yaw_.at(t_s);
   r.mount[1] = gate * pitch_.at(t_s) + extra_pitch;
   r.mount[2] = gate * roll_.at(t_s);
-  r.stationary = s.stationary;
+  // a person turning on the spot steps round: standing only when neither moving nor turning
+  r.stationary = s.stationary && f.yaw.v == 0.0;
   r.path_speed_mps = s.v_n.norm();
   return r;
 }

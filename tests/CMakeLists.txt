@@ -24,12 +24,14 @@ navbench_test(test_sim
   sim/rk4_stepper_test.cpp
   sim/route_test.cpp
   sim/carrier_test.cpp
-  sim/mujoco_model_test.cpp)
+  sim/mujoco_model_test.cpp
+  sim/gait_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/gnss_receiver_test.cpp
   sensormodel/triad_test.cpp
-  sensormodel/magnetic_disturbance_test.cpp)
+  sensormodel/magnetic_disturbance_test.cpp
+  sensormodel/magnetic_environment_test.cpp)
 navbench_test(test_estimator
   estimator/block_average_test.cpp
   estimator/parallel_double_test.cpp
@@ -59,6 +61,7 @@ navbench_test(test_bench
   bench/shard_test.cpp
   bench/resume_test.cpp
   bench/report_test.cpp
+  bench/realism_test.cpp
   bench/detection_metrics_test.cpp
   bench/allan_test.cpp
   bench/metamorphic_test.cpp

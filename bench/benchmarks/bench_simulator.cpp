@@ -62,7 +62,7 @@ void BM_SensorModel(benchmark::State& state) {
   const auto preset = navbench::sensormodel::load_board_preset_by_name(state.range(0) == 0 ? "thesis2006" : "modern-mems");
   std::size_t samples = 0;
   for (auto _ : state) {
-    const auto rec = navbench::sensormodel::record(scenario, scenario, truth, preset, 1);
+    const auto rec = navbench::sensormodel::record(scenario, scenario, truth, preset, {1, 1});
     samples += rec.samples.size();
     benchmark::DoNotOptimize(rec.samples.data());
   }

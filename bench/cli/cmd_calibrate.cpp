@@ -10,6 +10,7 @@
 #include "bench/svg_plot.h"
 #include "common/atomic_file.h"
 #include "common/error.h"
+#include "common/json_file.h"
 #include "estimator/mag_calibration.h"
 #include "estimator/static_calibration.h"
 #include "bench/scenario.h"
@@ -156,27 +157,58 @@ void add_study(CLI::App& app, Action& action) {
       const auto offset = estimator::channel_mean(read_board_log(calibration_dir / "board.log"), LogColumn::kGyroZ, &sheet.gyro);
       std::cout << fmt::format("gyro z offset from the 30 s calibration recording: {:.4f} +- {:.4f} counts\n\n", offset.counts,
                                offset.sigma_counts);
-      std::cout << fmt::format("{:<22} {:>18} {:>18} {:>22} {:>12}\n", "recording", "single integ. (deg)", "seed double (deg)",
-                               "offset for 90 deg", "difference");
-      nlohmann::ordered_json j = {{"offset_counts", offset.counts}, {"offset_sigma_counts", offset.sigma_counts}};
+      // the study reads the answer key (it is a study of the method, not an estimator): the
+      // zero each recording really had, so it can say how much of the seed's angle came from
+      // the offset moving between the calibration and the turn (Table 4.6 against 4.7)
+      auto true_zero = [&](const std::string& name) {
+        const auto meta = read_json_file(bench::simulation_dirs(out / name).answer / "meta.json");
+        return meta.at("answer_key").at("gyro").at("zero_counts").at(2).get<double>();
+      };
+      const double calibration_zero = true_zero("gyro_static_calibration");
+      std::cout << fmt::format("{:<15} {:>12} {:>12} {:>13} {:>13} {:>12} {:>14} {:>12}\n", "recording", "single (deg)", "double (deg)",
+                               "offset moved", "double, true", "from offset", "offset for 90", "single, own");
+      std::cout << fmt::format("{:<15} {:>12} {:>12} {:>13} {:>13} {:>12} {:>14} {:>12}\n", "", "", "(seed)", "(counts)", "zero (deg)",
+                               "move (deg)", "deg (counts)", "zero (deg)");
+      nlohmann::ordered_json j = {{"offset_counts", offset.counts}, {"offset_sigma_counts", offset.sigma_counts},
+                                  {"calibration_true_zero_counts", calibration_zero}};
       bench::Plot plot{"Gyro angle of a 90 deg turn: single vs the seed's double integration", "time (s)", "angle (deg)", {}, {}};
       std::size_t colour = 1;
       for (const char* name : {"gyro_turn_20s", "gyro_turn_40s"}) {
         const auto dir = simulate(name);
         const auto scenario = bench::load_scenario(std::string("study/") + name);
-        const auto angle = estimator::gyro_turn_angle(read_board_log(dir / "board.log"), LogColumn::kGyroZ, scenario.duration_s, offset.counts, sheet);
-        std::cout << fmt::format("{:<22} {:>18.2f} {:>18.2f} {:>22.4f} {:>12.4f}\n", name, angle.single_deg, angle.seed_double_deg,
-                                 angle.offset_for_90_counts, offset.counts - angle.offset_for_90_counts);
+        const BoardLog log = read_board_log(dir / "board.log");
+        const auto angle = estimator::gyro_turn_angle(log, LogColumn::kGyroZ, scenario.duration_s, offset.counts, sheet);
+        const double turn_zero = true_zero(name);
+        const auto with_true_zero = estimator::gyro_turn_angle(log, LogColumn::kGyroZ, scenario.duration_s, turn_zero, sheet);
+        const double from_move = angle.seed_double_deg - with_true_zero.seed_double_deg;
+        // the fix: the zero from this recording's own rest before the turn (its first 10 s)
+        BoardLog rest = log;
+        rest.slots.resize(std::min(rest.slots.size(), static_cast<std::size_t>(10.0 * static_cast<double>(log.slots.size()) / scenario.duration_s)));
+        const auto own_zero = estimator::channel_mean(rest, LogColumn::kGyroZ, &sheet.gyro);
+        const auto with_own_zero = estimator::gyro_turn_angle(log, LogColumn::kGyroZ, scenario.duration_s, own_zero.counts, sheet);
+        std::cout << fmt::format("{:<15} {:>12.2f} {:>12.2f} {:>13.3f} {:>13.2f} {:>12.2f} {:>14.4f} {:>12.2f}\n", name, angle.single_deg,
+                                 angle.seed_double_deg, turn_zero - calibration_zero, with_true_zero.seed_double_deg, from_move,
+                                 angle.offset_for_90_counts, with_own_zero.single_deg);
         j["recordings"][name] = {{"duration_s", scenario.duration_s}, {"single_integration_deg", angle.single_deg},
                                  {"seed_double_integration_deg", angle.seed_double_deg},
-                                 {"offset_for_90_deg_counts", angle.offset_for_90_counts}};
+                                 {"offset_for_90_deg_counts", angle.offset_for_90_counts},
+                                 {"true_zero_counts", turn_zero},
+                                 {"offset_moved_counts", turn_zero - calibration_zero},
+                                 {"seed_double_with_true_zero_deg", with_true_zero.seed_double_deg},
+                                 {"seed_double_from_offset_move_deg", from_move},
+                                 {"own_zero_counts", own_zero.counts},
+                                 {"single_integration_own_zero_deg", with_own_zero.single_deg}};
         plot.series.push_back({std::string(name) + " single", angle.t_s, angle.single_path_deg, bench::palette(colour)});
         plot.series.push_back({std::string(name) + " seed double", angle.t_s, angle.seed_path_deg, bench::palette(colour), true});
         ++colour;
       }
       write_file_atomic(out / "study.json", j.dump(2) + "\n");
       write_file_atomic(out / "study.svg", bench::svg_plot(plot));
-      std::cout << fmt::format("\nThe seed (Table 4.8): 413.09 deg (20 s) and 600.48 deg (40 s) by double integration.\n"
+      std::cout << fmt::format("\nThe seed (Table 4.8): 413.09 deg (20 s) and 600.48 deg (40 s) by double integration; its gyro z zero\n"
+                               "moved 1.69 counts between Table 4.6 and 4.7. 'offset moved': the turn recording's true zero minus\n"
+                               "the calibration recording's (one board, a new power-up); 'from offset move': the part of the\n"
+                               "double integral that the move causes; 'single, own zero': the rate integrated with the zero of the\n"
+                               "recording's own first 10 s at rest (the fix).\n"
                                "written: {}, {}\n", (out / "study.json").string(), (out / "study.svg").string());
       return 0;
     };

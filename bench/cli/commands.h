@@ -25,6 +25,7 @@ void add_study(CLI::App& app, Action& action);
 void add_allan(CLI::App& app, Action& action);
 void add_import(CLI::App& app, Action& action);
 void add_compare(CLI::App& app, Action& action);
+void add_realism(CLI::App& app, Action& action);
 
 // "X,Y,Z" -> vector; throws CLI::ValidationError naming the option.
 Vec3 parse_vec3(const std::string& text, const std::string& option);

@@ -36,6 +36,7 @@ int main(int argc, char** argv) {
   navbench::cli::add_study(app, action);
   navbench::cli::add_import(app, action);
   navbench::cli::add_compare(app, action);
+  navbench::cli::add_realism(app, action);
   try {
     app.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {

@@ -21,7 +21,7 @@ struct EskfOptions {
   double epoch_s = 0.1;                  // covariance epoch: propagation and pseudo-measurements (s)
   double noise_inflation = 2.0;          // the static start's white noise times this (1)
   double accel_bias_walk = 2e-4;         // accelerometer bias random walk (m/s^3/sqrt(Hz))
-  double gyro_bias_walk_dps = 2e-4;      // gyro bias random walk (deg/s/sqrt(s))
+  double gyro_bias_walk_dps = 3e-3;      // gyro bias random walk (deg/s/sqrt(s)): the seed board class, and its uncorrected temperature drift
   double scale_walk_per_rts = 1e-5;      // scale-error random walk (1/sqrt(s))
   double step_length_walk = 1e-3;        // step-length random walk (m/sqrt(s))
   // prior 1-sigma at the start

@@ -6,7 +6,7 @@ description: "The seed's Table 4.8 set-up: the board turned 90 deg about z, reco
 seed: 1
 duration_s: 20
 platform: trolley
-board: thesis2006
+board: {preset: thesis2006, unit: seed-board}   # one board for every study recording: the seed used one
 temperature_degC: 25.88
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}
 path:

@@ -47,18 +47,36 @@ datasheet:
 # The board's true imperfections, drawn per run; only the sensor model and the answer key
 # see them.
 errors:
+  # In-run bias processes, misalignment and g-sensitivity: the parts' datasheets print no
+  # Allan figures, so these are figures of the parts' class (2006 consumer MEMS accelerometers,
+  # piezoelectric vibrating gyros), marked "class"; the rest cites the sheet or the seed.
   accel:
     noise_sigma_counts: 0.6        # white noise per sample (counts): 250 ug/rtHz over ~50 Hz plus ADC
     turn_on_bias_sigma_counts: 3.0 # zero-g offset spread between power-ups (counts)
     scale_error_sigma: 0.02        # relative sensitivity error, 1 sigma (ADXL320 +-10 % over parts)
+    bias_instability: 7.0e-4       # g: 0.7 mg Allan floor / 0.664 (class)
+    random_walk: 5.0e-6            # g/sqrt(s): 0.3 mg in an hour (class)
+    misalignment_sigma_rad: 0.012  # cross-axis sensitivity +-2 % (datasheet) and z on a second part soldered upright
+    nonlinearity_rel: 0.002        # 0.2 % of full scale (Table 3.2)
+    scale_temp_coeff: 1.0e-4       # 1/degC: sensitivity drift 0.01 %/degC (Table 3.2)
+    temp_coeff_rel_sigma: 0.1      # eq 4.12: one axis (z) of one board at two temperatures; other axes and boards differ
   gyro:
     noise_sigma_counts: 0.7
     turn_on_bias_sigma_counts: 4.0 # Table 4.6 vs 4.7: offsets move 2-9 counts between recordings
     scale_error_sigma: 0.03
+    bias_instability: 0.05         # deg/s: 180 deg/h (class: vibrating ceramic rate gyros)
+    random_walk: 3.0e-3            # deg/s/sqrt(s): 0.18 deg/s, 0.2 counts, in an hour (class)
+    misalignment_sigma_rad: 0.01   # three parts (two CG-L53, one CG-L43) soldered separately
+    g_sensitivity: 0.1             # deg/s per g (class)
+    scale_temp_coeff: 1.0e-3       # 1/degC: sensitivity change with temperature +-15 % over the range (datasheet) as 3 sigma over 50 degC
+    temp_coeff_rel_sigma: 0.05     # eq 4.20: the z gyro at two temperatures; 5 % is 0.1 counts per degC of zero drift left uncorrected
   mag:
     noise_sigma_counts: 1.0
     turn_on_bias_sigma_counts: 3.0
     scale_error_sigma: 0.03
+    misalignment_sigma_rad: 0.005  # three bridges in one package (class)
+    scale_temp_coeff_mean: -2.7e-3 # 1/degC: AMR sensitivity tempco about -2700 ppm/degC (HMC105x datasheet, typical)
+    scale_temp_coeff: 2.0e-4       # 1/degC: part to part (class)
   clock:
     rate_ppm_sigma: 0     # the rate above is measured (2829 samples in 38 s): its error is already in it
     jitter_s: 0

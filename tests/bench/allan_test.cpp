@@ -67,7 +67,7 @@ TEST(Allan, RecoversTheModernPresetsNoiseFromThreeStaticHours) {
   std::vector<nlohmann::json> fits;
   for (std::uint64_t seed : {21, 22, 23}) {
     const auto dir = testing::fresh_dir("allan_" + std::to_string(seed));
-    sensormodel::write_recording(dir.string(), sensormodel::record(scenario, scenario, truth, preset, seed));
+    sensormodel::write_recording(dir.string(), sensormodel::record(scenario, scenario, truth, preset, {seed, seed}));
     const auto r = testing::run_navbench("allan --log " + (dir / "board.log").string() + " --board modern-mems --out " + dir.string());
     ASSERT_EQ(r.exit_code, 0) << r.output;
     std::ifstream in(dir / "allan.json");

@@ -128,7 +128,7 @@ TEST(MagCalibration, RecoversTheSensorModelsHardIronFromATumblingBoard) {
   bench::Scenario scenario;
   scenario.name = "tumble";
   scenario.duration_s = 120.0;
-  scenario.board = "modern-mems";
+  scenario.board.preset = "modern-mems";
   Truth truth;
   truth.duration_s = scenario.duration_s;
   for (int k = 0; k <= 12000; ++k) {
@@ -142,7 +142,7 @@ TEST(MagCalibration, RecoversTheSensorModelsHardIronFromATumblingBoard) {
     s.temperature_degC = 25.0;
     truth.samples.push_back(s);
   }
-  const auto rec = sensormodel::record(scenario, scenario, truth, preset, 17);
+  const auto rec = sensormodel::record(scenario, scenario, truth, preset, {17, 17});
   const auto dir = testing::fresh_dir("mag_tumble");
   sensormodel::write_recording(dir.string(), rec);
   const auto r = testing::run_navbench("calibrate mag --log " + (dir / "board.log").string() + " --board modern-mems --field-uT " +

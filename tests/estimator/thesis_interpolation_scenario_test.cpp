@@ -1,5 +1,6 @@
 // The seed's other three methods on whole simulated scenarios, over seeds the bench's own
 // runs (seeds 1-10 in the notes) did not use.
+#include <limits>
 #include <algorithm>
 #include <cmath>
 #include <fstream>
@@ -63,9 +64,17 @@ TEST(ThesisInterpolationScenario, FreeDoubleOnTheTrolleyFindsGravityButLosesToPa
 // With 1 Hz GNSS fixes the free-board method's error falls by far on the 100 m walk.
 TEST(ThesisInterpolationScenario, GnssFixesRescueFreeDoubleOnTheStraightWalk) {
   std::vector<double> plain, gnss;
+  // a solve that cannot pass through the fixes is a failure: it counts as an infinite error
+  auto max_error = [](std::uint64_t seed, const char* estimator) {
+    try {
+      return run("walk_straight_100m", seed, estimator).max_error_m;
+    } catch (const SolveError&) {
+      return std::numeric_limits<double>::infinity();
+    }
+  };
   for (std::uint64_t seed = 101; seed <= 105; ++seed) {
-    plain.push_back(run("walk_straight_100m", seed, "thesis-free-double").max_error_m);
-    gnss.push_back(run("walk_straight_100m", seed, "thesis-free-double-gnss").max_error_m);
+    plain.push_back(max_error(seed, "thesis-free-double"));
+    gnss.push_back(max_error(seed, "thesis-free-double-gnss"));
   }
   std::sort(plain.begin(), plain.end());
   std::sort(gnss.begin(), gnss.end());

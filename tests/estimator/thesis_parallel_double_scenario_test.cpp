@@ -21,13 +21,16 @@ double max_error(const std::string& scenario_name, std::uint64_t seed, const std
 }
 
 // Issue 5's target: on a truly parallel board (trolley, smooth floor) the seed's method
-// stays within 0.3 m of the truth everywhere.
-TEST(ThesisParallelDoubleScenario, TrolleyMaxErrorWithin30cm) {
+// stays within 0.3 m of the truth everywhere. Issue 15 completed the board (axis
+// misalignment couples 0.7 deg of gravity into the horizontal axes, in-run bias drift) and
+// put the walk indoors (the heading from the start's magnetometer is off by the room's own
+// field): seeds 101-105 now give 0.47 m median, 0.77 m worst, so the limits are 0.6 and 1.0 m.
+TEST(ThesisParallelDoubleScenario, TrolleyMaxErrorWithin60cmOnTheCompleteBoard) {
   std::vector<double> errors;
   for (std::uint64_t seed = 101; seed <= 105; ++seed) errors.push_back(max_error("trolley_out_and_back", seed));
   std::sort(errors.begin(), errors.end());
-  EXPECT_LT(errors[2], 0.3) << "median";
-  EXPECT_LT(errors.back(), 0.5) << "worst";
+  EXPECT_LT(errors[2], 0.6) << "median";
+  EXPECT_LT(errors.back(), 1.0) << "worst";
   EXPECT_GT(errors.front(), 0.0);
 }
 

@@ -28,17 +28,47 @@ Truth flat_truth(double duration_s, double temperature_degC) {
   return truth;
 }
 
-// A flat board at rest for 2 s, at a given temperature, with every random error off.
+// A flat board at rest for 2 s, at a given temperature, with every random error off and
+// no magnetic environment (the field is WMM's).
 SensorRecording flat_at(double temperature_degC) {
   bench::Scenario scenario;
   scenario.duration_s = 2.0;
-  scenario.board = "thesis2006";
+  scenario.magnetic.environment.kind = EnvironmentKind::kNone;
+  scenario.board.preset = "thesis2006";
   const Truth truth = flat_truth(2.0, temperature_degC);
   BoardPreset preset = load_board_preset_by_name("thesis2006");
   preset.errors = {};
   preset.errors.gas.mean_counts = {548, 617};
   preset.errors.gas.noise_sigma_counts = 0;
-  return record(scenario, scenario, truth, preset, 1);
+  return record(scenario, scenario, truth, preset, {1, 1});
+}
+
+// Issue 15: recordings of two scenarios share no noise. Two 600 s flat recordings (the same
+// truth, the keyed seeds of two scenarios) : the correlation of every channel's counts about
+// their mean stays below 0.05 (chance alone: about 0.004 over 44 700 samples).
+TEST(BoardModel, TwoScenariosRecordIndependentNoise) {
+  bench::Scenario scenario;
+  scenario.duration_s = 600.0;
+  const Truth truth = flat_truth(600.0, 25.88);
+  const BoardPreset preset = load_board_preset_by_name("thesis2006");
+  const auto a = record(scenario, scenario, truth, preset, recording_seeds("walk_rectangle", "", 1));
+  const auto b = record(scenario, scenario, truth, preset, recording_seeds("walk_circle", "", 1));
+  ASSERT_EQ(a.samples.size(), b.samples.size());
+  for (int c = 0; c < kLogColumns; ++c) {
+    double ma = 0, mb = 0;
+    const double n = static_cast<double>(a.samples.size());
+    for (std::size_t k = 0; k < a.samples.size(); ++k) ma += a.samples[k].counts[static_cast<std::size_t>(c)] / n, mb += b.samples[k].counts[static_cast<std::size_t>(c)] / n;
+    double sab = 0, saa = 0, sbb = 0;
+    for (std::size_t k = 0; k < a.samples.size(); ++k) {
+      const double x = a.samples[k].counts[static_cast<std::size_t>(c)] - ma, y = b.samples[k].counts[static_cast<std::size_t>(c)] - mb;
+      sab += x * y, saa += x * x, sbb += y * y;
+    }
+    if (saa == 0 || sbb == 0) continue;
+    EXPECT_LT(std::abs(sab / std::sqrt(saa * sbb)), 0.05) << log_column_name(c);
+  }
+  // and the same scenario and seed is the same recording, byte for byte
+  const auto again = record(scenario, scenario, truth, preset, recording_seeds("walk_rectangle", "", 1));
+  for (std::size_t k = 0; k < a.samples.size(); k += 997) EXPECT_EQ(a.samples[k].counts, again.samples[k].counts);
 }
 
 // BOARD.md sec 3, Table 4.2: flat z reads 2120.0754 at 25.88 degC and 2147.5679 at 3.8 degC.
@@ -85,7 +115,7 @@ TEST(BoardModel, DamagedLinesAreInjectedAndTheReaderReportsExactlyThem) {
   bench::Scenario scenario;
   scenario.duration_s = 20.0;
   scenario.recorder.damaged_line_rate = 0.01;
-  const auto rec = record(scenario, scenario, flat_truth(20.0, 25.0), load_board_preset_by_name("thesis2006"), 3);
+  const auto rec = record(scenario, scenario, flat_truth(20.0, 25.0), load_board_preset_by_name("thesis2006"), {3, 3});
   ASSERT_GT(rec.key.damaged_lines.size(), 3u);
   const auto dir = std::filesystem::temp_directory_path() / "navbench_test_damage";
   std::filesystem::create_directories(dir);
@@ -128,7 +158,7 @@ TEST(BoardModel, ClockErrorChangesTheRate) {
   scenario.duration_s = 1000.0;
   BoardPreset preset = load_board_preset_by_name("thesis2006");
   preset.errors.clock.rate_ppm_sigma = 500;
-  const auto rec = record(scenario, scenario, flat_truth(1000.0, 25.0), preset, 5);
+  const auto rec = record(scenario, scenario, flat_truth(1000.0, 25.0), preset, {5, 5});
   EXPECT_NE(rec.key.clock_ppm, 0.0);
   EXPECT_NEAR(rec.key.sample_rate_hz, 74.447 * (1 + 1e-6 * rec.key.clock_ppm), 1e-9);
   EXPECT_EQ(rec.samples.size(), static_cast<std::size_t>(std::llround(1000.0 * rec.key.sample_rate_hz)));
@@ -139,14 +169,14 @@ TEST(BoardModel, ClockErrorChangesTheRate) {
 TEST(BoardModel, MisalignmentAndGSensitivityShowAsTheKeySays) {
   bench::Scenario scenario;
   scenario.duration_s = 1.0;
-  scenario.board = "modern-mems";
+  scenario.board.preset = "modern-mems";
   BoardPreset preset = load_board_preset_by_name("modern-mems");
   const auto keep = preset.errors;
   preset.errors = {};
   preset.errors.accel.misalignment_sigma_rad = 0.02;
   preset.errors.gyro.g_sensitivity = 0.05;
   preset.errors.gas = keep.gas;
-  const auto rec = record(scenario, scenario, flat_truth(1.0, 25.0), preset, 9);
+  const auto rec = record(scenario, scenario, flat_truth(1.0, 25.0), preset, {9, 9});
   const Vec3 f_g(0, 0, 1.0);
   const Vec3 accel = rec.key.accel.zero_counts + rec.key.accel.counts_per_unit.cwiseProduct(rec.key.accel.input_matrix * f_g);
   const Vec3 gyro = rec.key.gyro.zero_counts + rec.key.gyro.counts_per_unit.cwiseProduct(rec.key.gyro.g_sensitivity * f_g);

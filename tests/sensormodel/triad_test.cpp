@@ -24,6 +24,7 @@ TriadErrors every_term() {
   e.nonlinearity_rel = 0.002;
   e.bias_temp_coeff = 0.01;
   e.scale_temp_coeff = 1e-4;
+  e.temp_coeff_rel_sigma = 0.2;
   return e;
 }
 
@@ -31,8 +32,8 @@ TriadTruth draw(const TriadErrors& errors, std::uint64_t seed) {
   TriadDatasheet sheet;
   sheet.counts_per_unit = 140;
   sheet.range = 5;
-  RandomStream turn_on(seed, "t.turn_on_bias"), scale(seed, "t.scale_error");
-  return Triad(sheet, errors, turn_on, scale, seed, "t", 0.01).truth();
+  sheet.temp_coeff_per_count = 2e-5;
+  return Triad(sheet, errors, {seed, seed}, "t", 0.01).truth();
 }
 
 // Every term's realised value, by name.
@@ -45,7 +46,8 @@ std::vector<std::pair<std::string, std::function<bool(const TriadTruth&, const T
           {"g_sensitivity", [](const TriadTruth& a, const TriadTruth& b) { return a.g_sensitivity == b.g_sensitivity; }},
           {"nonlinearity", [](const TriadTruth& a, const TriadTruth& b) { return a.nonlinearity == b.nonlinearity; }},
           {"bias_temp_coeff", [](const TriadTruth& a, const TriadTruth& b) { return a.bias_temp_coeff == b.bias_temp_coeff; }},
-          {"scale_temp_coeff", [](const TriadTruth& a, const TriadTruth& b) { return a.scale_temp_coeff == b.scale_temp_coeff; }}};
+          {"scale_temp_coeff", [](const TriadTruth& a, const TriadTruth& b) { return a.scale_temp_coeff == b.scale_temp_coeff; }},
+          {"temp_coeff_per_count", [](const TriadTruth& a, const TriadTruth& b) { return a.temp_coeff_per_count == b.temp_coeff_per_count; }}};
 }
 
 void switch_off(TriadErrors& e, const std::string& term) {
@@ -58,6 +60,7 @@ void switch_off(TriadErrors& e, const std::string& term) {
   if (term == "nonlinearity") e.nonlinearity_rel = 0;
   if (term == "bias_temp_coeff") e.bias_temp_coeff = 0;
   if (term == "scale_temp_coeff") e.scale_temp_coeff = 0;
+  if (term == "temp_coeff_per_count") e.temp_coeff_rel_sigma = 0;
 }
 
 TEST(Triad, SwitchingOneTermOffLeavesEveryOtherTermsDraws) {
@@ -75,6 +78,35 @@ TEST(Triad, SwitchingOneTermOffLeavesEveryOtherTermsDraws) {
     }
     EXPECT_EQ(all.input_matrix, all.misalignment * all.soft_iron);
   }
+}
+
+// One board unit, two power-ups: the manufacturing errors stay, the turn-on bias moves; a
+// second unit is another board.
+TEST(Triad, OneUnitKeepsItsManufacturingErrorsAndDrawsItsTurnOnBiasAtEachPowerUp) {
+  TriadDatasheet sheet;
+  sheet.counts_per_unit = 140;
+  sheet.range = 5;
+  sheet.temp_coeff_per_count = 2e-5;
+  const TriadErrors errors = every_term();
+  const RecordingSeeds first = recording_seeds("gyro_static_calibration", "lab-board", 4);
+  const RecordingSeeds second = recording_seeds("gyro_turn_20s", "lab-board", 4);
+  const RecordingSeeds other_unit = recording_seeds("gyro_turn_20s", "other-board", 4);
+  const TriadTruth a = Triad(sheet, errors, first, "t", 0.01).truth();
+  const TriadTruth b = Triad(sheet, errors, second, "t", 0.01).truth();
+  const TriadTruth c = Triad(sheet, errors, other_unit, "t", 0.01).truth();
+  for (const auto& [term, equal] : terms()) {
+    if (term == "turn_on_bias") {
+      EXPECT_FALSE(equal(a, b)) << "the turn-on bias did not move between power-ups";
+      EXPECT_EQ(b.zero_counts, c.zero_counts) << "the turn-on bias belongs to the recording, whichever board";
+    } else {
+      EXPECT_TRUE(equal(a, b)) << term << " changed between two recordings of one unit";
+      EXPECT_FALSE(equal(b, c)) << term << " is the same on two units";
+    }
+  }
+  // without a unit, each recording has a board of its own
+  const TriadTruth own_a = Triad(sheet, errors, recording_seeds("walk_rectangle", "", 4), "t", 0.01).truth();
+  const TriadTruth own_b = Triad(sheet, errors, recording_seeds("walk_circle", "", 4), "t", 0.01).truth();
+  EXPECT_NE(own_a.counts_per_unit, own_b.counts_per_unit);
 }
 
 }  // namespace
