@@ -22,6 +22,9 @@
 #include "estimator/estimate_io.h"
 #include "common/truth_io.h"
 #include "bench/scenario.h"
+#include "bench/realism.h"
+#include "common/data_paths.h"
+#include "common/json_file.h"
 
 namespace navbench::bench {
 namespace {
@@ -244,6 +247,43 @@ std::string scenario_section(const RunPlan& plan, const std::string& scenario_na
 }
 
 
+// How untidy each scenario's recording (its default seed) is, beside BROAD's undisturbed
+// trials and the published ranges (bench/realism.h, docs/realism.md).
+std::string realism_section(const RunPlan& plan, const std::filesystem::path& out_dir) {
+  std::vector<std::vector<std::string>> rows;
+  auto number = [](double x, const char* format) { return x > 0 ? fmt::format(fmt::runtime(format), x) : std::string("-"); };
+  for (const auto& name : plan.scenarios) {
+    const auto scenario = bench::load_scenario(name);
+    const auto dir = out_dir / "runs" / scenario.name / fmt::format("seed{}", scenario.seed);
+    if (!std::filesystem::exists(dir / "answer" / "truth.csv") || !std::filesystem::exists(dir / "recording" / "imu.csv")) continue;
+    const RealismStats r = realism_stats(dir);
+    const auto meta = read_json_file(dir / "answer" / "meta.json");
+    const std::string environment = meta.contains("magnetic_environment") ? meta["magnetic_environment"].value("kind", "") : "";
+    const auto checks = realism_json(r, {}, environment)["checks"];
+    long inside = 0;
+    std::string outside;
+    for (const auto& c : checks) {
+      if (c["inside"].get<bool>()) ++inside;
+      else outside += (outside.empty() ? "" : "; ") + c["statistic"].get<std::string>() + " " + c["value"].get<std::string>();
+    }
+    rows.push_back({scenario.name, number(r.cadence_hz, "{:.2f}"), number(r.harmonic_share, "{:.2f}"), number(r.above_5hz_share, "{:.3f}"),
+                    number(r.peak_g, "{:.2f}"), number(r.stair_step_rate_hz, "{:.2f}"), fmt::format("{:.1f}", r.field_p99_uT - r.field_p1_uT),
+                    fmt::format("{} {:.2f}", environment, r.environment_std_uT), fmt::format("{:.2f}", r.stationary_fraction),
+                    fmt::format("{}/{}", inside, checks.size()), outside});
+  }
+  if (rows.empty()) return "";
+  std::string broad;
+  for (const auto& b : broad_undisturbed_field_ranges(project_root().parent_path() / "shared" / "data" / "broad"))
+    broad += fmt::format("{}{} {:.1f} uT", broad.empty() ? "" : ", ", b.trial.substr(0, 2), b.p99_uT - b.p1_uT);
+  return "<h2>Realism: the simulated recordings beside real data</h2>\n<p class=\"note\">Each scenario's default seed (navbench realism, "
+         "docs/realism.md). Cadence: walking 1.6-2.2 Hz at 0.8-1.6 m/s; stairs 1.5-2 steps/s; the place's own field indoors 1.2-2.6 uT per "
+         "component (55 UK homes). |B| range: 1st to 99th percentile at the board" +
+         (broad.empty() ? std::string(".") : "; BROAD's undisturbed trials: " + broad + ".") + "</p>\n" +
+         html_table({"scenario", "cadence (Hz)", "power at 2f, 3f", "above 5 Hz", "peak |f| (g)", "stair steps/s", "|B| range (uT)",
+                     "place's field (uT)", "stationary", "inside", "outside its range"},
+                    rows);
+}
+
 // The summary's matrix: scenarios against estimators on each scenario's headline metric, each
 // cell coloured by its rank in the row (green best, red worst, grey where the estimator failed
 // on more than half the seeds or has no such metric).
@@ -347,6 +387,7 @@ std::string report_html(const SuiteResult& result, const std::filesystem::path& 
       if (r.scenario == name) html += headline_distribution(result, r);
     html += all_metrics_table(result, name);
   }
+  html += realism_section(result.plan, out_dir);
   for (const auto& section : extra_sections) html += section;
   return html + kSelfCheck + "\n</body></html>\n";
 }

@@ -57,6 +57,7 @@ TEST(Report, RendersInHeadlessChromiumWithEveryPlotDrawn) {
   EXPECT_NE(dom.find("Error growth during GNSS outages"), std::string::npos);
   EXPECT_NE(dom.find("Position error against distance travelled"), std::string::npos);
   EXPECT_NE(dom.find("Disturbance study"), std::string::npos);
+  EXPECT_NE(dom.find("Realism: the simulated recordings beside real data"), std::string::npos);  // issue 15
   // a screenshot of the first screen: the summary is drawn (a blank page is one colour and
   // compresses to a few kilobytes)
   const auto png = dir / "first_screen.png";
