@@ -29,6 +29,9 @@ heavy="Gate.StandardSuiteHoldsTheProjectBaseline|Report.RendersInHeadlessChromiu
 heavy+="|Allan.RecoversTheModernPresetsNoiseFromThreeStaticHours|Metamorphic\.|Shards.FourShardsMerged"
 heavy+="|EskfScenario.OutagesAreBridged|InterpolationSolver.ConvergesToTheTruthOnATwoHourRecording"
 heavy+="|Platforms.FullStrapdownOfTheTruth"
+# and one that holds numbers to bench/baseline.json, which GCC's optimised build made: Clang's
+# -O1 rounds differently, and the seed's trolley method moves by more than the gate's 10 %
+heavy+="|Gate.CheckUsesTheBaselinesSeedCountAndRefusesAnother"
 ctest --test-dir "$build" --output-on-failure -j "$jobs" -E "$heavy"
 
 # Each fuzzer from its seeds (tests/fuzz/corpus/NAME, plus the shipped scenarios and boards)

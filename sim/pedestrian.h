@@ -3,9 +3,8 @@
 // the hand. The torso bobs, surges and sways with the gait (sim/gait.h); the hand holds the
 // board on a compliant wrist (walker.wrist_*), level with a slow wander, turned and tilted
 // freely, or swinging with the arm (walker.hold). The runner is the walker at running
-// cadence with a larger bob and surge: the gait's amplitudes grow with speed up to 1.5
-// times, so 0.027 m becomes a 4 cm bob (8 cm peak to peak, about 1.2 g at 2.7 Hz), as
-// measured on runners' centre of mass.
+// cadence, its height made of stance and flight (sim/gait.h), its fore-aft surge only in
+// stance and smaller.
 #include <cstdint>
 
 #include "common/random_stream.h"
