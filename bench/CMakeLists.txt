@@ -10,6 +10,8 @@ add_library(navbench_bench
   pipeline.cpp
   scoreboard.cpp
   suite_runner.cpp
+  progress_bar.cpp
+  disturbance_study.cpp
   run_marker.cpp
   results_io.cpp
   interrupt.cpp
@@ -46,7 +48,8 @@ add_executable(navbench
   cli/cmd_calibrate.cpp
   cli/cmd_import.cpp
   cli/cmd_compare.cpp
-  cli/cmd_realism.cpp)
+  cli/cmd_realism.cpp
+  cli/cmd_study_disturbance.cpp)
 target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warnings)
 
 if(NAVBENCH_BUILD_BENCHMARKS)

@@ -6,6 +6,7 @@
 #include <utility>
 #include <cmath>
 #include <fstream>
+#include <memory>
 #include <mutex>
 
 #include "bench/calibration_errors.h"
@@ -148,7 +149,7 @@ SimulateResult simulate_to_dir(const bench::Scenario& scenario, std::uint64_t se
   std::filesystem::create_directories(staged.answer);
   sensormodel::write_recording(staged.recording.string(), recording);
   sensormodel::write_disturbance_key(staged.answer.string(), recording);
-  const Truth truth_out = sim::decimate(std::move(truth), scenario.truth_rate_hz);  // the recording is made
+  const Truth truth_out = sim::decimate(std::move(truth), scenario.truth_rate());  // the recording is made
   write_truth_files(staged.answer / "truth.csv", staged.answer / "truth.tum", truth_out);
   write_file_atomic(staged.answer / "meta.json", meta_json(scenario, seed, recording).dump(2) + "\n");
   staging.commit({dirs.recording.filename(), dirs.answer.filename()});
@@ -269,13 +270,16 @@ void check_truth_covers_the_recording(const TruthSummary& truth, const nlohmann:
                      fmt::format("the truth covers {:.3f}-{:.3f} s of a {:.3f} s recording (meta.json duration_s)", first_s, last_s, duration_s));
 }
 
-// One pass over truth.csv per track (bench/track_scoring.h): no whole truth in memory.
+// One pass over truth.csv per track (bench/track_scoring.h): no whole truth in memory; or
+// over the truth already read.
 TrackScores scored_track(const std::filesystem::path& file, const std::filesystem::path& truth_csv, const nlohmann::json& meta,
-                         const std::vector<Interval>& outages) {
+                         const std::vector<Interval>& outages, const Truth* loaded) {
   const Track track = read_track(file);
   if (track.samples.empty()) throw InputError(file.string(), 0, "", "holds no track samples");
-  TruthFromFile truth(truth_csv);
-  TrackScores scores = score_track(track, truth, {floor_height_of(meta), outages, 1.0});
+  std::unique_ptr<TruthSource> truth;
+  if (loaded) truth = std::make_unique<TruthInMemory>(*loaded);
+  else truth = std::make_unique<TruthFromFile>(truth_csv);
+  TrackScores scores = score_track(track, *truth, {floor_height_of(meta), outages, 1.0});
   check_truth_covers_the_recording(scores.truth, meta, truth_csv);
   if (scores.coverage < kMinTrackCoverage)
     throw InputError(file.string(), 0, "",
@@ -294,7 +298,16 @@ Metrics track_metrics(const TrackScores& scores) {
 
 }  // namespace
 
-std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir) {
+LoadedAnswer load_answer(const std::filesystem::path& answer_dir) {
+  LoadedAnswer a;
+  a.truth = read_truth_csv(answer_dir / "truth.csv");
+  a.has_disturbance_key = std::filesystem::exists(answer_dir / "disturbance.csv");
+  if (a.has_disturbance_key) a.disturbance = read_disturbance_key(answer_dir / "disturbance.csv");
+  return a;
+}
+
+std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir,
+                                       const LoadedAnswer* loaded) {
   const auto primary = track_file(estimate_dir, "estimate"), causal = track_file(estimate_dir, "estimate_causal");
   const auto detections = estimate_dir / "detections.csv";
   if (primary.empty() && !std::filesystem::exists(detections))
@@ -311,16 +324,20 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
     const auto truth_csv = answer_dir / "truth.csv";
     const auto meta = read_json_or_null(answer_dir / "meta.json");
     const auto outages = read_outages(answer_dir / "meta.json");  // once for every track
-    const TrackScores primary_scores = scored_track(primary, truth_csv, meta, outages);
+    const Truth* truth = loaded ? &loaded->truth : nullptr;
+    const TrackScores primary_scores = scored_track(primary, truth_csv, meta, outages, truth);
     scores[0].metrics = track_metrics(primary_scores);
     const MeanInputs mean_in{primary_scores.truth.mean_f_b_mps2, primary_scores.truth.mean_omega_b_rads};
     for (auto& m : calibration_metrics(file.calibration, meta, mean_in)) scores[0].metrics.push_back(std::move(m));
     for (auto& m : solver_metrics(file.diagnostics)) scores[0].metrics.push_back(std::move(m));
-    if (!causal.empty()) scores.push_back({estimator::TrackKind::kCausal, track_metrics(scored_track(causal, truth_csv, meta, outages))});
+    if (!causal.empty())
+      scores.push_back({estimator::TrackKind::kCausal, track_metrics(scored_track(causal, truth_csv, meta, outages, truth))});
   }
   const auto key = answer_dir / "disturbance.csv";
-  if (std::filesystem::exists(detections) && std::filesystem::exists(key))
-    for (auto& m : detection_metrics(read_disturbance_key(key), read_detections(detections))) scores[0].metrics.push_back(std::move(m));
+  if (std::filesystem::exists(detections) && (loaded ? loaded->has_disturbance_key : std::filesystem::exists(key))) {
+    const auto labels = loaded ? loaded->disturbance : read_disturbance_key(key);
+    for (auto& m : detection_metrics(labels, read_detections(detections))) scores[0].metrics.push_back(std::move(m));
+  }
   return scores;
 }
 

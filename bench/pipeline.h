@@ -7,7 +7,9 @@
 
 #include <nlohmann/json.hpp>
 
+#include "bench/detection_metrics.h"
 #include "bench/metrics.h"
+#include "common/truth.h"
 #include "common/board_log.h"
 #include "estimator/estimate.h"
 #include "estimator/recording_driver.h"
@@ -72,7 +74,18 @@ struct TrackScore {
   estimator::TrackKind kind = estimator::TrackKind::kSmoothed;
   Metrics metrics;
 };
-std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir);
+// An answer folder read once, for scoring many estimates of one recording (the suite runner):
+// its truth.csv parsed, its disturbance key. Without it every track parses truth.csv again
+// in one streaming pass (no whole truth in memory: a 10-hour log's truth is gigabytes).
+struct LoadedAnswer {
+  Truth truth;                               // truth.csv
+  std::vector<DisturbanceLabel> disturbance;  // disturbance.csv (empty when there is none)
+  bool has_disturbance_key = false;
+};
+LoadedAnswer load_answer(const std::filesystem::path& answer_dir);
+
+std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, const std::filesystem::path& estimate_dir,
+                                       const LoadedAnswer* loaded = nullptr);
 
 // Writes an estimate: estimate.csv and estimate.tum (the primary track), estimate_causal.*
 // (the causal track beside a smoothed one), detections.csv, estimate.json.

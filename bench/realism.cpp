@@ -8,11 +8,13 @@
 
 #include "bench/pipeline.h"
 #include "bench/realdata/broad_import.h"
+#include "common/board_datasheet.h"
 #include "common/board_log.h"
 #include "common/csv.h"
 #include "common/error.h"
 #include "common/imu_io.h"
 #include "common/json_file.h"
+#include "common/recording_io.h"
 #include "common/truth_io.h"
 
 namespace navbench::bench {
@@ -92,7 +94,8 @@ double correlation(const std::vector<double>& a, const std::vector<double>& b) {
 // The noise channels of a board log: both gas sensors (white noise about a mean, nothing
 // else), so a correlation between two logs is a correlation of their noise streams.
 std::vector<std::vector<double>> noise_channels(const fs::path& recording_dir) {
-  const BoardLog log = read_board_log(recording_dir / "board.log");
+  const SessionInfo session = read_session_info(recording_dir / "recording.json");
+  const BoardLog log = read_board_log(recording_dir / "board.log", load_board_datasheet_by_name(session.board).adc.bits);
   std::vector<std::vector<double>> out(2);
   for (std::size_t k = 0; k < log.slots.size(); ++k) {
     const auto& s = log.slots[k];

@@ -9,6 +9,7 @@
 #include <fstream>
 #include <limits>
 #include <map>
+#include <optional>
 #include <mutex>
 #include <set>
 #include <thread>
@@ -22,6 +23,7 @@
 
 #include "bench/interrupt.h"
 #include "bench/pipeline.h"
+#include "bench/progress_bar.h"
 #include "bench/results_io.h"
 #include "common/atomic_file.h"
 #include "bench/scenario_transform.h"
@@ -40,29 +42,6 @@ double seconds_since(std::chrono::steady_clock::time_point start) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
 }
 
-// A progress bar on a terminal (stderr); nothing when quiet or redirected.
-class Progress {
- public:
-  Progress(std::size_t total, bool quiet) : total_(total), enabled_(!quiet && ::isatty(STDERR_FILENO)) {}
-  void done(const Job& job) {
-    const std::lock_guard<std::mutex> lock(mutex_);
-    ++done_;
-    if (!enabled_) return;
-    constexpr std::size_t kWidth = 30;
-    const std::size_t filled = total_ ? kWidth * done_ / total_ : kWidth;
-    std::fprintf(stderr, "\r[%s%s] %zu/%zu %s seed %llu   ", std::string(filled, '#').c_str(),
-                 std::string(kWidth - filled, '.').c_str(), done_, total_, job.scenario.name.c_str(),
-                 static_cast<unsigned long long>(job.seed));
-    if (done_ == total_) std::fprintf(stderr, "\n");
-    std::fflush(stderr);
-  }
-
- private:
-  std::mutex mutex_;
-  std::size_t total_, done_ = 0;
-  bool enabled_;
-};
-
 std::filesystem::path job_dir(const SuiteOptions& options, const Job& job) {
   return options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
 }
@@ -72,6 +51,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
   const auto [recording, answer] = simulation_dirs(dir);
   const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, dir);
   timing = {job.scenario.name, job.seed, job.scenario.duration_s, sim.physics_s, sim.sensors_s, sim.write_s, 0, 0, sim.samples};
+  std::optional<LoadedAnswer> loaded;  // the answer folder, read at the first estimate scored
   for (const auto& name : options.plan.estimators) {
     throw_if_interrupted();
     RunResult run{job.scenario.name, name, job.seed, {}, {}};
@@ -85,7 +65,8 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
         estimate_dir(name, recording, out);
       timing.estimate_s += seconds_since(start);
       start = std::chrono::steady_clock::now();
-      scores = score_estimate(answer, out);
+      if (!loaded) loaded = load_answer(answer);  // once per recording, for every estimator
+      scores = score_estimate(answer, out, &*loaded);
       timing.score_s += seconds_since(start);
     } catch (const Interrupted&) {
       throw;  // the run stops; not the estimator's failure
@@ -181,7 +162,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
   std::vector<std::string> failures(jobs.size());
   std::vector<char> finished(jobs.size(), 0);
   if (std::filesystem::exists(options.out)) remove_stale_temporaries(options.out);  // a killed run's debris
-  Progress progress(jobs.size(), options.quiet);
+  ProgressBar progress(jobs.size(), options.quiet);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t j; !interrupt_requested() && (j = next++) < jobs.size();) {
@@ -194,7 +175,7 @@ SuiteResult run_suite(const SuiteOptions& options) {
       } catch (const std::exception& e) {
         failures[j] = fmt::format("{} seed {}: {}", jobs[j].scenario.name, jobs[j].seed, e.what());
       }
-      progress.done(jobs[j]);
+      progress.done(fmt::format("{} seed {}", jobs[j].scenario.name, jobs[j].seed));
     }
   };
   const unsigned hardware = std::max(1u, std::thread::hardware_concurrency());

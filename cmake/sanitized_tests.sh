@@ -20,7 +20,7 @@ cmake --build "$build" -j "$jobs"
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$here/cmake/lsan.supp:print_suppressions=0"
-# The few long end-to-end tests (the whole standard suite, the report rendered in Chromium,
+# The long end-to-end tests (the whole standard suite, the report rendered in Chromium,
 # three static hours for the Allan fit, the metamorphic turns, four shards, the aided INS
 # through three outages, a two-hour solve) run the same code as the shorter tests on more
 # data; under the sanitizers' 2-5x slowdown they would take most of CI's half hour, so they
@@ -29,6 +29,14 @@ heavy="Gate.StandardSuiteHoldsTheProjectBaseline|Report.RendersInHeadlessChromiu
 heavy+="|Allan.RecoversTheModernPresetsNoiseFromThreeStaticHours|Metamorphic\.|Shards.FourShardsMerged"
 heavy+="|EskfScenario.OutagesAreBridged|InterpolationSolver.ConvergesToTheTruthOnATwoHourRecording"
 heavy+="|Platforms.FullStrapdownOfTheTruth"
+# and the end-to-end runs of a second or more each (simulate, estimate, score through the
+# command or the pipeline): the same code the short tests run, on more data. Issue 15's
+# 2.5 ms physics step doubled their cost and CI passed 30 minutes; the sanitizers still see
+# every reader and every estimator through the short tests and the fuzzers
+heavy+="|Resume\.|EskfScenario\.|AttitudeOnSimulation\.|ThesisParallelDoubleScenario\.|ThesisInterpolationScenario\."
+heavy+="|ExternalEstimator.ThePythonExampleIsScoredLikeABuiltIn|ExternalEstimator.ATrackThatCoversTooLittleIsAFailedRun"
+heavy+="|Gate.DegradedEstimatorFailsTheCheckWithTheRegressionListed|Gate.FailuresAreCountedAndOneMoreIsARegression"
+heavy+="|Pipeline.RunWritesTheSameResultsWithOneAndTwoThreads|Realism\.|DisturbanceStudy.SweepsScoresAndNamesAWinner"
 # and one that holds numbers to bench/baseline.json, which GCC's optimised build made: Clang's
 # -O1 rounds differently, and the seed's trolley method moves by more than the gate's 10 %
 heavy+="|Gate.CheckUsesTheBaselinesSeedCountAndRefusesAnother"

@@ -14,6 +14,7 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <set>
 #include <stdexcept>
 #include <string>
@@ -36,6 +37,14 @@ const char* enum_name(T value) {
   for (const auto& [name, v] : enum_names(value))
     if (v == value) return name;
   return "?";
+}
+
+// The value a name stands for; none when it names none of them.
+template <NamedEnum T>
+std::optional<T> enum_from_name(T any, const std::string& text) {
+  for (const auto& [name, v] : enum_names(any))
+    if (text == name) return v;
+  return std::nullopt;
 }
 
 template <NamedEnum T>
@@ -93,11 +102,10 @@ class YamlLoader {
     try {
       if constexpr (NamedEnum<T>) {
         const auto text = node.as<std::string>();
-        for (const auto& [name, v] : enum_names(value))
-          if (text == name) {
-            value = v;
-            return;
-          }
+        if (const auto v = enum_from_name(value, text)) {
+          value = *v;
+          return;
+        }
         throw_yaml_error(file_, node, key, "unknown value '" + text + "' (known: " + enum_name_list(value) + ")");
       } else if constexpr (std::is_same_v<T, bool> || std::is_same_v<T, std::string>) {
         value = node.as<T>();

@@ -7,6 +7,15 @@ add_library(navbench_estimator
   interpolation_solver.cpp
   thesis_interpolation.cpp
   gyro_mag_detector.cpp
+  disturbance/disturbance_test.cpp
+  disturbance/disturbance_tests.cpp
+  disturbance/disturbance_detector.cpp
+  disturbance/disturbance_monitor.cpp
+  disturbance/hard_iron_tracker.cpp
+  disturbance/field_norm_test.cpp
+  disturbance/dip_angle_test.cpp
+  disturbance/quasi_static_test.cpp
+  disturbance/gyro_consistency_test.cpp
   magnetometer_angles.cpp
   mag_calibration.cpp
   parallel_double_solver.cpp

@@ -6,7 +6,6 @@ description: Two laps of the 100 m x 60 m rectangle running at 3 m/s, board in t
 seed: 1
 duration_s: 225
 physics_dt_s: 0.002            # running: the foot strikes need a finer step than walking (RK4)
-truth_rate_hz: 500             # running: 100 Hz truth does not integrate back within 5 cm (11 cm over 60 s)
 platform: runner
 board: thesis2006
 temperature_degC: 18.0

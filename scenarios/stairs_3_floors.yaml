@@ -10,7 +10,6 @@ duration_s: 115
 # Each flight is climbed in its 18 steps (sim/gait.h), 1.5-1.7 steps per second; the half
 # turns at the landings are turns on the spot (not labelled stationary).
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 22.0
 floor_height_m: 3.0

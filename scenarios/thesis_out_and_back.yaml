@@ -7,7 +7,6 @@ description: The seed's hand-held 10 m out-and-back walk (flat hold, no turn), 3
 seed: 1
 duration_s: 38
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 25.88          # the seed's calibration temperature (indoors)
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}   # Zurich

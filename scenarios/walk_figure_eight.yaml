@@ -6,7 +6,6 @@ description: One figure-eight of two 10 m lobes, hand-held, 1.2 m/s, GNSS.
 seed: 1
 duration_s: 115
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 18.0
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}

@@ -9,7 +9,6 @@ description: 60 m hand-held walk past a car, a door frame and a lamp post (magne
 seed: 1
 duration_s: 56
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 25.88
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}

@@ -7,7 +7,6 @@ description: Three laps of a 100 m x 60 m sports-field rectangle, hand-held, 1.3
 seed: 1
 duration_s: 745
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 22.0           # carried out of a 22 degC building onto the field on a cold day:
 ambient: [{t_s: 0, degC: 8.0}]   # the board cools towards 8 degC with its 5-minute time constant

@@ -10,7 +10,6 @@ description: walk_rectangle with a 60 s GNSS outage every three minutes.
 seed: 1
 duration_s: 745
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 22.0           # carried out of a 22 degC building onto the field on a cold day:
 ambient: [{t_s: 0, degC: 8.0}]   # the board cools towards 8 degC with its 5-minute time constant

@@ -7,7 +7,6 @@ description: 100 m hand-held walk east outdoors, 1 Hz GNSS with a 25 s outage, s
 seed: 1
 duration_s: 86
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 25.88
 date_year: 2026.0

@@ -7,7 +7,6 @@ description: Once round a campus block through five waypoints without stopping, 
 seed: 1
 duration_s: 185
 platform: walker
-truth_rate_hz: 200             # the physics step: heel strikes have content a 100 Hz truth would not integrate back (9-50 cm per minute)
 board: thesis2006
 temperature_degC: 20.0
 origin: {lat_deg: 47.3769, lon_deg: 8.5417, height_m: 408}

@@ -64,8 +64,10 @@ class BoardSampler {
     const Vec3 environment_n = environment_.field_uT(s.p_n);
     const Vec3 local_n_uT = field_n_uT_ + environment_n;
     Sampled result;
-    result.disturbance = {to_seconds(t_ns), disturbance_n, environment_n, heading_error_deg(local_n_uT, disturbance_n), false};
+    result.disturbance = {to_seconds(t_ns), disturbance_n, environment_n, heading_error_deg(local_n_uT, disturbance_n), false,
+                          heading_error_deg(field_n_uT_, environment_n)};
     result.disturbance.disturbed = std::abs(result.disturbance.heading_error_deg) > magnetic_.label_threshold_deg;
+    result.disturbance.environment_off = std::abs(result.disturbance.environment_heading_error_deg) > magnetic_.label_threshold_deg;
     BoardSample& out = result.sample;
     const int max_code = sheet_.adc.max_code();
     const double temperature_counts = sheet_.degC_to_temperature_counts(s.temperature_degC);
@@ -223,11 +225,12 @@ SensorRecording record(const SensorSpec& sensors, const UserFacts& user, const T
 void write_disturbance_key(const std::string& dir, const SensorRecording& recording) {
   if (recording.disturbance.empty()) return;
   std::string text = csv_line({"t_s", "b_dist_e_uT", "b_dist_n_uT", "b_dist_u_uT", "heading_error_deg", "disturbed", "b_env_e_uT",
-                                "b_env_n_uT", "b_env_u_uT"});
+                                "b_env_n_uT", "b_env_u_uT", "environment_heading_error_deg", "environment_off"});
   for (const auto& d : recording.disturbance)
     text += csv_line({csv_number(d.t_s), csv_number(d.field_n_uT.x()), csv_number(d.field_n_uT.y()), csv_number(d.field_n_uT.z()),
                       csv_number(d.heading_error_deg), d.disturbed ? "1" : "0", csv_number(d.environment_n_uT.x()),
-                      csv_number(d.environment_n_uT.y()), csv_number(d.environment_n_uT.z())});
+                      csv_number(d.environment_n_uT.y()), csv_number(d.environment_n_uT.z()),
+                      csv_number(d.environment_heading_error_deg), d.environment_off ? "1" : "0"});
   write_file_atomic(std::filesystem::path(dir) / "disturbance.csv", text);
 }
 

@@ -30,6 +30,11 @@ struct DisturbanceSample {
   Vec3 environment_n_uT = Vec3::Zero();  // the place's own perturbation (not labelled), ENU (uT)
   double heading_error_deg = 0.0;
   bool disturbed = false;
+  // what the place's own perturbation alone does to the compass, against the Earth field (deg):
+  // not labelled, but where it is over the label threshold the compass is off all the same, so
+  // a detector's flag there is neither a hit nor a false alarm (bench/detection_metrics.h)
+  double environment_heading_error_deg = 0.0;
+  bool environment_off = false;  // environment_heading_error_deg over the label threshold
 };
 
 }  // namespace navbench::sensormodel

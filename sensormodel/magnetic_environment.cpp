@@ -6,6 +6,7 @@
 #include <string>
 
 #include "common/random_stream.h"
+#include "common/yaml_options.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -48,12 +49,9 @@ double MagneticEnvironment::layer_weight(double vertical_distance_m) const {
 }
 
 void EnvironmentSpec::from_scalar(const std::string& name) {
-  for (const auto& [text, value] : enum_names(kind))
-    if (name == text) {
-      kind = value;
-      return;
-    }
-  throw std::invalid_argument("unknown magnetic environment '" + name + "' (known: none, outdoor, indoor, industrial)");
+  const auto value = enum_from_name(kind, name);
+  if (!value) throw std::invalid_argument("unknown magnetic environment '" + name + "' (known: " + enum_name_list(kind) + ")");
+  kind = *value;
 }
 
 EnvironmentParams EnvironmentSpec::resolved() const {

@@ -169,7 +169,14 @@ struct PhysicsSpec {
   double duration_s = 60.0;       // length of the recording (s)
   double physics_dt_s = 0.0025;   // physics step (s): RK4 at 2.5 ms keeps a full strapdown of the truth within 5 cm per minute with heel strikes
   std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
-  double truth_rate_hz = 100.0;   // rate of truth.csv (Hz)
+  double truth_rate_hz = 0.0;     // rate of truth.csv (Hz); 0: truth_rate() chooses by platform
+  // The rate truth.csv is written at (Hz): as set, or by platform. Heel strikes have content a
+  // 100 Hz truth would not integrate back within 5 cm a minute (9-50 cm), running's harmonics
+  // need 500 Hz (11 cm over 60 s at 100 Hz); trolleys and cars are smooth at 100 Hz.
+  double truth_rate() const {
+    if (truth_rate_hz > 0) return truth_rate_hz;
+    return platform == Platform::kWalker ? 200.0 : platform == Platform::kRunner ? 500.0 : 100.0;
+  }
   Platform platform = Platform::kWalker;  // what carries the board
   double temperature_degC = 25.88;  // board temperature at the start (degC)
   std::vector<AmbientPoint> ambient;  // ambient profile the board follows with a first-order lag; empty: constant
@@ -185,7 +192,7 @@ struct PhysicsSpec {
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
     v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
     v("integrator", integrator, "rk4 (fourth order, controller at every stage) | euler (MuJoCo's mj_step)");
-    v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz)", 1.0, 10000.0);
+    v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz); 0 (default): 200 for walkers, 500 for runners, 100 for trolleys and cars", 0.0, 10000.0);
     v("platform", platform, "what carries the board (sim/pedestrian.h, sim/trolley.h, sim/car.h)");
     v("temperature_degC", temperature_degC, "board temperature at the start (degC)", -40.0, 85.0);
     v("ambient", ambient, "ambient temperature profile [{t_s, degC}]: the board follows it with a first-order lag");

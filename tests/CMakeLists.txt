@@ -37,6 +37,7 @@ navbench_test(test_estimator
   estimator/parallel_double_test.cpp
   estimator/thesis_parallel_double_scenario_test.cpp
   estimator/gyro_mag_detector_test.cpp
+  estimator/disturbance/disturbance_tests_test.cpp
   estimator/static_calibration_test.cpp
   estimator/magnetometer_angles_test.cpp
   estimator/interpolation_pass_test.cpp
@@ -63,6 +64,7 @@ navbench_test(test_bench
   bench/report_test.cpp
   bench/realism_test.cpp
   bench/detection_metrics_test.cpp
+  bench/disturbance_study_test.cpp
   bench/allan_test.cpp
   bench/metamorphic_test.cpp
   bench/docs_test.cpp

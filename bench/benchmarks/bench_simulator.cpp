@@ -10,6 +10,9 @@
 #include "sensormodel/board_model.h"
 #include "sensormodel/board_preset.h"
 #include "bench/scenario.h"
+#include "sim/carrier.h"
+#include "sim/mujoco_model.h"
+#include "sim/platform.h"
 #include "sim/simulate.h"
 
 namespace {
@@ -33,8 +36,8 @@ void BM_PlatformPhysics(benchmark::State& state) {
 }
 BENCHMARK(BM_PlatformPhysics)->DenseRange(0, static_cast<int>(kPlatformScenarios.size()) - 1)->Unit(benchmark::kMillisecond);
 
-// The issue's target: ten minutes of walk_rectangle (physics, truth at 100 Hz, truth.csv and
-// truth.tum written) in 0.4 s on one core. Arg 0: the scenario's RK4 at 10 ms; 1: MuJoCo's
+// The issue's target: ten minutes of walk_rectangle (physics, truth at 200 Hz, truth.csv and
+// truth.tum written) in 0.4 s on one core. Arg 0: the scenario's RK4 at 2.5 ms; 1: MuJoCo's
 // Euler at 1 ms, the step Euler needs for the same consistency (DESIGN.md), for the ratio.
 void BM_WalkRectangleTenMinutes(benchmark::State& state) {
   auto scenario = navbench::bench::load_scenario("walk_rectangle");
@@ -47,13 +50,31 @@ void BM_WalkRectangleTenMinutes(benchmark::State& state) {
   const auto dir = std::filesystem::temp_directory_path() / "navbench_bench_walk_rectangle";
   std::filesystem::create_directories(dir);
   for (auto _ : state) {
-    const auto truth = navbench::sim::decimate(navbench::sim::simulate(scenario, 1), scenario.truth_rate_hz);
+    const auto truth = navbench::sim::decimate(navbench::sim::simulate(scenario, 1), scenario.truth_rate());
     navbench::write_truth_files(dir / "truth.csv", dir / "truth.tum", truth);
   }
   std::filesystem::remove_all(dir);
   state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * scenario.duration_s));
 }
 BENCHMARK(BM_WalkRectangleTenMinutes)->Arg(0)->Arg(1)->Unit(benchmark::kMillisecond);
+
+// The floor under the walker's physics: the same MuJoCo model (sim/models/walker.xml) stepped
+// with bare mj_step (Euler, no controller, no truth) for as many 2.5 ms steps as ten minutes
+// hold. BM_WalkRectangleTenMinutes/0 over this is the cost of the controller, the four RK4
+// stages per step and the truth (issue 15 asks for at most 1.5x).
+void BM_BareMjStepTenMinutes(benchmark::State& state) {
+  constexpr double kDt_s = 0.0025;
+  const auto model = navbench::sim::load_mjcf_string(navbench::sim::carrier_mjcf(navbench::sim::Mount{}, kDt_s, 9.80665), "walker.xml");
+  const navbench::sim::DataPtr data(mj_makeData(model.get()));
+  const auto steps = static_cast<long>(600.0 / kDt_s);
+  for (auto _ : state) {
+    mj_resetData(model.get(), data.get());
+    for (long k = 0; k < steps; ++k) mj_step(model.get(), data.get());
+    benchmark::DoNotOptimize(data->qpos);
+  }
+  state.SetItemsProcessed(static_cast<int64_t>(state.iterations() * 600));
+}
+BENCHMARK(BM_BareMjStepTenMinutes)->Unit(benchmark::kMillisecond);
 
 // Arg 0: the seed's board; 1: modern-mems (every error term on, flicker from seven processes).
 void BM_SensorModel(benchmark::State& state) {

@@ -141,6 +141,7 @@ void add_study(CLI::App& app, Action& action) {
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("study", "Studies from the seed");
   sub->require_subcommand(1);
+  add_disturbance_study(*sub, action);
   CLI::App* gyro = sub->add_subcommand("gyro-angle", "The seed's Table 4.8: a 90 deg turn recorded for 20 s and 40 s, double vs single integration");
   gyro->add_option("--seed", opt->seed, "seed of the simulated recordings")->check(seed_validator());
   gyro->add_option("--out", opt->out, "output directory (recordings, study.json, study.svg)");

@@ -22,6 +22,7 @@ void add_convert_wmm(CLI::App& app, Action& action);
 void add_plot(CLI::App& app, Action& action);
 void add_calibrate(CLI::App& app, Action& action);
 void add_study(CLI::App& app, Action& action);
+void add_disturbance_study(CLI::App& study_command, Action& action);  // under `study`
 void add_allan(CLI::App& app, Action& action);
 void add_import(CLI::App& app, Action& action);
 void add_compare(CLI::App& app, Action& action);

@@ -53,7 +53,8 @@ std::vector<fs::path> files_with_extension(const fs::path& dir, const std::strin
   return files;
 }
 
-// The data set authors' per-trial results with the parameters tuned over all 39 trials.
+}  // namespace
+
 std::map<std::string, PublishedValue> read_published(const fs::path& file, const std::string& method) {
   const nlohmann::json j = read_json_file(file);
   std::map<std::string, PublishedValue> out;
@@ -72,6 +73,8 @@ std::map<std::string, PublishedValue> read_published(const fs::path& file, const
   }
   return out;
 }
+
+namespace {
 
 // Every n-th point so a plot holds about `points` points.
 template <class F>

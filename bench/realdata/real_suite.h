@@ -44,6 +44,9 @@ struct RealSuiteOptions {
 };
 
 std::vector<std::string> real_suites();  // "broad", "xio"
+// BROAD's authors' per-trial results with the parameters tuned over all 39 trials
+// (results_*_average_rmse.json, "tagp_parameters"), as broad_*_rmse_deg metrics.
+std::map<std::string, PublishedValue> read_published(const std::filesystem::path& file, const std::string& method);
 bool is_real_suite(const std::string& name);
 RealSuiteResult run_real_suite(const std::string& suite, const RealSuiteOptions& options);
 

@@ -19,7 +19,10 @@ AttitudeCore::AttitudeCore(const AttitudeCoreOptions& options, double dt_s)
       bias_(options.bias, dt_s, options.accel_tau_s),
       field_(options.field, dt_s),
       accel_lp_(options.accel_tau_s, dt_s),
-      k_mag_(first_order_gain(options.mag_tau_s, dt_s)) {}
+      k_mag_(first_order_gain(options.mag_tau_s, dt_s)) {
+  if (options_.gate == "none") options_.reject_disturbances = false;
+  else if (options_.gate != "builtin") gate_ = std::make_unique<DisturbanceMonitor>(options_.gate, options_.gate_tests, PlaceField{});
+}
 
 Quat AttitudeCore::q_nb_6d() const { return (q_level_ * q_strapdown_).normalized(); }
 
@@ -31,7 +34,16 @@ void AttitudeCore::update(const Vec3& omega_b_rads, const Vec3& f_b_mps2, const 
   if (const double angle = omega.norm() * dt_s; angle > 0)
     q_strapdown_ = (q_strapdown_ * Quat(Eigen::AngleAxisd(angle, omega.normalized()))).normalized();
   if (f_b_mps2.squaredNorm() > 0) level(f_b_mps2, dt_s);
-  if (b_b && b_b->squaredNorm() > 0) correct_heading(*b_b, dt_s);
+  if (b_b && b_b->squaredNorm() > 0) {
+    if (!gate_) {
+      correct_heading(*b_b, dt_s);
+    } else {
+      // the test's hard-iron estimate serves the test only: a wrong one (a source it learnt as
+      // the board's own, BROAD trials 30 and 31) would turn every heading after it
+      gate_score_ = gate_->update(omega, f_b_mps2, *b_b, dt_s).score;
+      correct_heading(*b_b, dt_s);
+    }
+  }
 }
 
 void AttitudeCore::level(const Vec3& f_b_mps2, double dt_s) {
@@ -60,11 +72,13 @@ void AttitudeCore::correct_heading(const Vec3& b_b, double dt_s) {
   if (!options_.use_magnetometer) return;
   double k = k_mag_;
   if (options_.reject_disturbances) {
-    if (field_.disturbed()) {
+    const bool disturbed = gate_ ? gate_score_ > 1.0 : field_.disturbed();
+    const double deviation = gate_ ? gate_score_ : field_.deviation();
+    if (disturbed) {
       if (rejected_s_ <= options_.max_rejection_s) {
         rejected_s_ += dt_s;
         // a field just over the edge keeps some of the gain, one twice as far off none
-        k *= options_.disturbed_gain * std::clamp(2.0 - field_.deviation(), 0.0, 1.0);
+        k *= options_.disturbed_gain * std::clamp(2.0 - deviation, 0.0, 1.0);
       } else {
         k /= options_.rejection_factor;
       }

@@ -13,13 +13,16 @@
 //    (gyro_bias_estimator.h).
 // Frames: n is ENU with north the horizontal direction of the field (magnetic north: no
 // declination is known for imported data); b is the sensor frame.
+#include <memory>
 #include <optional>
+#include <string>
 
 #include "common/frames.h"
 #include "estimator/attitude/butterworth_lowpass.h"
 #include "estimator/attitude/gyro_bias_estimator.h"
 #include "estimator/attitude/magnetic_reference.h"
 #include "estimator/attitude/rest_detector.h"
+#include "estimator/disturbance/disturbance_monitor.h"
 
 namespace navbench::estimator {
 
@@ -36,9 +39,15 @@ struct AttitudeCoreOptions {
   // (BROAD trial 36, a magnet at 5 cm: +8-15 % |B| for a minute, the gyro 6 deg off in 30 s).
   // Chosen on the 11 shipped BROAD trials (0 = VQF: mean 2.02 deg, 0.25: 2.01, 0.5: 2.04).
   double disturbed_gain = 0.25;     // fraction of the gain kept just over the tolerance (1); 0 = paused
+  // What says the field is disturbed: "builtin" (the norm-and-dip reference below, as VQF),
+  // or one of the disturbance tests (disturbance/disturbance_monitor.h), its score taking the
+  // place of the reference's deviation; "none" never pauses (the same as reject_disturbances
+  // false).
+  std::string gate = "builtin";
   RestDetectorOptions rest;
   GyroBiasOptions bias;
   MagneticReferenceOptions field;
+  DisturbanceTestOptions gate_tests;
 
   template <class V> void visit(V& v) {
     v("accel_tau_s", accel_tau_s, "time constant of the accelerometer low-pass: the inclination correction (s)", 0.01, 1e4);
@@ -48,9 +57,11 @@ struct AttitudeCoreOptions {
     v("max_rejection_s", max_rejection_s, "after this much paused time, correct again at reduced gain (s)", 0.0, 1e6);
     v("rejection_factor", rejection_factor, "the gain divisor then, and how much faster the pause budget refills (1)", 1.0, 1e3);
     v("disturbed_gain", disturbed_gain, "fraction of the heading gain kept when the field is just over the tolerance, none at twice it (1); 0 = paused as in VQF", 0.0, 1.0);
+    v("gate", gate, "what says the field is disturbed: builtin, none, field-norm, dip-angle, quasi-static, gyro-consistency, combined");
     v("rest", rest, "rest detection");
     v("bias", bias, "gyro bias estimation");
-    v("field", field, "magnetic disturbance detection");
+    v("field", field, "the builtin magnetic disturbance detection");
+    v("gate_tests", gate_tests, "the disturbance tests' parameters when gate names one");
   }
 };
 
@@ -63,7 +74,7 @@ class AttitudeCore {
   Quat q_nb() const;     // with the heading correction (9D)
   Quat q_nb_6d() const;  // levelled, heading from the gyro alone
   bool at_rest() const { return rest_.at_rest(); }
-  bool field_disturbed() const { return field_.disturbed(); }
+  bool field_disturbed() const { return gate_ ? gate_score_ > 1.0 : field_.disturbed(); }
   const Vec3& gyro_bias_b_rads() const { return bias_.bias_b_rads(); }
   double gyro_bias_sigma_dps() const { return bias_.sigma_dps(); }
 
@@ -75,6 +86,8 @@ class AttitudeCore {
   RestDetector rest_;
   GyroBiasEstimator bias_;
   MagneticReference field_;
+  std::unique_ptr<DisturbanceMonitor> gate_;  // set when options.gate names a disturbance test
+  double gate_score_ = 0.0;
   ButterworthLowpass<3> accel_lp_;
   double k_mag_;
   Quat q_strapdown_ = Quat::Identity();  // gyro integration: sensor to strapdown frame

@@ -51,5 +51,42 @@ TEST(DetectionMetrics, FalseAlarmsPerMinuteWithoutDisturbances) {
   EXPECT_EQ(metric(m, "detection_events"), 0);
 }
 
+// Hand-computed, samples 1 s apart:
+//   heading  0 3 3 0 0 8 8 8 0 0 0 0   (a 3 deg event, an 8 deg event; labels over 2 deg)
+//   env off  0 0 0 0 0 0 0 0 0 1 1 0   (the place's own field puts the compass off)
+//   flags    0 1 0 0 0 0 1 1 0 1 0 0
+// With major_deg 5 the 3 deg event counts neither way (its flag is no hit and no false alarm)
+// and the flag on the place that is off neither: TP 2 and FN 1 from the 8 deg event, no FP,
+// one event found 1 s after it began, no false alarm.
+TEST(DetectionMetrics, SmallEventsAndAnOffPlaceCountNeitherWay) {
+  const double heading[12] = {0, 3, 3, 0, 0, 8, 8, 8, 0, 0, 0, 0};
+  const bool env[12] = {0, 0, 0, 0, 0, 0, 0, 0, 0, 1, 1, 0}, flag[12] = {0, 1, 0, 0, 0, 0, 1, 1, 0, 1, 0, 0};
+  std::vector<DisturbanceLabel> labels;
+  std::vector<estimator::Detection> detections;
+  for (int i = 0; i < 12; ++i) {
+    labels.push_back({from_seconds(i), heading[i], heading[i] > 2.0, env[i]});
+    detections.push_back({from_seconds(i), flag[i] ? 2.0 : 0.5, flag[i]});
+  }
+  const DetectionCounts major = detection_counts(labels, detections, std::nullopt, 5.0);
+  EXPECT_EQ(major.true_positives, 2);
+  EXPECT_EQ(major.false_negatives, 1);
+  EXPECT_EQ(major.false_positives, 0);
+  EXPECT_EQ(major.events, 1);
+  EXPECT_EQ(major.events_found, 1);
+  ASSERT_EQ(major.latencies_s.size(), 1u);
+  EXPECT_NEAR(major.latencies_s[0], 1.0, 1e-9);
+  EXPECT_EQ(major.false_alarms, 0);
+  // every event counted: the 3 deg one is found at once, with one of its two samples missed
+  const DetectionCounts all = detection_counts(labels, detections, std::nullopt, 0.0);
+  EXPECT_EQ(all.true_positives, 3);
+  EXPECT_EQ(all.false_negatives, 2);
+  EXPECT_EQ(all.events, 2);
+  // a threshold over every score flags nothing: the off place is still no false alarm
+  EXPECT_EQ(detection_counts(labels, detections, 3.0, 5.0).true_positives, 0);
+  // without the off-place column the flag at 9 s is a false alarm
+  for (auto& l : labels) l.environment_off = false;
+  EXPECT_EQ(detection_counts(labels, detections, std::nullopt, 5.0).false_alarms, 1);
+}
+
 }  // namespace
 }  // namespace navbench::bench

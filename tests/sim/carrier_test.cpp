@@ -116,7 +116,7 @@ double rate_integration_error_deg(const Truth& truth) {
 // Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
 // with gravity added back, integrated twice (trapezoid) reproduces the truth position.
 TEST(Walker, SpecificForceIntegratesToThePositionAtTheTruthRate) {
-  const double worst = double_integration_error_m(decimate(simulate(thesis(), 1), thesis().truth_rate_hz));
+  const double worst = double_integration_error_m(decimate(simulate(thesis(), 1), thesis().truth_rate()));
   EXPECT_LT(worst, 0.05);  // issue 2: within 5 cm over the 38 s
   RecordProperty("max_position_error_m", std::to_string(worst));
 }
@@ -223,7 +223,7 @@ TEST(Stairs, ReachesEachFloorAndStaysConsistentThroughTheTurns) {
   const Vec3 x_n = interpolate_truth(dense, from_seconds(33.0)).q_nb * Vec3::UnitX();
   EXPECT_LT(x_n.x(), -0.99);
   // double integration of the truth at its rate reproduces the position within 5 cm per minute
-  const Truth truth = decimate(dense, spec.truth_rate_hz);
+  const Truth truth = decimate(dense, spec.truth_rate());
   for (const double from_s : {0.0, 55.0}) {
     Truth minute = truth;
     std::erase_if(minute.samples, [&](const TruthSample& x) { return x.t_ns < from_seconds(from_s) || x.t_ns > from_seconds(from_s + 60.0); });
@@ -240,7 +240,7 @@ TEST(Route, WalkingRoundACircleAndACornerStaysConsistent) {
     bench::Scenario spec = bench::load_scenario(name);
     spec.duration_s = std::string(name) == "walk_circle" ? 60.0 : 90.0;  // the rectangle's first corner is at 77 s
     const Truth dense = simulate(spec, 2);
-    const double worst = double_integration_error_m(decimate(dense, spec.truth_rate_hz));
+    const double worst = double_integration_error_m(decimate(dense, spec.truth_rate()));
     EXPECT_LT(worst, 0.05) << name;
     const Vec3 x_n = interpolate_truth(dense, from_seconds(spec.duration_s - 1.0)).q_nb * Vec3::UnitX();
     const PathState s = LegPath(spec.path).at(spec.duration_s - 1.0);
@@ -256,7 +256,7 @@ TEST(Route, WalkingAWaypointPolygonStaysConsistentAndComesBack) {
   const Truth truth = simulate(spec, 3);
   Truth first_minute = truth;
   std::erase_if(first_minute.samples, [](const TruthSample& s) { return s.t_ns > from_seconds(60.0); });
-  EXPECT_LT(double_integration_error_m(decimate(first_minute, spec.truth_rate_hz)), 0.05);
+  EXPECT_LT(double_integration_error_m(decimate(first_minute, spec.truth_rate())), 0.05);
   EXPECT_LT(rate_integration_error_deg(first_minute), 0.1);
   // the board is in the hand, 0.4 m from the walker's centre line, which is on the route
   EXPECT_LT((truth.samples.back().p_n - truth.samples.front().p_n).head<2>().norm(), 0.05);
@@ -345,7 +345,7 @@ TEST(Platforms, FreeHoldTiltsTheBoardByTensOfDegreesAndStaysConsistent) {
   spec.duration_s = 60.0;
   const Truth truth = simulate(spec, 3);
   EXPECT_GT(max_tilt_deg(truth), 20.0);
-  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate_hz)), 0.05);
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
 }
 
 TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
@@ -354,7 +354,7 @@ TEST(Platforms, SwingHoldPitchesTheBoardWithTheStride) {
   spec.duration_s = 14.0;
   const Truth truth = simulate(spec, 1);
   EXPECT_GT(max_tilt_deg(truth, 5.0), 20.0);
-  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate_hz)), 0.05);
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
 }
 
 TEST(Platforms, RunnerStepsAtRunningCadenceAndStaysConsistent) {
@@ -362,7 +362,7 @@ TEST(Platforms, RunnerStepsAtRunningCadenceAndStaysConsistent) {
   spec.duration_s = 60.0;
   const Truth truth = simulate(spec, 1);
   // running's harmonics need the scenario's 500 Hz truth to integrate back within 5 cm
-  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate_hz)), 0.05);
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
   // cadence: count the upward crossings of the vertical specific force through g while cruising
   int crossings = 0;
   for (std::size_t i = 1; i < truth.samples.size(); ++i) {
@@ -381,7 +381,7 @@ TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
   spec.duration_s = 80.0;  // the first corner is at about 55-65 s
   spec.car.road_tilt_deg = 0.0;
   const Truth truth = simulate(spec, 1);
-  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate_hz)), 0.05);
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
   // 4 deg per g at 15^2 / 60 = 3.75 m/s^2: about 1.5 deg of roll
   EXPECT_NEAR(max_tilt_deg(truth, 40.0), 4.0 * 3.75 / 9.807, 0.4);
 }

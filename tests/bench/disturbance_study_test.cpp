@@ -1,0 +1,91 @@
+// The disturbance study end to end on a small suite (one walk with a magnet clipped to the
+// board, its control walk), and the answer key's labels against the interval the scenario
+// injects. The full study's numbers are in docs/disturbance.md (navbench study disturbance).
+#include <fstream>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "bench/detection_metrics.h"
+#include "bench/disturbance_study.h"
+#include "bench/pipeline.h"
+#include "bench/scenario.h"
+#include "tests/bench/test_util.h"
+
+namespace navbench::bench {
+namespace {
+
+TEST(DisturbanceStudy, LabelsFollowTheMagnetClippedToTheBoard) {
+  const auto dir = testing::fresh_dir("disturbance_labels");
+  const Scenario scenario = load_scenario("disturbance/magnet_attached");
+  simulate_to_dir(scenario, 7, dir);
+  const auto labels = read_disturbance_key(simulation_dirs(dir).answer / "disturbance.csv");
+  const double attached_s = scenario.magnetic.board_magnets.at(0).start_s;
+  long before = 0, after = 0, after_disturbed = 0;
+  for (const auto& l : labels) {
+    const double t = to_seconds(l.t_ns);
+    if (t < attached_s) before += l.disturbed;
+    if (t > attached_s + 0.02) ++after, after_disturbed += l.disturbed;
+  }
+  EXPECT_EQ(before, 0);  // nothing else disturbs this walk
+  // 9 uT on the board, across the 21 uT horizontal field: every sample after is off by more than 2 deg
+  EXPECT_EQ(after_disturbed, after);
+}
+
+// A study of one seed over the given scenarios, written under `out`.
+DisturbanceStudyOptions small_study(const std::filesystem::path& out, const std::string& scenarios) {
+  const auto suite = out / "suite.yaml";
+  std::ofstream(suite) << "description: a small suite\nscenarios: [" << scenarios << "]\n";
+  DisturbanceStudyOptions options;
+  options.suite = suite.string();
+  options.seeds = 1;
+  options.out = out / "study";
+  options.quiet = true;
+  return options;
+}
+
+TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
+  const auto out = testing::fresh_dir("disturbance_study");
+  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
+  options.boards = {"thesis2006"};
+  options.detectors = {"dip-angle", "gyro-consistency"};
+  options.thresholds = {0.5, 1.0, 4.0};
+  const auto study = run_disturbance_study(options);
+  ASSERT_TRUE(std::filesystem::exists(out / "study" / "study.json"));
+  ASSERT_TRUE(std::filesystem::exists(out / "study" / "study.svg"));
+  EXPECT_FALSE(std::filesystem::exists(out / "study" / "runs"));  // recordings removed
+  ASSERT_EQ(study.at("detectors").size(), 2u);
+  for (const auto& d : study.at("detectors")) {
+    double last_recall = 2.0;
+    for (const auto& t : d.at("thresholds")) {
+      const auto& row = t.at("boards").at("thesis2006");
+      // the magnet (9 uT, stays on) is one event, found at the tests' own gates and below
+      if (t.at("threshold").get<double>() <= 1.0) {
+        EXPECT_EQ(row.at("event_detection_rate").get<double>(), 1.0) << d.at("detector");
+      }
+      // a higher threshold never flags more: recall falls or stays
+      const double recall = row.at("recall").get<double>();
+      EXPECT_LE(recall, last_recall + 1e-12) << d.at("detector");
+      last_recall = recall;
+      EXPECT_TRUE(row.at("false_alarms_per_min_controls").contains("disturbance/street_control"));
+    }
+  }
+  const auto& winner = study.at("winner");
+  for (const char* key : {"detector", "threshold", "f1", "latency_s", "false_alarms_per_min_max"}) EXPECT_TRUE(winner.contains(key)) << key;
+  // the magnet stays on: a test that sees the state (the dip) keeps flagging it, one that sees
+  // changes (the gyro's) re-anchors on the new field after 10 s, so the dip wins here
+  EXPECT_EQ(winner.at("detector").get<std::string>(), "dip-angle");
+  EXPECT_GT(winner.at("f1").get<double>(), 0.9);
+  // gating the attitude core by the dip helps on the magnet walk
+  const auto& gating = study.at("gating").at("thesis2006");
+  EXPECT_LT(gating.at("dip-angle").at("heading_rmse_deg_disturbed_walks").get<double>(),
+            0.9 * gating.at("none").at("heading_rmse_deg_disturbed_walks").get<double>());
+}
+
+TEST(DisturbanceStudy, ASuiteWithoutControlsIsRefused) {
+  const auto out = testing::fresh_dir("disturbance_study_refused");
+  EXPECT_THROW(run_disturbance_study(small_study(out, "disturbance/magnet_attached")), std::exception);
+}
+
+}  // namespace
+}  // namespace navbench::bench

@@ -1,0 +1,175 @@
+// The disturbance tests against closed-form streams: a board spinning at 200 deg/s about a
+// tilted axis in the Earth's field (what each sample must read follows from the rotation), with
+// and without a step in the field. Every test must stay under its gate on the undisturbed spin
+// (the gyro confirms every change of the field's direction; norm and dip do not change) and
+// go over it within 0.5 s of the step.
+#include <cmath>
+#include <numbers>
+#include <random>
+
+#include <fmt/format.h>
+#include <gtest/gtest.h>
+
+#include "estimator/attitude/attitude_core.h"
+#include "estimator/disturbance/disturbance_tests.h"
+#include "estimator/disturbance/hard_iron_tracker.h"
+
+namespace navbench::estimator {
+namespace {
+
+constexpr double kDt_s = 0.01;
+const Vec3 kEarth_n_uT(0.4, 21.5, -43.0);  // Zurich: 48 uT, 63 deg dip
+const Vec3 kUp_mps2(0, 0, 9.81);           // specific force at rest, ENU
+
+struct Stream {
+  std::vector<MagSample> samples;
+  std::vector<Quat> q_nb;
+};
+
+// Spinning at rate_dps about an axis 30 deg from up for duration_s; from step_s to step_end_s,
+// the field has step_n_uT added (ENU). Noise: 0.05 uT on the field, 0.05 deg/s on the rate.
+Stream spin(double rate_dps, double duration_s, double step_s, const Vec3& step_n_uT, double step_end_s = 1e9, std::uint32_t seed = 1) {
+  std::mt19937 rng(seed);
+  std::normal_distribution<double> unit(0.0, 1.0);
+  auto noise = [&](double sigma) { return Vec3(sigma * unit(rng), sigma * unit(rng), sigma * unit(rng)); };
+  const Vec3 axis_b = Vec3(std::sin(std::numbers::pi / 6), 0.0, std::cos(std::numbers::pi / 6));
+  const Vec3 omega_b = axis_b * rate_dps * std::numbers::pi / 180.0;
+  Stream s;
+  Quat q = Quat::Identity();
+  for (double t = 0; t < duration_s; t += kDt_s) {
+    // at rest for the first second (the tests' references), then spinning
+    const Vec3 w = t < 1.0 ? Vec3::Zero() : omega_b;
+    q = (q * Quat(Eigen::AngleAxisd(w.norm() * kDt_s, w.norm() > 0 ? w.normalized() : Vec3::UnitZ()))).normalized();
+    const Vec3 field_n = kEarth_n_uT + (t >= step_s && t < step_end_s ? step_n_uT : Vec3::Zero());
+    const Mat3 R_bn = q.toRotationMatrix().transpose();
+    s.samples.push_back({w + noise(0.05 * std::numbers::pi / 180.0), R_bn * kUp_mps2 + noise(0.02), R_bn * field_n + noise(0.05), kDt_s});
+    s.q_nb.push_back(q);
+  }
+  return s;
+}
+
+double max_score(DisturbanceTest& test, const Stream& s, double from_s, double to_s) {
+  double worst = 0;
+  for (std::size_t k = 0; k < s.samples.size(); ++k) {
+    const double score = test.update(s.samples[k]);
+    const double t = static_cast<double>(k) * kDt_s;
+    if (t >= from_s && t < to_s) worst = std::max(worst, score);
+  }
+  return worst;
+}
+
+TEST(DisturbanceTests, QuietOnAnUndisturbedSpinAt200DegPerSecond) {
+  const Stream s = spin(200.0, 10.0, 1e9, Vec3::Zero());
+  for (const auto& name : disturbance_test_names()) {
+    auto test = make_disturbance_test(name, {}, {});
+    const double worst = max_score(*test, s, 1.0, 10.0);
+    std::cout << fmt::format("{}: largest score on the spin {:.2f}\n", name, worst);
+    EXPECT_LT(worst, 1.0) << name;
+  }
+}
+
+TEST(DisturbanceTests, EachFiresWithinHalfASecondOfAStepWhileSpinning) {
+  // 8 uT east and 8 uT up: |B| -6 uT, dip -7 deg, heading +20 deg
+  const Vec3 step(8.0, 0.0, 8.0);
+  for (const double rate_dps : {0.0, 60.0}) {
+    const Stream s = spin(rate_dps, 8.0, 5.0, step);
+    for (const auto& name : disturbance_test_names()) {
+      auto test = make_disturbance_test(name, {}, {});
+      const double before = max_score(*test, s, 1.0, 5.0);
+      auto again = make_disturbance_test(name, {}, {});
+      const double after = max_score(*again, s, 5.0, 5.5);
+      std::cout << fmt::format("{} at {} deg/s: before the step {:.2f}, within 0.5 s after {:.2f}\n", name, rate_dps, before, after);
+      EXPECT_LT(before, 1.0) << name << " " << rate_dps;
+      EXPECT_GT(after, 1.0) << name << " " << rate_dps;
+    }
+  }
+}
+
+// The gyro-aided hard iron: a board spinning about one tilted axis with a known offset of
+// 3-5 uT an axis. Turns about one axis show the offset's part across it (a world-fixed field
+// and the offset then differ in how they turn) and nothing of its part along it, which must
+// stay at the prior of zero; the level walk's turns about z likewise.
+TEST(DisturbanceTests, TheHardIronTrackerFindsTheBoardsOffset) {
+  const Vec3 offset_uT(5.0, -4.0, 3.0);
+  const Vec3 axis_b(std::sin(std::numbers::pi / 6), 0.0, std::cos(std::numbers::pi / 6));  // spin()'s axis
+  const Stream s = spin(60.0, 60.0, 1e9, Vec3::Zero());
+  HardIronTracker tracker({});
+  for (const auto& x : s.samples) tracker.update(x.omega_b_rads, x.b_b_uT + offset_uT, x.dt_s, true);
+  const Vec3 across = offset_uT - offset_uT.dot(axis_b) * axis_b;
+  EXPECT_LT((tracker.hard_iron_b_uT() - across).norm(), 0.5) << tracker.hard_iron_b_uT().transpose();  // a tenth of it
+  // untrusted samples teach nothing
+  HardIronTracker distrusting({});
+  for (const auto& x : s.samples) distrusting.update(x.omega_b_rads, x.b_b_uT + offset_uT, x.dt_s, false);
+  EXPECT_LT(distrusting.hard_iron_b_uT().norm(), 1e-9);
+
+  HardIronTracker level({});
+  std::mt19937 rng(3);
+  std::normal_distribution<double> noise(0.0, 0.05);
+  Quat q = Quat::Identity();
+  const Vec3 omega_b(0, 0, 0.5);  // turning about the board's z, held level
+  for (int k = 0; k < 6000; ++k) {
+    q = (q * Quat(Eigen::AngleAxisd(0.5 * kDt_s, Vec3::UnitZ()))).normalized();
+    const Vec3 b = q.conjugate() * kEarth_n_uT + offset_uT + Vec3(noise(rng), noise(rng), noise(rng));
+    level.update(omega_b, b, kDt_s, true);
+  }
+  EXPECT_NEAR(level.hard_iron_b_uT().x(), offset_uT.x(), 0.3);
+  EXPECT_NEAR(level.hard_iron_b_uT().y(), offset_uT.y(), 0.3);
+  EXPECT_NEAR(level.hard_iron_b_uT().z(), 0.0, 0.3);  // about the turning axis nothing is learnt
+}
+
+TEST(DisturbanceTests, TheReferenceFromTheMagneticModelReplacesTheStart) {
+  FieldNormOptions options;
+  options.reference_wmm = true;
+  FieldNormTest from_model(options, {kEarth_n_uT.norm() + 10.0, std::nullopt});  // a model 10 uT off
+  const MagSample at_rest{Vec3::Zero(), kUp_mps2, kEarth_n_uT, kDt_s};
+  // no start to wait for: the first sample already scores against the model
+  EXPECT_NEAR(from_model.update(at_rest), 10.0 / options.tolerance_uT, 1e-6);
+}
+
+TEST(DisturbanceTests, UnknownNamesAreRefusedWithTheKnownOnes) {
+  try {
+    make_disturbance_test("field-nrom", {}, {});
+    FAIL();
+  } catch (const std::exception& e) {
+    EXPECT_NE(std::string(e.what()).find("field-norm"), std::string::npos) << e.what();
+  }
+  DisturbanceTestOptions self;
+  self.combined = {"combined"};
+  EXPECT_ANY_THROW(make_disturbance_test("combined", self, {}));
+}
+
+// Gating the attitude core's heading correction: with the field stepped by 20 deg of heading
+// for 8 s (a source passing; longer than the tests' re-anchoring time it would be a new place),
+// the ungated core follows the wrong field and the gated one keeps the gyro's heading.
+TEST(DisturbanceTests, GatingTheHeadingCorrectionKeepsTheHeadingThroughAStep) {
+  const Stream s = spin(20.0, 30.0, 10.0, Vec3(8.0, 0.0, 8.0), 18.0);
+  auto heading_error_deg = [&](const std::string& gate) {
+    AttitudeCoreOptions options;
+    options.gate = gate;
+    options.mag_tau_s = 3.0;
+    AttitudeCore core(options, kDt_s);
+    double worst = 0;
+    for (std::size_t k = 0; k < s.samples.size(); ++k) {
+      core.update(s.samples[k].omega_b_rads, s.samples[k].f_b_mps2, &s.samples[k].b_b_uT, kDt_s);
+      if (k * kDt_s < 10.0) continue;
+      // the core's north is the field's: the Earth field's declination here is atan(0.4 / 21.5)
+      const Quat q_err = core.q_nb() * s.q_nb[k].conjugate();
+      const Vec3 x = q_err * Vec3::UnitY();
+      worst = std::max(worst, std::abs(std::atan2(x.x(), x.y()) * 180.0 / std::numbers::pi + std::atan2(0.4, 21.5) * 180.0 / std::numbers::pi));
+    }
+    return worst;
+  };
+  const double ungated = heading_error_deg("none");
+  for (const auto& gate : {"field-norm", "dip-angle", "quasi-static", "gyro-consistency", "combined"}) {
+    const double gated = heading_error_deg(gate);
+    std::cout << fmt::format("worst heading error after the step: ungated {:.1f} deg, gated by {} {:.1f} deg\n", ungated, gate, gated);
+    EXPECT_GT(ungated, 5.0);
+    // quasi-static sees only the step's edges: it cannot hold the gate through the step
+    if (std::string(gate) != "quasi-static") {
+      EXPECT_LT(gated, 0.5 * ungated) << gate;
+    }
+  }
+}
+
+}  // namespace
+}  // namespace navbench::estimator
