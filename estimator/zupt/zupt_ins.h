@@ -21,7 +21,11 @@ struct ZuptInsOptions {
   double gyro_bias_walk_dps2 = 1e-3;      // gyro bias random walk (deg/s^2/sqrt(Hz))
   double zero_velocity_sigma_mps = 0.02;  // 1-sigma of the zero-velocity measurement (m/s)
   double initial_tilt_sigma_deg = 1.0;    // levelling from the first stance (deg)
-  double initial_gyro_bias_sigma_dps = 0.5;  // (deg/s)
+  // prior 1-sigma of the gyro bias (deg/s), about the first stance's mean rate. Zero-velocity
+  // updates do not see the vertical bias: a loose prior (0.5 deg/s) let them trade it for other
+  // errors, turning the walk (x-io short walk: loop closure 0.25 m; with 0.05, 0.19 m; the
+  // first stance's mean itself is good to about 0.003 deg/s at 400 Hz)
+  double initial_gyro_bias_sigma_dps = 0.05;
   double initial_accel_bias_sigma_mps2 = 0.1;  // (m/s^2)
   double gravity_mps2 = 9.80665;          // standard gravity (m/s^2)
 
