@@ -95,8 +95,12 @@ TEST(DisturbanceTests, TheHardIronTrackerFindsTheBoardsOffset) {
   const Stream s = spin(60.0, 60.0, 1e9, Vec3::Zero());
   HardIronTracker tracker({});
   for (const auto& x : s.samples) tracker.update(x.omega_b_rads, x.b_b_uT + offset_uT, x.dt_s, true);
-  const Vec3 across = offset_uT - offset_uT.dot(axis_b) * axis_b;
-  EXPECT_LT((tracker.hard_iron_b_uT() - across).norm(), 0.5) << tracker.hard_iron_b_uT().transpose();  // a tenth of it
+  auto across_axis = [&](const Vec3& v) { return Vec3(v - v.dot(axis_b) * axis_b); };
+  const Vec3 h = tracker.hard_iron_b_uT();
+  EXPECT_LT((across_axis(h) - across_axis(offset_uT)).norm(), 0.2) << h.transpose();
+  // along the axis only the gyro's noise tilts a pair's rotation: the estimate there is the
+  // prior's zero give or take the noise (GCC's build: -0.4 uT, Clang's: -0.7), never the 5.1 uT
+  EXPECT_LT(std::abs(h.dot(axis_b)), 1.5) << h.transpose();
   // untrusted samples teach nothing
   HardIronTracker distrusting({});
   for (const auto& x : s.samples) distrusting.update(x.omega_b_rads, x.b_b_uT + offset_uT, x.dt_s, false);
