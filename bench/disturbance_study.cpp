@@ -72,15 +72,24 @@ bool has_sources(const Scenario& s) {
   return !s.magnetic.dipoles.empty() || !s.magnetic.structures.empty() || !s.magnetic.moving.empty() || !s.magnetic.board_magnets.empty();
 }
 
-// The attitude core on the board log (datasheet calibration, gyro zero from the static start),
-// its heading correction gated by `gate`; heading RMSE (deg) against the truth after the start.
-// The core's north is the field's: WMM's declination at the origin turns it to ENU.
 // How long after a labelled sample the heading still counts as disturbed (s): the heading
 // correction's time constant, within which a pulled heading returns.
 constexpr double kAfterDisturbance_s = 10.0;
 
-HeadingRmse gated_heading_rmse(const std::filesystem::path& recording, const Truth& truth, const std::vector<DisturbanceLabel>& labels,
-                               const std::string& gate, const estimator::DisturbanceTestOptions& tests) {
+// A recording as every gate's attitude core sees it, read once per recording: the board log
+// in SI units (datasheet calibration, gyro zero from the static start), and beside each sample
+// what scoring needs (the true attitude, turned into the core's frame, and whether the sample
+// counts as disturbed).
+struct GateInputs {
+  std::vector<Vec3> omega_b_rads, f_b_mps2, b_b_uT;
+  std::vector<Quat> q_nb_true;    // the truth at each sample
+  Quat to_enu = Quat::Identity();  // the core's frame (north the field's) to ENU
+  std::vector<bool> disturbed;    // labelled, or within kAfterDisturbance_s after
+  std::size_t static_samples = 0;
+  double dt_s = 0.0;
+};
+
+GateInputs gate_inputs(const std::filesystem::path& recording, const Truth& truth, const std::vector<DisturbanceLabel>& labels) {
   const SessionInfo session = read_session_info(recording / "recording.json");
   const BoardDatasheet sheet = load_board_datasheet_by_name(session.board);
   const BoardLog log = read_board_log(recording / "board.log", sheet.adc.bits);
@@ -88,34 +97,48 @@ HeadingRmse gated_heading_rmse(const std::filesystem::path& recording, const Tru
   counts.reserve(log.slots.size());
   for (const auto& slot : log.slots) counts.push_back(slot.valid || counts.empty() ? slot.sample.counts : counts.back());
   const SampleClock clock(session.duration_s, counts.size());
-  const std::size_t static_n = estimator::static_start_samples(counts.size(), session.duration_s, kStaticStart_s, "study disturbance");
-  const estimator::BoardReadings readings(sheet, estimator::static_gyro_zero(sheet, counts, static_n));
+  GateInputs in;
+  in.dt_s = clock.dt_s();
+  in.static_samples = estimator::static_start_samples(counts.size(), session.duration_s, kStaticStart_s, "study disturbance");
+  const estimator::BoardReadings readings(sheet, estimator::static_gyro_zero(sheet, counts, in.static_samples));
+  // the core's north is the field's: WMM's declination at the origin relates it to ENU
   double declination_rad = 0.0;
   if (session.has_origin) {
     const Vec3 b_n = EarthField().field_n_uT(session.origin_lat_deg, session.origin_lon_deg, session.origin_height_m, session.date_year);
     declination_rad = std::atan2(b_n.x(), b_n.y());
   }
-  const Quat to_enu(Eigen::AngleAxisd(-declination_rad, Vec3::UnitZ()));
-  estimator::AttitudeCoreOptions options;
-  options.gate = gate;
-  options.gate_tests = tests;
-  estimator::AttitudeCore core(options, clock.dt_s());
-  double sum_sq = 0.0, disturbed_sq = 0.0;
-  long n = 0, n_disturbed = 0;
+  in.to_enu = Quat(Eigen::AngleAxisd(-declination_rad, Vec3::UnitZ()));
   std::size_t label = 0;
   double last_disturbed_s = -1e9;
   for (std::size_t k = 0; k < counts.size(); ++k) {
     const estimator::CountRow row = estimator::as_count_row(counts[k]);
-    const Vec3 b = readings.b_b(row);
-    core.update(readings.omega_b(row), readings.f_b(row), &b, clock.dt_s());
-    if (k < static_n) continue;
-    const TruthSample at = interpolate_truth(truth, clock.sample_time_ns(k));
-    const double e = realdata::orientation_error(to_enu * core.q_nb(), at.q_nb).heading_deg;
-    sum_sq += e * e, ++n;
+    in.omega_b_rads.push_back(readings.omega_b(row));
+    in.f_b_mps2.push_back(readings.f_b(row));
+    in.b_b_uT.push_back(readings.b_b(row));
     const TimeNs t_ns = clock.sample_time_ns(k);
+    in.q_nb_true.push_back(interpolate_truth(truth, t_ns).q_nb);
     while (label + 1 < labels.size() && labels[label + 1].t_ns <= t_ns) ++label;
     if (!labels.empty() && labels[label].disturbed) last_disturbed_s = to_seconds(t_ns);
-    if (to_seconds(t_ns) - last_disturbed_s <= kAfterDisturbance_s) disturbed_sq += e * e, ++n_disturbed;
+    in.disturbed.push_back(to_seconds(t_ns) - last_disturbed_s <= kAfterDisturbance_s);
+  }
+  return in;
+}
+
+// The attitude core with its heading correction gated by `gate`: heading RMSE (deg) against
+// the truth after the static start, over the whole walk and over its disturbed part.
+HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, const estimator::DisturbanceTestOptions& tests) {
+  estimator::AttitudeCoreOptions options;
+  options.gate = gate;
+  options.gate_tests = tests;
+  estimator::AttitudeCore core(options, in.dt_s);
+  double sum_sq = 0.0, disturbed_sq = 0.0;
+  long n = 0, n_disturbed = 0;
+  for (std::size_t k = 0; k < in.b_b_uT.size(); ++k) {
+    core.update(in.omega_b_rads[k], in.f_b_mps2[k], &in.b_b_uT[k], in.dt_s);
+    if (k < in.static_samples) continue;
+    const double e = realdata::orientation_error(in.to_enu * core.q_nb(), in.q_nb_true[k]).heading_deg;
+    sum_sq += e * e, ++n;
+    if (in.disturbed[k]) disturbed_sq += e * e, ++n_disturbed;
   }
   return {n ? std::sqrt(sum_sq / static_cast<double>(n)) : kNaN, n_disturbed ? std::sqrt(disturbed_sq / static_cast<double>(n_disturbed)) : kNaN};
 }
@@ -123,7 +146,7 @@ HeadingRmse gated_heading_rmse(const std::filesystem::path& recording, const Tru
 // Each detector's options from the study's options file (its section, when there is one).
 struct DetectorSettings {
   YAML::Node options;  // the detector's section (null: defaults)
-  estimator::DisturbanceDetectorOptions tests;  // the same, read as the tests' options (for the gates)
+  estimator::DisturbanceDetectorOptions parsed;  // the same, read as the tests' options (for the gates)
 };
 
 std::map<std::string, DetectorSettings> detector_settings(const DisturbanceStudyOptions& options, const std::vector<std::string>& detectors) {
@@ -141,7 +164,7 @@ std::map<std::string, DetectorSettings> detector_settings(const DisturbanceStudy
   for (const auto& name : known) {
     DetectorSettings s;
     if (root && root.IsMap() && root[name]) s.options = root[name];
-    if (estimator::is_disturbance_test(name)) load_options(s.options, options.options_file.string(), name, s.tests);
+    if (estimator::is_disturbance_test(name)) load_options(s.options, options.options_file.string(), name, s.parsed);
     out[name] = s;
   }
   return out;
@@ -161,12 +184,12 @@ JobResult run_job(const Job& job, const DisturbanceStudyOptions& options, const 
     auto& row = result.counts.emplace_back();
     for (double threshold : options.thresholds) row.push_back(detection_counts(labels, estimate.detections, threshold, options.major_deg));
   }
-  const Truth truth = read_truth_csv(answer / "truth.csv");
+  const GateInputs inputs = gate_inputs(recording, read_truth_csv(answer / "truth.csv"), labels);
   for (const auto& gate : gate_names()) {
     // a test's gate with that detector's options (the builtin and none have none)
     const auto it = settings.find(gate);
-    const auto tests = it != settings.end() ? it->second.tests.tests : estimator::DisturbanceTestOptions{};
-    const HeadingRmse h = gated_heading_rmse(recording, truth, labels, gate, tests);
+    const auto tests = it != settings.end() ? it->second.parsed.tests : estimator::DisturbanceTestOptions{};
+    const HeadingRmse h = gated_heading_rmse(inputs, gate, tests);
     result.heading_rmse_deg.push_back(h.whole_deg);
     result.heading_rmse_disturbed_deg.push_back(h.disturbed_deg);
   }

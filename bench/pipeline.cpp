@@ -335,8 +335,8 @@ std::vector<TrackScore> score_estimate(const std::filesystem::path& answer_dir, 
   }
   const auto key = answer_dir / "disturbance.csv";
   if (std::filesystem::exists(detections) && (loaded ? loaded->has_disturbance_key : std::filesystem::exists(key))) {
-    const auto labels = loaded ? loaded->disturbance : read_disturbance_key(key);
-    for (auto& m : detection_metrics(labels, read_detections(detections))) scores[0].metrics.push_back(std::move(m));
+    const auto read = loaded ? std::vector<DisturbanceLabel>() : read_disturbance_key(key);
+    for (auto& m : detection_metrics(loaded ? loaded->disturbance : read, read_detections(detections))) scores[0].metrics.push_back(std::move(m));
   }
   return scores;
 }
