@@ -1,8 +1,14 @@
 #include "common/truth.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace navbench {
+
+double initial_yaw_rad(const Truth& truth) {
+  const Vec3 x_n = truth.samples.front().q_nb * Vec3::UnitX();
+  return std::atan2(x_n.y(), x_n.x());
+}
 
 TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns) {
   const auto& s = truth.samples;

@@ -33,6 +33,12 @@ struct Truth {
 // position (using velocity), linear for the rest, slerp for attitude. t is clamped.
 TruthSample interpolate_truth(const Truth& truth, TimeNs t_ns);
 
+// The board's heading at the start: the ENU yaw of its x axis (rad, counter-clockwise from
+// east). The sensor model lays path-relative things out from it (the magnetic environment,
+// the GNSS receiver's horizontal error), so a scenario turned to face another way meets them
+// alike.
+double initial_yaw_rad(const Truth& truth);
+
 // The same between two neighbouring samples, a.t_ns <= t_ns <= b.t_ns; exactly a at a.t_ns.
 TruthSample interpolate_between(const TruthSample& a, const TruthSample& b, TimeNs t_ns);
 

@@ -387,14 +387,47 @@ std::vector<std::string> interpolation_unknown_names(bool free_board) {
   return names;
 }
 
-InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
+namespace {
+
+struct FitResult {
+  Vector theta;
+  Vec3 centre;
+  Fit fit;
+};
+
+// Single integration from the double-integration solution; when that minimum misses a fix,
+// also from the priors' centres and from the double-integration scales 5 % either way, and
+// the cheapest wins. |v| makes the cost curved with several valleys, and which one the descent
+// ends in can turn on rounding: the same walk turned to face west (the same counts to the
+// last bit or two) failed on other seeds (30, 47, 60 of 104) than facing east (45, 104).
+Vector single_integration_minimum(const LeastSquares& ls, const InterpolationProblem& pb, const InterpolationOptions& opt,
+                                  const Vec3& centre, const Vector& from_double, bool restarts, InterpolationSolution& out) {
+  auto descend = [&](Vector theta) {
+    const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, opt.converged_gain, 1e-3);
+    out.iterations += descent.steps;
+    out.converged = out.converged && descent.converged;
+    return theta;
+  };
+  Vector best = descend(from_double);
+  Fit best_fit = ls.fit(best);
+  if (!restarts || ls.meets_fixes(best_fit)) return best;
+  std::vector<Vector> starts = {initial_guess(pb, centre), from_double, from_double};
+  starts[1].head<3>() *= 0.95;
+  starts[2].head<3>() *= 1.05;
+  for (const Vector& start : starts) {
+    const Vector theta = descend(start);
+    if (Fit fit = ls.fit(theta); fit.cost() < best_fit.cost()) best = theta, best_fit = std::move(fit);
+  }
+  return best;
+}
+
+FitResult fit_theta(const InterpolationProblem& pb, const InterpolationOptions& opt, bool restarts, InterpolationSolution& out) {
   if (pb.counts.empty()) throw SolveError("no samples");
   if (!(pb.dt_s > 0)) throw SolveError("sample interval must be positive");
   if (!pb.q_nb.empty() && pb.q_nb.size() != pb.counts.size()) throw SolveError("one attitude per sample is needed");
   if (pb.free_board && pb.q_nb.empty()) throw SolveError("a free-moving board needs its attitude");
   const Vec3 centre = mean_counts(pb);
   Vector theta = initial_guess(pb, centre);
-  InterpolationSolution out;
   // double integration first: it is linear, so its solution is unique and starts single integration
   const InterpolationPass linear(pb, Integration::kDouble, centre);
   const LeastSquares linear_ls(pb, opt, linear);
@@ -406,17 +439,29 @@ InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const 
   out.converged = linear_descent.converged;
   const InterpolationPass model(pb, pb.integration, centre);
   const LeastSquares ls(pb, opt, model);
-  if (pb.integration == Integration::kSingle) {
-    const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, opt.converged_gain, 1e-3);
-    out.iterations += descent.steps;
-    out.converged = out.converged && descent.converged;
-  }
-  const Fit fit = ls.fit(theta, &out.path_n);
+  if (pb.integration == Integration::kSingle) theta = single_integration_minimum(ls, pb, opt, centre, theta, restarts, out);
+  Fit fit = ls.fit(theta, &out.path_n);
   out.cost = fit.cost();
+  return {theta, centre, std::move(fit)};
+}
+
+}  // namespace
+
+InterpolationSolution fit_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
+  InterpolationSolution out;
+  const FitResult r = fit_theta(pb, opt, false, out);
+  for (std::size_t i = 0; i < r.fit.positions.size(); ++i)
+    out.worst_misfit_m = std::max(out.worst_misfit_m, miss_m(r.fit.positions[i], pb.fixes[i]));
+  return out;
+}
+
+InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
+  InterpolationSolution out;
+  const FitResult r = fit_theta(pb, opt, true, out);
   // a model that cannot meet the fixes is the more basic failure: report it first
-  check_misfit(fit, pb, opt, out);
-  out.condition = checked_condition(fit.jacobian, pb, opt);
-  fill_calibration(centre, pb.free_board, theta, (fit.jacobian.transpose() * fit.jacobian).inverse(), out);
+  check_misfit(r.fit, pb, opt, out);
+  out.condition = checked_condition(r.fit.jacobian, pb, opt);
+  fill_calibration(r.centre, pb.free_board, r.theta, (r.fit.jacobian.transpose() * r.fit.jacobian).inverse(), out);
   return out;
 }
 

@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
 #include "common/error.h"
@@ -45,6 +46,27 @@ std::vector<Quat> filter_attitudes(const BoardReadings& readings, const CountRow
   return out;
 }
 
+// The orientation filters' core (VQF's structure), turned so that its frame is the board's
+// at the end of the static start: level, x along the board's x there.
+std::vector<Quat> core_attitudes(const BoardReadings& readings, const CountRows& rows, std::size_t static_n, double dt_s,
+                                 const AttitudeCoreOptions& options) {
+  AttitudeCore core(options, dt_s);
+  std::vector<Quat> out;
+  out.reserve(rows.size());
+  Quat before = Quat::Identity();
+  for (std::size_t k = 0; k < rows.size(); ++k) {
+    const Vec3 b = readings.b_b(rows[k]);
+    core.update(readings.omega_b(rows[k]), readings.f_b(rows[k]), &b, dt_s);
+    const Quat after = core.q_nb();
+    out.push_back(k == 0 ? after : before.slerp(0.5, after));
+    before = after;
+  }
+  const Vec3 x_n = out[std::min(static_n, out.size()) - 1] * Vec3::UnitX();
+  const Quat to_start(Eigen::AngleAxisd(-std::atan2(x_n.y(), x_n.x()), Vec3::UnitZ()));
+  for (auto& q : out) q = (to_start * q).normalized();
+  return out;
+}
+
 // A parallel board's offsets hold the mean gravity projection (q carries gravity); a free
 // board's gravity is its own unknown.
 void fill_calibration(const InterpolationSolution& solution, bool free_board, Estimate& estimate) {
@@ -73,8 +95,8 @@ Vec3 static_mean_q(const InterpolationProblem& pb, std::size_t static_n) {
 ThesisInterpolation::ThesisInterpolation(std::string name, bool free_board, Integration integration,
                                          ThesisInterpolationOptions options)
     : name_(std::move(name)), free_board_(free_board), integration_(integration), options_(std::move(options)) {
-  if (options_.attitude != "filter" && options_.attitude != "seed-angles")
-    throw InputError(fmt::format("{}: attitude '{}' is not one of 'filter', 'seed-angles'", name_, options_.attitude));
+  if (options_.attitude != "filter" && options_.attitude != "core" && options_.attitude != "seed-angles")
+    throw InputError(fmt::format("{}: attitude '{}' is not one of 'filter', 'core', 'seed-angles'", name_, options_.attitude));
   if (!(options_.travel_axis_b.norm() > 0)) throw InputError(fmt::format("{}: travel_axis_b must not be zero", name_));
   options_.travel_axis_b.normalize();
 }
@@ -107,9 +129,72 @@ double ThesisInterpolation::heading_of_start(const KnownPositions& known, const 
   return std::remainder(std::atan2(to_fix.y(), to_fix.x()) - axis_in_board, 2.0 * std::numbers::pi);
 }
 
+namespace {
+
+// Puts the known positions and v0 into the start frame of this heading.
+StartFrame pose_problem(InterpolationProblem& pb, const KnownPositions& known, const SessionInfo& session, double heading_rad) {
+  const StartFrame frame(known.start_n, heading_rad);
+  pb.v0_n = frame.vector_to_start(session.v0_n);
+  pb.start_n = known.start_n;
+  pb.fixes = in_start_frame(known, frame).fixes;
+  return frame;
+}
+
+// Minimises f over [a, b] by golden sections down to `tolerance` (f unimodal there).
+template <class F> double golden_minimum(F&& f, double a, double b, double tolerance) {
+  const double r = (std::sqrt(5.0) - 1.0) / 2.0;
+  double c = b - r * (b - a), d = a + r * (b - a), fc = f(c), fd = f(d);
+  while (b - a > tolerance) {
+    if (fc < fd) {
+      b = d, d = c, fd = fc;
+      c = b - r * (b - a), fc = f(c);
+    } else {
+      a = c, c = d, fc = fd;
+      d = a + r * (b - a), fd = f(d);
+    }
+  }
+  return fc < fd ? c : d;
+}
+
+}  // namespace
+
+// The start heading the known positions fit best, near the magnetometer's: the fit's cost
+// (fixes and priors, chi^2) plus the compass prior, on a grid over +-heading_search_deg and
+// then refined by golden sections around the grid's best point. Turning the start frame
+// turns the whole path about the start; the free board's calibration (per-axis scale and
+// offset, gravity near up) cannot turn it, so the heading is observable from any fix that
+// lies away from the start. With none, the prior keeps the magnetometer's heading.
+double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const KnownPositions& known, double compass_rad) const {
+  const double sigma = options_.heading_sigma_deg * kRad, half_width = options_.heading_search_deg * kRad;
+  // the search fits by double integration, one pass over the recording per heading, for
+  // either method: single integration's descent costs a pass per step
+  const Integration integration = pb.integration;
+  pb.integration = Integration::kDouble;
+  struct Restore {
+    InterpolationProblem& pb;
+    Integration integration;
+    ~Restore() { pb.integration = integration; }
+  } restore{pb, integration};
+  auto cost = [&](double offset) {
+    pose_problem(pb, known, session_, compass_rad + offset);
+    const double c = fit_interpolation(pb, options_.solver).cost + (offset / sigma) * (offset / sigma);
+    return std::isfinite(c) ? c : std::numeric_limits<double>::infinity();
+  };
+  constexpr int kGrid = 12;  // grid steps over the search width
+  const double step = 2.0 * half_width / kGrid;
+  double best = 0.0, best_cost = cost(0.0);
+  for (int i = 0; i <= kGrid; ++i) {
+    const double offset = -half_width + i * step;
+    if (const double c = cost(offset); c < best_cost) best = offset, best_cost = c;
+  }
+  const double refined = golden_minimum(cost, best - step, best + step, 0.02 * kRad);
+  return compass_rad + (cost(refined) < best_cost ? refined : best);
+}
+
 std::vector<Quat> ThesisInterpolation::attitudes(const CountRows& rows, double dt_s, std::size_t static_n) const {
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
   if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
+  if (options_.attitude == "core") return core_attitudes(readings, rows, static_n, dt_s, options_.core);
   return filter_attitudes(readings, rows, static_n, dt_s, {options_.tilt_time_s, 1.0, options_.field_time_s});
 }
 
@@ -140,14 +225,18 @@ Estimate ThesisInterpolation::finish() {
   } else {
     pb.offset_prior_q = static_mean_q(pb, static_n);
   }
-  KnownPositions known = known_positions(references_, gnss_, name_);
+  const KnownPositions known = known_positions(references_, gnss_, name_);
   // solved in the board's start frame (the attitude filter's too), turned into ENU after
   const StaticMeans at_rest = static_means(readings, rows, static_n);
-  const StartFrame frame(known.start_n, heading_of_start(known, at_rest));
-  known = in_start_frame(std::move(known), frame);
-  pb.v0_n = frame.vector_to_start(session_.v0_n);
-  pb.start_n = known.start_n;
-  pb.fixes = std::move(known.fixes);
+  double heading_rad = heading_of_start(known, at_rest);
+  if (free_board_ && options_.heading_search_deg > 0) {
+    try {
+      heading_rad = searched_heading(pb, known, heading_rad);
+    } catch (const SolveError& e) {
+      throw SolveError(fmt::format("{}: {}", name_, e.what()));
+    }
+  }
+  const StartFrame frame = pose_problem(pb, known, session_, heading_rad);
 
   InterpolationSolution solution;
   try {

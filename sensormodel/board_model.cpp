@@ -28,13 +28,6 @@ struct Streams {
   RandomStream temperature_noise, gas_noise, reference_points;
 };
 
-// The board's heading at the start (ENU yaw of its x axis): the magnetic environment is laid
-// out relative to it.
-double initial_yaw_rad(const Truth& truth) {
-  const Vec3 x_n = truth.samples.front().q_nb * Vec3::UnitX();
-  return std::atan2(x_n.y(), x_n.x());
-}
-
 std::uint16_t quantise(double counts, int max_code) {
   const double rounded = std::nearbyint(counts);
   return static_cast<std::uint16_t>(std::clamp(rounded, 0.0, static_cast<double>(max_code)));

@@ -29,6 +29,11 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
   const double phi = std::exp(-period_s / g.correlation_time_s);
   const Vec3 sigma_gm(g.correlated_sigma_h_m, g.correlated_sigma_h_m, g.correlated_sigma_v_m);
   const Vec3 sigma_white(g.white_sigma_h_m, g.white_sigma_h_m, g.white_sigma_v_m);
+  // The horizontal error is isotropic, so it is drawn in the frame of the path's start (x
+  // along the board's initial heading) and turned into ENU: a scenario turned to face
+  // another way gets the same error relative to its path, as it meets the same magnetic
+  // environment (magnetic_environment.h).
+  const Eigen::AngleAxisd path_to_enu(initial_yaw_rad(truth), Vec3::UnitZ());
   // the Gauss-Markov state starts in its steady state
   Vec3 gm;
   for (int i = 0; i < 3; ++i) gm[i] = sigma_gm[i] * correlated.normal();
@@ -39,6 +44,7 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
       for (int i = 0; i < 3; ++i) gm[i] = phi * gm[i] + sigma_gm[i] * std::sqrt(1.0 - phi * phi) * correlated.normal();
     Vec3 error = gm;
     for (int i = 0; i < 3; ++i) error[i] += sigma_white[i] * white.normal();
+    error = path_to_enu * error;
     bool out_of_view = false;
     for (const auto& o : g.outages) out_of_view |= t >= o.start_s && t < o.end_s;
     if (out_of_view) continue;

@@ -36,28 +36,25 @@ std::vector<Variant> variants_of(const std::string& scenario_name) {
           {"north at 60.2 N", bench::moved(bench::turned(east, 90.0), 60.17, 24.94)}};
 }
 
+// The default estimators that give a track (the disturbance detectors give none).
 std::vector<std::string> track_estimators() {
+  std::vector<std::string> detectors;
+  for (const auto& info : estimator::list_estimators())
+    if (info.description.rfind("magnetic-disturbance detector", 0) == 0) detectors.push_back(info.name);
   std::vector<std::string> names;
   for (const auto& name : estimator::default_estimators())
-    if (name.rfind("thesis-", 0) == 0 || name == "eskf") names.push_back(name);  // the detector has no track
+    if (std::find(detectors.begin(), detectors.end(), name) == detectors.end()) names.push_back(name);
   return names;
 }
 
-// The estimators held to the contract. The others are scored and printed beside them but
-// not yet held: the free-board methods' attitude filter takes its tilt from the
-// magnetometer's full vector, whose hard iron and scale errors (3 counts, 3 %) turn the
-// attitude by a degree or more in a way that depends on the heading, and a degree of tilt
-// is metres after 16 s of double integration (their medians move by 20-80 % between
-// headings over six seeds); the single-integration methods fail on most seeds at every
-// heading (the seed's walk back without turning; on the straight walk LM's outcome).
-// eskf is held on the trolley and the straight walk; on the seed's 38 s walk its outcome is
-// bimodal over seeds (0.1-0.5 m, or 1.5-3.5 m when the hand's wander in the one-second static
-// start leaves the heading a few degrees off), so a six-seed median jumps between the modes
-// from one heading to the next (1.70 m facing east, 0.58-0.68 m the other ways, seeds
-// 101-106): printed, not held, until that start is robust.
-bool held_to_contract(const std::string& estimator, const std::string& scenario) {
-  if (estimator == "eskf") return scenario != "thesis_out_and_back";
-  return estimator == "thesis-parallel-double" || estimator == "thesis-parallel-double-gnss";
+// Every estimator is held to the contract but one case, printed and not held: eskf carried
+// to 60.2 N on the straight walk. Its GNSS outage drift there follows the magnetometer's
+// heading, whose errors (the board's hard iron and scale, fixed in uT; the tilt error times
+// tan(dip)) grow as the horizontal field weakens from 21 to 15 uT and the dip steepens from 64
+// to 75 deg: over seeds 1-10 its heading error goes from 1.05 to 1.77 deg moved there without
+// turning, and its median max error from 0.57 to 0.94 m; turning alone changes neither.
+bool held_to_contract(const std::string& estimator, const std::string& scenario, const std::string& variant) {
+  return !(estimator == "eskf" && scenario == "walk_straight_100m" && variant == "north at 60.2 N");
 }
 
 // max_error_m of every (variant, estimator, seed); NaN where the estimator failed.
@@ -134,7 +131,7 @@ void expect_heading_and_place_invariant(const std::string& scenario_name) {
       const double median = median_of_successes(runs);
       const auto failures = std::count_if(runs.begin(), runs.end(), [](double x) { return std::isnan(x); });
       table += fmt::format(" {:>8.3f} ({})", median, failures);
-      if (!held_to_contract(estimator, scenario_name)) continue;
+      if (!held_to_contract(estimator, scenario_name, variant.name)) continue;
       for (std::size_t s = 0; s < seeds.size(); ++s)
         EXPECT_EQ(std::isnan(runs[s]), std::isnan(east[s]))
             << estimator << " seed " << seeds[s] << ": fails on one heading and not on the other (" << variant.name << ")";
