@@ -74,6 +74,24 @@ TEST(GnssReceiver, ErrorStatisticsMatchTheModel) {
   EXPECT_NEAR(sum_lag / sum_sq, lag1, 0.05);
 }
 
+// A board starting turned by 90 deg gets the same horizontal error relative to its path, so
+// a scenario turned to face north meets the receiver's error as it did facing east; the
+// vertical error is the same.
+TEST(GnssReceiver, HorizontalErrorTurnsWithTheBoardsStartingHeading) {
+  const Truth east = resting(60);
+  Truth north = east;
+  const Quat turn(Eigen::AngleAxisd(M_PI / 2.0, Vec3::UnitZ()));
+  for (auto& s : north.samples) s.q_nb = turn;
+  const auto a = simulate_gnss(receiver_scenario(), east, 7), b = simulate_gnss(receiver_scenario(), north, 7);
+  ASSERT_EQ(a.error_n.size(), b.error_n.size());
+  double largest = 0;
+  for (std::size_t i = 0; i < a.error_n.size(); ++i) {
+    EXPECT_NEAR((b.error_n[i] - turn * a.error_n[i]).norm(), 0.0, 1e-9) << i;
+    largest = std::max(largest, a.error_n[i].head<2>().norm());
+  }
+  EXPECT_GT(largest, 0.5);  // there was an error to turn
+}
+
 TEST(GnssReceiver, DateOfYear) {
   int y, m, d;
   date_of_year(2026.0, y, m, d);
