@@ -328,7 +328,8 @@ std::vector<Job> plan(const DisturbanceStudyOptions& options) {
     const bool control = !has_sources(scenario);
     (control ? any_control : any_disturbed) = true;
     for (const auto& board : options.boards)
-      for (int s = 0; s < options.seeds; ++s) jobs.push_back({name, board, scenario.seed + static_cast<std::uint64_t>(s), control});
+      for (int s = 0; s < options.seeds; ++s)
+        jobs.push_back({name, board, (options.first_seed ? options.first_seed : scenario.seed) + static_cast<std::uint64_t>(s), control});
   }
   if (!any_control || !any_disturbed)
     throw InputError(fmt::format("study disturbance: suite '{}' needs walks with magnetic sources and control walks without", options.suite));
@@ -379,6 +380,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   for (const auto& job : jobs) (job.control ? controls : disturbed).insert(job.scenario);
   study["suite"] = options.suite;
   study["seeds"] = options.seeds;
+  if (options.first_seed) study["first_seed"] = options.first_seed;
   study["boards"] = options.boards;
   study["major_deg"] = options.major_deg;
   study["disturbed_walks"] = disturbed;

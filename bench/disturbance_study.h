@@ -17,7 +17,8 @@ namespace navbench::bench {
 
 struct DisturbanceStudyOptions {
   std::string suite = "disturbance";                       // scenarios/suites/NAME.yaml or a file
-  int seeds = 10;                                           // seeds per scenario and board: the scenario's seed, seed + 1, ...
+  int seeds = 10;                                           // seeds per scenario and board: first_seed, first_seed + 1, ...
+  std::uint64_t first_seed = 0;                             // 0: each scenario's own seed; else this one for every scenario (seeds the settings were not chosen on)
   std::vector<std::string> boards = {"thesis2006", "modern-mems"};
   std::vector<std::string> detectors;                       // empty: the five tests and the seed's gyro-mag-consistency
   std::vector<double> thresholds = {0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0};  // multiples of each test's own gate

@@ -75,6 +75,9 @@ void add_disturbance_study(CLI::App& study_command, Action& action) {
   CLI::App* sub = study_command.add_subcommand("disturbance", "Magnetic-disturbance detectors: threshold sweep, winner, what gating buys (issue 17)");
   sub->add_option("--suite", opt->suite, "suite of walks with and without magnetic sources (scenarios/suites/NAME.yaml or a file)");
   sub->add_option("--seeds", opt->seeds, "seeds per scenario and board")->check(CLI::Range(1, 1000));
+  sub->add_option("--first-seed", opt->first_seed,
+                  "first seed of every scenario (default: each scenario's own seed); e.g. 101 for seeds the detectors' settings were not chosen on")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   sub->add_option("--boards", *boards, "board presets, comma-separated");
   sub->add_option("--detectors", *detectors, "detectors, comma-separated (default: every test and gyro-mag-consistency)");
   sub->add_option("--major-deg", opt->major_deg, "events above this heading effect are scored (deg)")->check(non_negative_number());

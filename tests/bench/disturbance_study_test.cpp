@@ -2,6 +2,7 @@
 // board, its control walk), and the answer key's labels against the interval the scenario
 // injects. The full study's numbers are in docs/disturbance.md (navbench study disturbance).
 #include <fstream>
+#include <set>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -80,6 +81,22 @@ TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
   const auto& gating = study.at("gating").at("thesis2006");
   EXPECT_LT(gating.at("dip-angle").at("heading_rmse_deg_disturbed_walks").get<double>(),
             0.9 * gating.at("none").at("heading_rmse_deg_disturbed_walks").get<double>());
+}
+
+// --first-seed: every scenario from that seed on (held-out seeds), and the study says so.
+TEST(DisturbanceStudy, FirstSeedRunsEveryScenarioFromThatSeed) {
+  const auto out = testing::fresh_dir("disturbance_study_first_seed");
+  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
+  options.boards = {"thesis2006"};
+  options.detectors = {"field-norm"};
+  options.thresholds = {1.0};
+  options.seeds = 2;
+  options.first_seed = 101;
+  const auto study = run_disturbance_study(options);
+  EXPECT_EQ(study.at("first_seed").get<std::uint64_t>(), 101u);
+  std::multiset<std::uint64_t> seeds;
+  for (const auto& r : study.at("recordings")) seeds.insert(r.at("seed").get<std::uint64_t>());
+  EXPECT_EQ(seeds, (std::multiset<std::uint64_t>{101, 101, 102, 102}));
 }
 
 TEST(DisturbanceStudy, ASuiteWithoutControlsIsRefused) {
