@@ -398,8 +398,9 @@ struct FitResult {
 // Single integration from the double-integration solution; when that minimum misses a fix,
 // also from the priors' centres and from the double-integration scales 5 % either way, and
 // the cheapest wins. |v| makes the cost curved with several valleys, and which one the descent
-// ends in can turn on rounding: the same walk turned to face west (the same counts to the
-// last bit or two) failed on other seeds (30, 47, 60 of 104) than facing east (45, 104).
+// ends in can turn on rounding: the same walk turned to face west (counts that differ from
+// facing east only by rounding in the physics) failed on other seeds (30, 47, 60 of 104)
+// than facing east (45, 104); with the restarts neither failed on any.
 Vector single_integration_minimum(const LeastSquares& ls, const InterpolationProblem& pb, const InterpolationOptions& opt,
                                   const Vec3& centre, const Vector& from_double, bool restarts, InterpolationSolution& out) {
   auto descend = [&](Vector theta) {

@@ -46,27 +46,6 @@ std::vector<Quat> filter_attitudes(const BoardReadings& readings, const CountRow
   return out;
 }
 
-// The orientation filters' core (VQF's structure), turned so that its frame is the board's
-// at the end of the static start: level, x along the board's x there.
-std::vector<Quat> core_attitudes(const BoardReadings& readings, const CountRows& rows, std::size_t static_n, double dt_s,
-                                 const AttitudeCoreOptions& options) {
-  AttitudeCore core(options, dt_s);
-  std::vector<Quat> out;
-  out.reserve(rows.size());
-  Quat before = Quat::Identity();
-  for (std::size_t k = 0; k < rows.size(); ++k) {
-    const Vec3 b = readings.b_b(rows[k]);
-    core.update(readings.omega_b(rows[k]), readings.f_b(rows[k]), &b, dt_s);
-    const Quat after = core.q_nb();
-    out.push_back(k == 0 ? after : before.slerp(0.5, after));
-    before = after;
-  }
-  const Vec3 x_n = out[std::min(static_n, out.size()) - 1] * Vec3::UnitX();
-  const Quat to_start(Eigen::AngleAxisd(-std::atan2(x_n.y(), x_n.x()), Vec3::UnitZ()));
-  for (auto& q : out) q = (to_start * q).normalized();
-  return out;
-}
-
 // A parallel board's offsets hold the mean gravity projection (q carries gravity); a free
 // board's gravity is its own unknown.
 void fill_calibration(const InterpolationSolution& solution, bool free_board, Estimate& estimate) {
@@ -95,8 +74,8 @@ Vec3 static_mean_q(const InterpolationProblem& pb, std::size_t static_n) {
 ThesisInterpolation::ThesisInterpolation(std::string name, bool free_board, Integration integration,
                                          ThesisInterpolationOptions options)
     : name_(std::move(name)), free_board_(free_board), integration_(integration), options_(std::move(options)) {
-  if (options_.attitude != "filter" && options_.attitude != "core" && options_.attitude != "seed-angles")
-    throw InputError(fmt::format("{}: attitude '{}' is not one of 'filter', 'core', 'seed-angles'", name_, options_.attitude));
+  if (options_.attitude != "filter" && options_.attitude != "seed-angles")
+    throw InputError(fmt::format("{}: attitude '{}' is not one of 'filter', 'seed-angles'", name_, options_.attitude));
   if (!(options_.travel_axis_b.norm() > 0)) throw InputError(fmt::format("{}: travel_axis_b must not be zero", name_));
   options_.travel_axis_b.normalize();
 }
@@ -194,7 +173,6 @@ double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const Kno
 std::vector<Quat> ThesisInterpolation::attitudes(const CountRows& rows, double dt_s, std::size_t static_n) const {
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, rows, static_n));
   if (options_.attitude == "seed-angles") return seed_angle_attitudes(readings, rows);
-  if (options_.attitude == "core") return core_attitudes(readings, rows, static_n, dt_s, options_.core);
   return filter_attitudes(readings, rows, static_n, dt_s, {options_.tilt_time_s, 1.0, options_.field_time_s});
 }
 

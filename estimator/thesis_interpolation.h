@@ -7,15 +7,15 @@
 // A free-moving board needs its attitude R_i. The seed takes it from the magnetometer angles
 // (eq 4.14-4.17 into eq 2.4, relative to the start: `attitude: seed-angles`); those angles
 // are projections of the field, not rotations, and see nothing about the field line. The
-// default (`attitude: filter`) is the gyro-accelerometer-magnetometer filter of
-// attitude_filter.h with the magnetometer as a full vector (it dips 64 deg and does not see
-// acceleration) and the accelerometer slow; its frame is level with the board's starting
-// heading. Either way
-// the solve runs in the board's frame at the start, as in the seed, turned into ENU by the
-// board's heading at the start (start_frame.h).
+// default (`attitude: filter`) is the gyro-accelerometer filter of attitude_filter.h (the
+// magnetometer's full vector joins it with field_time_s > 0; off by default, as the room's
+// field and the board's own magnetometer errors tilt it by a heading-dependent degree); its
+// frame is level with the board's starting heading. Either way the solve runs in the
+// board's frame at the start, as in the seed, turned into ENU by the board's heading at the
+// start (start_frame.h): the magnetometer's over the static start, and for a free board the
+// one near it that the known positions fit best (heading_search_deg).
 #include <string>
 
-#include "estimator/attitude/attitude_core.h"
 #include "estimator/attitude_filter.h"
 #include "estimator/estimator.h"
 #include "estimator/held_samples.h"
@@ -31,7 +31,7 @@ struct ThesisInterpolationOptions {
   int smooth = 1;                      // the seed's smooth size (samples); 1 = none
   bool gnss_fixes = false;             // use GNSS fixes as known positions too
   double gnss_sigma_m = 2.0;           // assumed GNSS error per coordinate, 1 sigma (m)
-  std::string attitude = "filter";     // free board: "filter", "core" or "seed-angles"
+  std::string attitude = "filter";     // free board: "filter" or "seed-angles"
   double static_start_s = 1.0;         // the recording starts at rest this long (s): gyro zero, offset prior
   double tilt_time_s = 2.0;            // filter: accelerometer tilt correction time constant (s)
   // filter: magnetometer full-vector correction time constant (s); 0 = off (the default). The
@@ -40,7 +40,6 @@ struct ThesisInterpolationOptions {
   // tilt the attitude by a degree that changes with the heading (the trolley indoors, seeds
   // 1-6: thesis-free-double-gnss 5.6 m with it, 1.3 m without).
   double field_time_s = 0.0;
-  AttitudeCoreOptions core;            // attitude "core": the orientation filters' core
   Vec3 travel_axis_b = Vec3::UnitX();  // single integration: board axis along the direction of travel
   // free board: the start heading is searched within this of the magnetometer's for the one
   // the known positions fit best (deg); 0 = the magnetometer's. Indoors the room's own field
@@ -57,8 +56,7 @@ struct ThesisInterpolationOptions {
     v("smooth", smooth, "the seed's smooth size, Listing B.1 (samples)", 1, 100000);
     v("gnss_fixes", gnss_fixes, "use GNSS fixes as known positions too");
     v("gnss_sigma_m", gnss_sigma_m, "assumed GNSS error per coordinate, 1 sigma (m)", 0.01, 100.0);
-    v("attitude", attitude, "free board: attitude from 'filter' (gyro, accelerometer, magnetometer full vector), 'core' (the orientation filters' core) or 'seed-angles' (eq 4.14-4.17, 2.4)");
-    v("core", core, "attitude 'core': the attitude core's options (attitude/attitude_core.h)");
+    v("attitude", attitude, "free board: attitude from 'filter' (gyro, accelerometer; the magnetometer's full vector when field_time_s > 0) or 'seed-angles' (eq 4.14-4.17, 2.4)");
     v("static_start_s", static_start_s, "the recording starts at rest for this long (s): gyro zero, offset prior", 0.01, 600.0);
     v("tilt_time_s", tilt_time_s, "filter: accelerometer tilt correction time constant (s)", 0.01, 1000.0);
     v("field_time_s", field_time_s, "filter: magnetometer full-vector correction time constant (s); 0 = off", 0.0, 1000.0);
