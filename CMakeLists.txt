@@ -18,6 +18,7 @@ endif()
 
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(NavbenchWarnings)
+include(NavbenchPrecompiledHeaders)
 include(NavbenchDependencies)
 include(NavbenchLayers)
 

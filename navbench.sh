@@ -31,7 +31,7 @@ install_missing_packages() {
 }
 
 configure_and_build() {
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release >/dev/null
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DNAVBENCH_PRECOMPILED_HEADERS=ON >/dev/null
   cmake --build "$build" -j "$jobs"
 }
 

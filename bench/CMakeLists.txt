@@ -55,3 +55,4 @@ target_link_libraries(navbench PRIVATE navbench_bench CLI11::CLI11 navbench_warn
 if(NAVBENCH_BUILD_BENCHMARKS)
   add_subdirectory(benchmarks)
 endif()
+navbench_precompile(navbench_bench)

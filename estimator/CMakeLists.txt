@@ -54,3 +54,4 @@ add_library(navbench_estimator
 target_link_libraries(navbench_estimator
   PUBLIC navbench_common navbench_recording
   PRIVATE navbench_warnings TBB::tbb)
+navbench_precompile(navbench_estimator)

@@ -3,6 +3,7 @@ include(GoogleTest)
 function(navbench_test name)
   add_executable(${name} ${ARGN})
   target_link_libraries(${name} PRIVATE navbench_bench GTest::gtest_main navbench_warnings)
+  navbench_precompile(${name} <gtest/gtest.h>)
   target_compile_definitions(${name} PRIVATE
     NAVBENCH_CLI="$<TARGET_FILE:navbench>"
     NAVBENCH_SOURCE_DIR="${NAVBENCH_SOURCE_DIR}"
