@@ -402,7 +402,7 @@ struct FitResult {
 // facing east only by rounding in the physics) failed on other seeds (30, 47, 60 of 104)
 // than facing east (45, 104); with the restarts neither failed on any.
 Vector single_integration_minimum(const LeastSquares& ls, const InterpolationProblem& pb, const InterpolationOptions& opt,
-                                  const Vec3& centre, const Vector& from_double, bool restarts, InterpolationSolution& out) {
+                                  const Vec3& centre, const Vector& from_double, InterpolationSolution& out) {
   auto descend = [&](Vector theta) {
     const Descent descent = levenberg_marquardt(ls, theta, opt.max_iterations, opt.converged_gain, 1e-3);
     out.iterations += descent.steps;
@@ -411,7 +411,7 @@ Vector single_integration_minimum(const LeastSquares& ls, const InterpolationPro
   };
   Vector best = descend(from_double);
   Fit best_fit = ls.fit(best);
-  if (!restarts || ls.meets_fixes(best_fit)) return best;
+  if (ls.meets_fixes(best_fit)) return best;
   std::vector<Vector> starts = {initial_guess(pb, centre), from_double, from_double};
   starts[1].head<3>() *= 0.95;
   starts[2].head<3>() *= 1.05;
@@ -422,7 +422,8 @@ Vector single_integration_minimum(const LeastSquares& ls, const InterpolationPro
   return best;
 }
 
-FitResult fit_theta(const InterpolationProblem& pb, const InterpolationOptions& opt, bool restarts, InterpolationSolution& out) {
+FitResult fit_theta(const InterpolationProblem& pb, const InterpolationOptions& opt, Integration integration,
+                    InterpolationSolution& out) {
   if (pb.counts.empty()) throw SolveError("no samples");
   if (!(pb.dt_s > 0)) throw SolveError("sample interval must be positive");
   if (!pb.q_nb.empty() && pb.q_nb.size() != pb.counts.size()) throw SolveError("one attitude per sample is needed");
@@ -438,9 +439,9 @@ FitResult fit_theta(const InterpolationProblem& pb, const InterpolationOptions& 
   const Descent linear_descent = levenberg_marquardt(linear_ls, theta, opt.max_iterations, opt.converged_gain, 1e-12);
   out.iterations = linear_descent.steps;
   out.converged = linear_descent.converged;
-  const InterpolationPass model(pb, pb.integration, centre);
+  const InterpolationPass model(pb, integration, centre);
   const LeastSquares ls(pb, opt, model);
-  if (pb.integration == Integration::kSingle) theta = single_integration_minimum(ls, pb, opt, centre, theta, restarts, out);
+  if (integration == Integration::kSingle) theta = single_integration_minimum(ls, pb, opt, centre, theta, out);
   Fit fit = ls.fit(theta, &out.path_n);
   out.cost = fit.cost();
   return {theta, centre, std::move(fit)};
@@ -450,7 +451,7 @@ FitResult fit_theta(const InterpolationProblem& pb, const InterpolationOptions& 
 
 InterpolationSolution fit_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
   InterpolationSolution out;
-  const FitResult r = fit_theta(pb, opt, false, out);
+  const FitResult r = fit_theta(pb, opt, Integration::kDouble, out);
   for (std::size_t i = 0; i < r.fit.positions.size(); ++i)
     out.worst_misfit_m = std::max(out.worst_misfit_m, miss_m(r.fit.positions[i], pb.fixes[i]));
   return out;
@@ -458,7 +459,7 @@ InterpolationSolution fit_interpolation(const InterpolationProblem& pb, const In
 
 InterpolationSolution solve_interpolation(const InterpolationProblem& pb, const InterpolationOptions& opt) {
   InterpolationSolution out;
-  const FitResult r = fit_theta(pb, opt, true, out);
+  const FitResult r = fit_theta(pb, opt, pb.integration, out);
   // a model that cannot meet the fixes is the more basic failure: report it first
   check_misfit(r.fit, pb, opt, out);
   out.condition = checked_condition(r.fit.jacobian, pb, opt);

@@ -93,10 +93,10 @@ struct InterpolationSolution {
 
 InterpolationSolution solve_interpolation(const InterpolationProblem& problem, const InterpolationOptions& options);
 
-// The least-squares fit alone: cost, unknowns' path and misfit, without the checks that make
-// solve_interpolation throw (fixes missed, ill-conditioned), without the covariance and
-// without single integration's restarts; for a search over something outside theta (the
-// start heading) that compares costs.
+// The double-integration fit alone (whatever problem.integration says: one pass over the
+// recording): cost, path and misfit, without the checks that make solve_interpolation throw
+// (fixes missed, ill-conditioned) and without the covariance; for a search over something
+// outside theta (the start heading) that compares costs.
 InterpolationSolution fit_interpolation(const InterpolationProblem& problem, const InterpolationOptions& options);
 
 // The model's position s_k after k samples and its analytic Jacobian d s_k / d theta (3 x 6

@@ -119,8 +119,12 @@ StartFrame pose_problem(InterpolationProblem& pb, const KnownPositions& known, c
   return frame;
 }
 
+struct Minimum {
+  double x, cost;
+};
+
 // Minimises f over [a, b] by golden sections down to `tolerance` (f unimodal there).
-template <class F> double golden_minimum(F&& f, double a, double b, double tolerance) {
+template <class F> Minimum golden_minimum(F&& f, double a, double b, double tolerance) {
   const double r = (std::sqrt(5.0) - 1.0) / 2.0;
   double c = b - r * (b - a), d = a + r * (b - a), fc = f(c), fd = f(d);
   while (b - a > tolerance) {
@@ -132,7 +136,7 @@ template <class F> double golden_minimum(F&& f, double a, double b, double toler
       d = a + r * (b - a), fd = f(d);
     }
   }
-  return fc < fd ? c : d;
+  return fc < fd ? Minimum{c, fc} : Minimum{d, fd};
 }
 
 }  // namespace
@@ -145,15 +149,8 @@ template <class F> double golden_minimum(F&& f, double a, double b, double toler
 // lies away from the start. With none, the prior keeps the magnetometer's heading.
 double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const KnownPositions& known, double compass_rad) const {
   const double sigma = options_.heading_sigma_deg * kRad, half_width = options_.heading_search_deg * kRad;
-  // the search fits by double integration, one pass over the recording per heading, for
-  // either method: single integration's descent costs a pass per step
-  const Integration integration = pb.integration;
-  pb.integration = Integration::kDouble;
-  struct Restore {
-    InterpolationProblem& pb;
-    Integration integration;
-    ~Restore() { pb.integration = integration; }
-  } restore{pb, integration};
+  // fitted by double integration for either method (fit_interpolation): one pass over the
+  // recording per heading, where single integration's descent costs a pass per step
   auto cost = [&](double offset) {
     pose_problem(pb, known, session_, compass_rad + offset);
     const double c = fit_interpolation(pb, options_.solver).cost + (offset / sigma) * (offset / sigma);
@@ -161,13 +158,13 @@ double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const Kno
   };
   constexpr int kGrid = 12;  // grid steps over the search width
   const double step = 2.0 * half_width / kGrid;
-  double best = 0.0, best_cost = cost(0.0);
+  Minimum best{0.0, cost(0.0)};
   for (int i = 0; i <= kGrid; ++i) {
     const double offset = -half_width + i * step;
-    if (const double c = cost(offset); c < best_cost) best = offset, best_cost = c;
+    if (const double c = cost(offset); c < best.cost) best = {offset, c};
   }
-  const double refined = golden_minimum(cost, best - step, best + step, 0.02 * kRad);
-  return compass_rad + (cost(refined) < best_cost ? refined : best);
+  const Minimum refined = golden_minimum(cost, best.x - step, best.x + step, 0.02 * kRad);
+  return compass_rad + (refined.cost < best.cost ? refined.x : best.x);
 }
 
 std::vector<Quat> ThesisInterpolation::attitudes(const CountRows& rows, double dt_s, std::size_t static_n) const {
