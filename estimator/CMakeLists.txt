@@ -33,6 +33,7 @@ add_library(navbench_estimator
   attitude/rest_detector.cpp
   zupt/stance_detector.cpp
   zupt/zupt_ins.cpp
+  ins/checkpointed_smoother.cpp
   ins/eskf.cpp
   ins/eskf_filter.cpp
   ins/eskf_start.cpp

@@ -6,7 +6,8 @@
 // The recording is the trolley's out-and-back (which ends where and as it began) simulated
 // once and repeated 994 times: board log, truth and the duration stretched, reference points
 // where the trolley's are, in every period (2983 of them). Arg: 0 read the log only; 1 read and estimate (the estimate's
-// files written); 2 read, estimate and score against the truth.
+// files written); 2 read, estimate and score against the truth; 3 the same with eskf and its
+// smoother instead (issue 14: under 1 GB).
 #include <benchmark/benchmark.h>
 
 #include <chrono>
@@ -107,8 +108,8 @@ double child_peak_mb(int stage, const LongRecording& r) {
         const auto log = navbench::read_board_log(r.recording / "board.log");
         benchmark::DoNotOptimize(log.slots.data());
       } else {
-        navbench::bench::estimate_dir("thesis-parallel-double", r.recording, out);
-        if (stage == 2) benchmark::DoNotOptimize(navbench::bench::score_estimate(r.answer, out).data());
+        navbench::bench::estimate_dir(stage == 3 ? "eskf" : "thesis-parallel-double", r.recording, out);
+        if (stage >= 2) benchmark::DoNotOptimize(navbench::bench::score_estimate(r.answer, out).data());
       }
     } catch (const std::exception& e) {
       std::fprintf(stderr, "bench_long_log: %s\n", e.what());
@@ -132,9 +133,10 @@ void BM_LongLog(benchmark::State& state) {
   }
   state.counters["peak_MB"] = peak_mb;
   state.counters["lines"] = static_cast<double>(r.lines);
-  state.SetLabel(state.range(0) == 0 ? "read" : state.range(0) == 1 ? "read+estimate" : "read+estimate+score");
+  const char* labels[] = {"read", "read+estimate", "read+estimate+score", "read+eskf+smoother+score"};
+  state.SetLabel(labels[state.range(0)]);
 }
-BENCHMARK(BM_LongLog)->DenseRange(0, 2)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
+BENCHMARK(BM_LongLog)->DenseRange(0, 3)->Iterations(1)->Unit(benchmark::kSecond)->UseRealTime();
 
 }  // namespace
 

@@ -9,6 +9,7 @@
 #include "common/normal_gravity.h"
 #include "common/sample_clock.h"
 #include "estimator/board_readings.h"
+#include "estimator/ins/checkpointed_smoother.h"
 #include "estimator/ins/eskf_filter.h"
 #include "estimator/ins/eskf_output.h"
 #include "estimator/ins/eskf_start.h"
@@ -100,11 +101,16 @@ Estimate Eskf::finish() {
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
   if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
-  ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n);
-  const std::vector<Epoch> epochs = filter.run(x0, P0, q, still, steps, position_events(references_, gnss_, options_, clock));
-  const std::vector<SmoothedEpoch> smoothed = options_.dead_reckoning ? std::vector<SmoothedEpoch>{} : rts_smooth(epochs);
-  Estimate estimate = eskf_estimate(epochs, smoothed, clock, sheet_);
-  estimate.carried = carried_out(epochs.back(), sheet_.name, carried_ ? carried_->recordings + 1 : 1, is_pedestrian(session_.carrier));
+  const std::vector<PositionEvent> fixes = position_events(references_, gnss_, options_, clock);
+  const FilterInputs inputs{q, still, steps, fixes};
+  ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);
+  FilteredRun run = filter_and_smooth(filter, ForwardFilter::start(x0, P0), !options_.dead_reckoning,
+                                      segment_epochs_within(options_.smoother_memory_mb), clock);
+  Estimate estimate;
+  estimate.causal = std::move(run.causal);
+  estimate.smoothed = std::move(run.smoothed);
+  estimate = with_calibration(std::move(estimate), run.last, sheet_);
+  estimate.carried = carried_out(run.last, sheet_.name, carried_ ? carried_->recordings + 1 : 1, is_pedestrian(session_.carrier));
   return estimate;
 }
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <numbers>
+#include <stdexcept>
 
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
@@ -81,57 +82,71 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
   }
 }
 
-std::vector<Epoch> ForwardFilter::run(NominalState x, ErrorCov P, const ProcessNoise& q, const std::vector<bool>& still,
-                                      const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes) {
-  x_ = x;
-  P_ = P;
+FilterCursor ForwardFilter::start(const NominalState& x, const ErrorCov& P) {
+  FilterCursor c;
+  c.x = x;
+  c.P = P;
+  return c;
+}
+
+void ForwardFilter::resume(const FilterCursor& c) {
+  x_ = c.x;
+  P_ = c.P;
+  last_mag_ = c.last_mag;
+  mag_started_ = c.mag_started;
+}
+
+void ForwardFilter::checkpoint(FilterCursor& c) const {
+  c.x = x_;
+  c.P = P_;
+  c.last_mag = last_mag_;
+  c.mag_started = mag_started_;
+}
+
+Epoch ForwardFilter::next_epoch(FilterCursor& c) {
   const std::size_t n = r_.imu.size();
-  const auto epoch_samples = static_cast<std::size_t>(std::max(1.0, std::round(o_.epoch_s / dt_s_)));
-  std::vector<Epoch> epochs;
-  epochs.reserve(n / epoch_samples + fixes.size() + 2);
-  const double gate3 = chi_square_quantile(3, o_.gate_probability);
-  const double gnss_decay = gnss_error_decay(q, dt_s_);
   ErrorCov Phi = ErrorCov::Identity(), Q = ErrorCov::Zero();
-  std::size_t next_fix = 0, next_step = 0, last_epoch = 0;
-  int rejected_fixes = 0;
   const Step* pending_step = nullptr;
-  for (std::size_t k = 0; k < n; ++k) {
+  for (std::size_t k = c.k; k < n; ++k) {
     if (k > 0) {
       accumulate_transition(x_, r_.imu[k], dt_s_, Phi);
-      Phi.middleRows<3>(kGnss) *= gnss_decay;
-      x_.gnss_error_n *= gnss_decay;
-      add_process_noise(q, dt_s_, Q);
+      Phi.middleRows<3>(kGnss) *= gnss_decay_;
+      x_.gnss_error_n *= gnss_decay_;
+      add_process_noise(in_.q, dt_s_, Q);
       propagate_nominal(x_, r_.imu[k - 1], r_.imu[k], dt_s_, g_n_);
     }
-    while (next_step < steps.size() && steps[next_step].sample <= k) pending_step = &steps[next_step++];
-    const bool fix_due = next_fix < fixes.size() && fixes[next_fix].sample <= k;
-    if (k == 0 || fix_due || k - last_epoch >= epoch_samples || k + 1 == n) {
-      P_ = propagate_covariance(Phi, P_) + Q;
-      correction_.setZero();
-      for (; next_fix < fixes.size() && fixes[next_fix].sample <= k; ++next_fix) {
-        const PositionEvent& e = fixes[next_fix];
-        if (o_.dead_reckoning && (e.gated || static_cast<double>(k) * dt_s_ > o_.static_start_s)) continue;
-        // a filter that has drifted away rejects every fix after: the run of rejections ends it
-        const bool test = e.gated && rejected_fixes < o_.gate_reset_fixes;
-        const bool taken = fuse(position_measurement(x_, e.p_n, e.sigma_h_m, e.sigma_v_m, e.gated), test ? gate3 : 0.0);
-        if (e.gated) rejected_fixes = taken ? 0 : rejected_fixes + 1;
-      }
-      fuse_pseudo(k, still[k] || k < static_n_, still[k], pending_step);
-      pending_step = nullptr;
-      Epoch epoch;
-      epoch.sample = k;
-      epoch.x = x_;
-      epoch.P = P_.cast<float>();
-      epoch.Phi = Phi.cast<float>();
-      epoch.Q_diag = Q.diagonal();
-      epoch.correction = correction_;
-      epochs.push_back(std::move(epoch));
-      Phi.setIdentity();
-
-      Q.setZero();
-      last_epoch = k;
+    while (c.next_step < in_.steps.size() && in_.steps[c.next_step].sample <= k) pending_step = &in_.steps[c.next_step++];
+    const bool fix_due = c.next_fix < in_.fixes.size() && in_.fixes[c.next_fix].sample <= k;
+    if (!(k == 0 || fix_due || k - c.last_epoch >= epoch_samples_ || k + 1 == n)) continue;
+    P_ = propagate_covariance(Phi, P_) + Q;
+    correction_.setZero();
+    for (; c.next_fix < in_.fixes.size() && in_.fixes[c.next_fix].sample <= k; ++c.next_fix) {
+      const PositionEvent& e = in_.fixes[c.next_fix];
+      if (o_.dead_reckoning && (e.gated || static_cast<double>(k) * dt_s_ > o_.static_start_s)) continue;
+      // a filter that has drifted away rejects every fix after: the run of rejections ends it
+      const bool test = e.gated && c.rejected_fixes < o_.gate_reset_fixes;
+      const bool taken = fuse(position_measurement(x_, e.p_n, e.sigma_h_m, e.sigma_v_m, e.gated), test ? gate3_ : 0.0);
+      if (e.gated) c.rejected_fixes = taken ? 0 : c.rejected_fixes + 1;
     }
+    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.still[k], pending_step);
+    Epoch epoch;
+    epoch.sample = k;
+    epoch.x = x_;
+    epoch.P = P_.cast<float>();
+    epoch.Phi = Phi.cast<float>();
+    epoch.Q_diag = Q.diagonal();
+    epoch.correction = correction_;
+    c.k = k + 1;
+    c.last_epoch = k;
+    return epoch;
   }
+  c.k = n;
+  throw std::logic_error("eskf: no epoch after the board log's last sample");
+}
+
+std::vector<Epoch> ForwardFilter::run(const NominalState& x, const ErrorCov& P) {
+  std::vector<Epoch> epochs;
+  run(start(x, P), static_cast<std::size_t>(-1), [&](Epoch&& e) { epochs.push_back(std::move(e)); });
   return epochs;
 }
 

@@ -2,7 +2,9 @@
 // The aided INS's forward pass: the strapdown between epochs, the transition and process
 // noise accumulated over them, and at each epoch (every epoch_s, and at every fix) the
 // measurements due: positions, rest, the carrier's constraints, steps, the magnetometer.
-// It records every epoch for the smoother (rts_smoother.h).
+// It hands every epoch to a sink (the tracks, the smoother: checkpointed_smoother.h) and can
+// resume from a cursor saved at any epoch.
+#include <algorithm>
 #include <cmath>
 #include <string>
 #include <vector>
@@ -29,17 +31,55 @@ struct PositionEvent {
 std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& refs, const std::vector<GnssPosition>& gnss,
                                            const EskfOptions& o, const SampleClock& clock);
 
+// What the forward pass reads besides the board: all fixed before it starts.
+struct FilterInputs {
+  const ProcessNoise& q;
+  const std::vector<bool>& still;        // per sample
+  const std::vector<Step>& steps;        // in sample order
+  const std::vector<PositionEvent>& fixes;  // in sample order
+};
+
+// Everything the forward pass carries from one epoch to the next: a run resumed from a cursor
+// makes, bit for bit, the epochs the uninterrupted run made (the smoother's checkpoints).
+struct FilterCursor {
+  std::size_t k = 0;  // the next sample to take
+  NominalState x;
+  ErrorCov P = ErrorCov::Zero();
+  std::size_t next_fix = 0, next_step = 0, last_epoch = 0, last_mag = 0;
+  int rejected_fixes = 0;
+  bool mag_started = false;
+};
+
 class ForwardFilter {
  public:
   ForwardFilter(const EskfOptions& o, const Readings& r, double dt_s, double gravity_mps2, const FieldModel& field,
-                Carrier carrier, std::size_t static_n)
+                Carrier carrier, std::size_t static_n, const FilterInputs& in)
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
-        static_n_(static_n) {}
+        static_n_(static_n), in_(in), epoch_samples_(static_cast<std::size_t>(std::max(1.0, std::round(o.epoch_s / dt_s)))),
+        gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)) {}
 
-  std::vector<Epoch> run(NominalState x, ErrorCov P, const ProcessNoise& q, const std::vector<bool>& still,
-                         const std::vector<Step>& steps, const std::vector<PositionEvent>& fixes);
+  static FilterCursor start(const NominalState& x, const ErrorCov& P);
+  bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
+  // At most this many epochs in the whole recording: one every epoch_s, one at every fix, the last.
+  std::size_t max_epochs() const { return r_.imu.size() / epoch_samples_ + in_.fixes.size() + 2; }
+  // Runs on from the cursor until max_epochs epochs are made (or the board log ends), handing
+  // each to sink; returns the cursor after the last.
+  template <class Sink>
+  FilterCursor run(FilterCursor c, std::size_t max_epochs, Sink&& sink) {
+    resume(c);
+    for (std::size_t made = 0; made < max_epochs && !done(c); ++made) sink(next_epoch(c));
+    checkpoint(c);
+    return c;
+  }
+  // The whole recording at once.
+  std::vector<Epoch> run(const NominalState& x, const ErrorCov& P);
 
  private:
+  // The state from the cursor, and into it: the state itself stays in the filter while it runs.
+  void resume(const FilterCursor& c);
+  void checkpoint(FilterCursor& c) const;
+  // From the cursor's sample to the next epoch, which it returns; the cursor's bookkeeping moves past it.
+  Epoch next_epoch(FilterCursor& c);
   // still: at rest (the detector's verdict, or the user's static start); detector_still: the
   // detector's own, which the zero-rate update needs (a hand that stands still still turns)
   void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step);
@@ -61,6 +101,10 @@ class ForwardFilter {
   FieldModel field_;
   Carrier carrier_;
   std::size_t static_n_;  // the user's static start (samples): the carrier stands, the hand may tilt
+  const FilterInputs& in_;
+  std::size_t epoch_samples_;  // an epoch at least every this many samples
+  double gate3_;               // the fixes' innovation gate
+  double gnss_decay_;          // the GNSS error's decay over a sample
   NominalState x_;
   ErrorCov P_;
   ErrorVec correction_ = ErrorVec::Zero();

@@ -19,6 +19,7 @@ constexpr std::array<std::pair<const char*, MagModel>, 2> enum_names(MagModel) {
 struct EskfOptions {
   double static_start_s = 1.0;           // the recording starts at rest this long (s)
   double epoch_s = 0.1;                  // covariance epoch: propagation and pseudo-measurements (s)
+  double smoother_memory_mb = 256.0;     // the smoother's epochs held at once (MB); a longer recording re-runs the filter per segment
   double noise_inflation = 2.0;          // the static start's white noise times this (1)
   double accel_bias_walk = 2e-4;         // accelerometer bias random walk (m/s^3/sqrt(Hz))
   double gyro_bias_walk_dps = 3e-3;      // gyro bias random walk (deg/s/sqrt(s)): the seed board class, and its uncorrected temperature drift
@@ -79,6 +80,7 @@ struct EskfOptions {
   template <class V> void visit(V& v) {
     v("static_start_s", static_start_s, "the recording starts at rest this long (s)", 0.05, 600.0);
     v("epoch_s", epoch_s, "covariance epoch: propagation and pseudo-measurements (s)", 0.005, 10.0);
+    v("smoother_memory_mb", smoother_memory_mb, "the smoother's epochs held at once (MB): a recording longer than that re-runs the filter segment by segment (about twice the time)", 0.001, 1e6);
     v("noise_inflation", noise_inflation, "the static start's white noise times this (1)", 0.1, 100.0);
     v("accel_bias_walk", accel_bias_walk, "accelerometer bias random walk (m/s^3/sqrt(Hz))", 0.0, 10.0);
     v("gyro_bias_walk_dps", gyro_bias_walk_dps, "gyro bias random walk (deg/s/sqrt(s))", 0.0, 10.0);

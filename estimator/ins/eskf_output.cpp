@@ -21,29 +21,18 @@ TriadCalibration triad_calibration(const TriadDatasheet& sheet, const Vec3& bias
 
 }  // namespace
 
-
-Estimate eskf_estimate(const std::vector<Epoch>& epochs, const std::vector<SmoothedEpoch>& smoothed, const SampleClock& clock,
-                       const BoardDatasheet& sheet) {
-  Estimate estimate;
-  Track& causal = estimate.causal.emplace();
-  causal.samples.reserve(epochs.size());
-  for (const Epoch& e : epochs) {
-    const ErrorCov P = e.P.cast<double>();
-    causal.samples.push_back({clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), P.block<3, 3>(kTh, kTh)});
-  }
-  if (smoothed.empty()) return with_calibration(std::move(estimate), epochs, sheet);
-  Track& smooth = estimate.smoothed.emplace();
-  smooth.samples.reserve(epochs.size());
-  for (std::size_t j = 0; j < epochs.size(); ++j) {
-    const ErrorVec& d = smoothed[j].error;
-    smooth.samples.push_back({clock.sample_time_ns(epochs[j].sample), epochs[j].x.p_n + d.segment<3>(kP),
-                              (rotation_from_vector(d.segment<3>(kTh)) * epochs[j].x.q_nb).normalized(), smoothed[j].P_p, smoothed[j].P_th});
-  }
-  return with_calibration(std::move(estimate), epochs, sheet);
+TrackSample causal_sample(const Epoch& e, const SampleClock& clock) {
+  const ErrorCov P = e.P.cast<double>();
+  return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), P.block<3, 3>(kTh, kTh)};
 }
 
-Estimate with_calibration(Estimate estimate, const std::vector<Epoch>& epochs, const BoardDatasheet& sheet) {
-  const Epoch& last = epochs.back();
+TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock) {
+  const ErrorVec& d = smoothed.error;
+  return {clock.sample_time_ns(e.sample), e.x.p_n + d.segment<3>(kP), (rotation_from_vector(d.segment<3>(kTh)) * e.x.q_nb).normalized(),
+          smoothed.P_p, smoothed.P_th};
+}
+
+Estimate with_calibration(Estimate estimate, const Epoch& last, const BoardDatasheet& sheet) {
   const ErrorCov P = last.P.cast<double>();
   estimate.calibration.accel = triad_calibration(sheet.accel, last.x.ba_b, last.x.ka_b, P, kBa, kKa);
   estimate.calibration.gyro = triad_calibration(sheet.gyro, last.x.bg_b, last.x.kg_b, P, kBg, kKg);

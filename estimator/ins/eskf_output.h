@@ -13,11 +13,11 @@
 
 namespace navbench::estimator::ins {
 
+// One epoch as a sample of the causal track, and as one of the smoothed track given its smoothed error.
+TrackSample causal_sample(const Epoch& e, const SampleClock& clock);
+TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock);
 
-// smoothed empty: the causal track alone (the dead-reckoning baseline, which has nothing to smooth).
-Estimate eskf_estimate(const std::vector<Epoch>& epochs, const std::vector<SmoothedEpoch>& smoothed, const SampleClock& clock,
-                       const BoardDatasheet& sheet);
 // The calibration the filter ended with (its last epoch), into the estimate.
-Estimate with_calibration(Estimate estimate, const std::vector<Epoch>& epochs, const BoardDatasheet& sheet);
+Estimate with_calibration(Estimate estimate, const Epoch& last, const BoardDatasheet& sheet);
 
 }  // namespace navbench::estimator::ins

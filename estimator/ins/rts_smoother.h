@@ -10,7 +10,9 @@
 // error relative to the predicted nominal there is e_{j+1} + correction_{j+1}. Backwards:
 //   C_j = P_j Phi_{j+1}^T (Phi_{j+1} P_j Phi_{j+1}^T + Q_{j+1})^-1
 //   e_j = C_j (e_{j+1} + correction_{j+1}),  P^s_j = P_j + C_j (P^s_{j+1} - P^-_{j+1}) C_j^T.
-// Matrices are stored in single precision: 3.9 kB an epoch, 140 MB for an hour at 10 Hz.
+// Matrices are stored in single precision: with the nominal state about 7 kB an epoch, 250 MB
+// for an hour at 10 Hz; checkpointed_smoother.h bounds that for recordings of any length.
+#include <optional>
 #include <vector>
 
 #include "estimator/ins/nav_state.h"
@@ -34,6 +36,20 @@ struct SmoothedEpoch {
   Mat3 P_th = Mat3::Zero();           // its attitude covariance (rad^2); the full one is kept only for the recursion
 };
 
+// The backward recursion between segments: the epoch just after the segment being smoothed,
+// its smoothed error and covariance. Empty (no next) before the recording's last segment.
+struct SmootherCarry {
+  std::optional<Epoch> next;
+  ErrorVec error = ErrorVec::Zero();
+  ErrorCov P = ErrorCov::Zero();
+};
+
+// Smooths consecutive epochs that end just before carry.next (or end the recording when carry
+// has none), and moves carry to the segment's first epoch. Smoothing a recording segment by
+// segment, last first, gives exactly what one pass over all its epochs gives.
+std::vector<SmoothedEpoch> rts_smooth_segment(const std::vector<Epoch>& segment, SmootherCarry& carry);
+
+// The whole recording as one segment.
 std::vector<SmoothedEpoch> rts_smooth(const std::vector<Epoch>& epochs);
 
 }  // namespace navbench::estimator::ins

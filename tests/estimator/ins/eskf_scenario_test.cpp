@@ -9,7 +9,9 @@
 #include "bench/scenario_transform.h"
 #include "common/board_log.h"
 #include "common/recording_io.h"
+#include "estimator/ins/checkpointed_smoother.h"
 #include "estimator/ins/eskf.h"
+#include "estimator/recording_driver.h"
 #include "estimator/registry.h"
 #include "tests/bench/test_util.h"
 
@@ -102,6 +104,34 @@ TEST(EskfScenario, CausalTrackIsCausal) {
   EXPECT_GT(compared, 150u);  // the tracks are at the 10 Hz epochs
   // and after the cut the whole recording's reference point at 38 s has not reached back
   EXPECT_GT((whole.samples.back().p_n - part.samples.back().p_n).norm(), 0.0);
+}
+
+// Under a memory budget of a few segments the smoother re-runs the filter from checkpoints and
+// must give bit for bit the tracks of one pass (the 10.5 h recording relies on it).
+TEST(EskfScenario, SmoothingFromCheckpointsGivesTheOnePassTracks) {
+  const auto dir = testing::fresh_dir("eskf_checkpoints");
+  bench::simulate_to_dir(bench::load_scenario("walk_straight_100m"), 131, dir);
+  const auto estimate = [&](double memory_mb) {
+    ins::EskfOptions o;
+    o.smoother_memory_mb = memory_mb;
+    Eskf eskf(o);
+    return run_on_recording(eskf, bench::simulation_dirs(dir).recording).estimate;
+  };
+  const Estimate one_pass = estimate(256.0);
+  // about 7 kB an epoch: 0.5 MB holds some 70 of the walk's 860 epochs, so 12 segments
+  const Estimate segmented = estimate(0.5);
+  ASSERT_TRUE(one_pass.smoothed && segmented.smoothed);
+  ASSERT_EQ(one_pass.smoothed->samples.size(), segmented.smoothed->samples.size());
+  ASSERT_GT(one_pass.smoothed->samples.size(), 800u);
+  ASSERT_LT(ins::segment_epochs_within(0.5) * 8, one_pass.smoothed->samples.size());  // several segments
+  for (std::size_t k = 0; k < one_pass.smoothed->samples.size(); ++k) {
+    const TrackSample &a = one_pass.smoothed->samples[k], &b = segmented.smoothed->samples[k];
+    ASSERT_EQ(a.p_n, b.p_n) << "smoothed sample " << k;
+    ASSERT_EQ(a.q_nb->coeffs(), b.q_nb->coeffs()) << "smoothed sample " << k;
+    ASSERT_EQ(*a.P_p_m2, *b.P_p_m2) << "smoothed sample " << k;
+    ASSERT_EQ(one_pass.causal->samples[k].p_n, segmented.causal->samples[k].p_n) << "causal sample " << k;
+  }
+  EXPECT_EQ(one_pass.calibration.gyro->bias_counts, segmented.calibration.gyro->bias_counts);
 }
 
 // What each part buys on a turning walk: the aided filter against dead reckoning and the seed's method.

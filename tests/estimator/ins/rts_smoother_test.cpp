@@ -95,5 +95,28 @@ TEST(RtsSmoother, VarianceNotAboveTheFilters) {
   EXPECT_LT(smoothed[20].P_p(0, 0), 0.8 * static_cast<double>(epochs[20].P(kP, kP)));
 }
 
+// Smoothed segment by segment, last first, the recording gives exactly the one-pass result:
+// what lets the aided INS smooth a recording of any length from checkpoints.
+TEST(RtsSmoother, SegmentBySegmentEqualsOnePassBitForBit) {
+  const Problem p = random_walk(50, 5);
+  const auto epochs = filter(p);
+  const auto whole = rts_smooth(epochs);
+  for (std::size_t length : {1u, 7u, 25u, 49u}) {
+    SmootherCarry carry;
+    std::vector<SmoothedEpoch> joined(epochs.size());
+    for (std::size_t end = epochs.size(); end > 0;) {
+      const std::size_t begin = end > length ? end - length : 0;
+      const std::vector<Epoch> segment(epochs.begin() + static_cast<long>(begin), epochs.begin() + static_cast<long>(end));
+      const auto part = rts_smooth_segment(segment, carry);
+      std::copy(part.begin(), part.end(), joined.begin() + static_cast<long>(begin));
+      end = begin;
+    }
+    for (std::size_t k = 0; k < epochs.size(); ++k) {
+      ASSERT_EQ(joined[k].error, whole[k].error) << "segments of " << length << ", epoch " << k;
+      ASSERT_EQ(joined[k].P_p, whole[k].P_p) << "segments of " << length << ", epoch " << k;
+    }
+  }
+}
+
 }  // namespace
 }  // namespace navbench::estimator::ins
