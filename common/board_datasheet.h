@@ -52,6 +52,9 @@ struct TriadDatasheet {
   // how well the user knows the zero above, 1 sigma (counts): a zero calibrated on the board
   // is good to its calibration, a part's nominal zero to the datasheet's offset spread; 0 = not stated
   double zero_sigma_counts = 0.0;
+  // how far the triad's axes may sit off the board's, 1 sigma (rad): the datasheet's cross-axis
+  // sensitivity; 0 = not stated. No measurement on a board that is not turned over sees it.
+  double misalignment_sigma_rad = 0.0;
   // the SI value of one unit of the sensitivity: 9.80665 m/s^2 (g), pi/180 rad/s (deg/s),
   // 1 uT (uT); not in the file: BoardDatasheet sets it per triad
   double si_per_unit = 1.0;
@@ -73,6 +76,7 @@ struct TriadDatasheet {
     v("temp_cal_counts", temp_cal_counts, "seed eq 4.7 calibration temperature (counts)");
     v("range", range, "measurement range +- (g, deg/s or uT)", 0.0, 1e9);
     v("zero_sigma_counts", zero_sigma_counts, "how well the zero is known, 1 sigma (counts); 0 = not stated", 0.0, 1e9);
+    v("misalignment_sigma_rad", misalignment_sigma_rad, "the axes' misalignment to the board's, 1 sigma (rad): the cross-axis sensitivity; 0 = not stated", 0.0, 1.0);
   }
 };
 

@@ -51,6 +51,7 @@ navbench_test(test_estimator
   estimator/ins/fusion_jacobian_test.cpp
   estimator/ins/strapdown_test.cpp
   estimator/ins/rts_smoother_test.cpp
+  estimator/ins/eskf_start_test.cpp
   estimator/ins/eskf_scenario_test.cpp
   estimator/ins/carried_calibration_test.cpp)
 target_link_libraries(test_estimator PRIVATE TBB::tbb)  # the pass's tests pick the thread count

@@ -13,7 +13,7 @@ std::size_t segment_epochs_within(double memory_mb) {
 }
 
 FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, bool smooth, std::size_t segment_epochs,
-                              const SampleClock& clock) {
+                              const SampleClock& clock, const Mat3& frame_rad2) {
   segment_epochs = std::max<std::size_t>(1, segment_epochs);
   FilteredRun run;
   std::vector<FilterCursor> checkpoints;   // each segment's start
@@ -26,7 +26,7 @@ FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, 
     if (smooth) checkpoints.push_back(cursor), first_epochs.push_back(run.causal.samples.size());
     segment.clear();
     cursor = filter.run(cursor, segment_epochs, [&](Epoch&& e) {
-      run.causal.samples.push_back(causal_sample(e, clock));
+      run.causal.samples.push_back(causal_sample(e, clock, frame_rad2));
       if (smooth) segment.push_back(std::move(e));
       else segment.assign(1, std::move(e));  // only the last is needed
     });
@@ -43,7 +43,7 @@ FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, 
       filter.run(checkpoints[s], segment_epochs, [&](Epoch&& e) { segment.push_back(std::move(e)); });
     }
     const std::vector<SmoothedEpoch> part = rts_smooth_segment(segment, carry);
-    for (std::size_t j = 0; j < segment.size(); ++j) smoothed.samples[first_epochs[s] + j] = smoothed_sample(segment[j], part[j], clock);
+    for (std::size_t j = 0; j < segment.size(); ++j) smoothed.samples[first_epochs[s] + j] = smoothed_sample(segment[j], part[j], clock, frame_rad2);
   }
   run.segments = checkpoints.size();
   return run;

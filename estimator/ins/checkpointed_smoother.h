@@ -26,7 +26,8 @@ struct FilteredRun {
 // The epochs a segment may hold within memory_mb (MB) of the smoother's storage.
 std::size_t segment_epochs_within(double memory_mb);
 
+// frame_rad2: added to every reported attitude covariance (eskf_output.h).
 FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, bool smooth, std::size_t segment_epochs,
-                              const SampleClock& clock);
+                              const SampleClock& clock, const Mat3& frame_rad2);
 
 }  // namespace navbench::estimator::ins

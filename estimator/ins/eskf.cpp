@@ -105,7 +105,7 @@ Estimate Eskf::finish() {
   const FilterInputs inputs{q, still, steps, fixes};
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);
   FilteredRun run = filter_and_smooth(filter, ForwardFilter::start(x0, P0), !options_.dead_reckoning,
-                                      segment_epochs_within(options_.smoother_memory_mb), clock);
+                                      segment_epochs_within(options_.smoother_memory_mb), clock, frame_covariance_rad2(sheet_));
   Estimate estimate;
   estimate.causal = std::move(run.causal);
   estimate.smoothed = std::move(run.smoothed);

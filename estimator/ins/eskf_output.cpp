@@ -21,15 +21,19 @@ TriadCalibration triad_calibration(const TriadDatasheet& sheet, const Vec3& bias
 
 }  // namespace
 
-TrackSample causal_sample(const Epoch& e, const SampleClock& clock) {
-  const ErrorCov P = e.P.cast<double>();
-  return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), P.block<3, 3>(kTh, kTh)};
+Mat3 frame_covariance_rad2(const BoardDatasheet& sheet) {
+  return Mat3::Identity() * sheet.accel.misalignment_sigma_rad * sheet.accel.misalignment_sigma_rad;
 }
 
-TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock) {
+TrackSample causal_sample(const Epoch& e, const SampleClock& clock, const Mat3& frame_rad2) {
+  const ErrorCov P = e.P.cast<double>();
+  return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), (P.block<3, 3>(kTh, kTh) + frame_rad2).eval()};
+}
+
+TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock, const Mat3& frame_rad2) {
   const ErrorVec& d = smoothed.error;
   return {clock.sample_time_ns(e.sample), e.x.p_n + d.segment<3>(kP), (rotation_from_vector(d.segment<3>(kTh)) * e.x.q_nb).normalized(),
-          smoothed.P_p, smoothed.P_th};
+          smoothed.P_p, (smoothed.P_th + frame_rad2).eval()};
 }
 
 Estimate with_calibration(Estimate estimate, const Epoch& last, const BoardDatasheet& sheet) {

@@ -13,9 +13,16 @@
 
 namespace navbench::estimator::ins {
 
-// One epoch as a sample of the causal track, and as one of the smoothed track given its smoothed error.
-TrackSample causal_sample(const Epoch& e, const SampleClock& clock);
-TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock);
+// The filter's attitude is the accelerometer triad's (gravity is its only tilt reference); the
+// board's axes sit off the triad's by the triad's misalignment, which nothing on a board that
+// is not turned over observes. The tracks report the board's attitude, so its covariance adds
+// that misalignment's (the datasheet's cross-axis sensitivity, isotropic): rad^2.
+Mat3 frame_covariance_rad2(const BoardDatasheet& sheet);
+
+// One epoch as a sample of the causal track, and as one of the smoothed track given its
+// smoothed error; frame_rad2 is added to the attitude's covariance.
+TrackSample causal_sample(const Epoch& e, const SampleClock& clock, const Mat3& frame_rad2);
+TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock, const Mat3& frame_rad2);
 
 // The calibration the filter ended with (its last epoch), into the estimate.
 Estimate with_calibration(Estimate estimate, const Epoch& last, const BoardDatasheet& sheet);

@@ -81,6 +81,16 @@ double zero_sigma_si(const TriadDatasheet& triad, double fallback) {
   return triad.zero_sigma_counts > 0 ? triad.zero_sigma_counts / triad.counts_per_si() : fallback;
 }
 
+// How the start heading's error moves with a hard iron h it did not know of: the heading is
+// that of the levelled field L = R_l b (start_heading_rad), and the true one that of
+// R_l (b - h), so the attitude error about the vertical is d(atan2(L_y, L_x))/dL R_l h.
+Eigen::RowVector3d start_heading_gradient(const StaticStart& s) {
+  const Mat3 R_l = Quat::FromTwoVectors(s.f_b.normalized(), Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 L = R_l * s.b_b;
+  const double horizontal_sq = std::max(L.head<2>().squaredNorm(), 1e-6);
+  return Eigen::RowVector3d(-L.y(), L.x(), 0.0) * R_l / horizontal_sq;
+}
+
 ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet) {
   ErrorCov P = ErrorCov::Zero();
   const auto set = [&](int at, int n, double sigma) {
@@ -97,12 +107,23 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   set(kStep, 1, o.step_length_sigma_m);
   set(kGnss, 2, o.gnss_correlated_sigma_h_m);
   set(kGnss + 2, 1, o.gnss_correlated_sigma_v_m);
-  const double hard_iron = o.mag_model == MagModel::kVector ? zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT) : 0.0;
-  set(kMag, 3, hard_iron);
-  // the start heading is the magnetometer's: its hard iron turns it by up to atan(h / B_h)
-  const double horizontal_uT = std::max(1.0, s.b_b.norm() * 0.3);
-  const double heading_sigma = std::hypot(o.initial_heading_sigma_deg * kRadPerDeg, std::atan(hard_iron / horizontal_uT));
-  P(kTh + 2, kTh + 2) = heading_sigma * heading_sigma;
+  const double hard_iron = zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT);
+  const double heading_sigma = o.initial_heading_sigma_deg * kRadPerDeg;
+  if (o.mag_model == MagModel::kVector) {
+    // The start heading is the magnetometer's, read as if it had no hard iron: a hard iron h
+    // turns it by g h, so the two errors start correlated. Set independent, the first field
+    // updates would take the same field twice and believe the heading known (modern-mems,
+    // 5 uT of hard iron: attitude NEES in the hundreds until the first turn).
+    set(kMag, 3, hard_iron);
+    const Eigen::RowVector3d g = start_heading_gradient(s);
+    P(kTh + 2, kTh + 2) = heading_sigma * heading_sigma + g.squaredNorm() * hard_iron * hard_iron;
+    P.block<1, 3>(kTh + 2, kMag) = g * hard_iron * hard_iron;
+    P.block<3, 1>(kMag, kTh + 2) = P.block<1, 3>(kTh + 2, kMag).transpose();
+  } else {
+    // the heading alone, the hard iron not estimated: it turns the heading by up to atan(h / B_h)
+    const double horizontal_uT = std::max(1.0, s.b_b.norm() * 0.3);
+    P(kTh + 2, kTh + 2) = std::pow(std::hypot(heading_sigma, std::atan(hard_iron / horizontal_uT)), 2);
+  }
   return P;
 }
 

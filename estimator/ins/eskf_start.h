@@ -36,6 +36,8 @@ Quat start_attitude(const StaticStart& s, const SessionInfo& session);
 // The prior 1-sigma of a triad's zero in SI: the datasheet's zero_sigma_counts, else fallback.
 double zero_sigma_si(const TriadDatasheet& triad, double fallback);
 
+// How the start heading (rad) moves with a hard iron (uT) the magnetometer reading it held.
+Eigen::RowVector3d start_heading_gradient(const StaticStart& s);
 ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet);
 
 // The Earth's field where the session is (the model's); without an origin, the static

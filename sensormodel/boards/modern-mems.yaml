@@ -29,6 +29,7 @@ datasheet:
     temp_cal_counts: 0
     range: 4                   # +-4 g
     zero_sigma_counts: 82      # zero-g offset +-20 mg (datasheet) as 2 sigma
+    misalignment_sigma_rad: 0.005  # cross-axis sensitivity +-1 % (datasheet) as 2 sigma
   gyro:
     zero_counts: [32768, 32768, 32768]
     counts_per_unit: 131       # LSB per deg/s at +-250 deg/s (datasheet)

@@ -27,6 +27,7 @@ datasheet:
     temp_cal_counts: 2261.013569          # T_cal, eq 4.12
     range: 5                              # +-5 g (Table 3.2)
     zero_sigma_counts: 8                  # derived, not measured: Listing 5.1's readings hold tilt and temperature
+    misalignment_sigma_rad: 0.01          # cross-axis sensitivity +-2 % (ADXL320 datasheet) as 2 sigma
   gyro:                      # CG-L53 / CG-L43, sec 3.3.6 and 4.5
     zero_counts: [2039.0574, 2178.4546, 2048.2855]   # Table 4.6 (x, y, z)
     counts_per_unit: 1.0813                          # 0.66 mV per deg/s (Table 3.4, derived)

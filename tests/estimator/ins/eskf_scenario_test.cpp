@@ -8,6 +8,8 @@
 #include "bench/pipeline.h"
 #include "bench/scenario_transform.h"
 #include "common/board_log.h"
+#include "common/track_io.h"
+#include "common/truth_io.h"
 #include "common/recording_io.h"
 #include "estimator/ins/checkpointed_smoother.h"
 #include "estimator/ins/eskf.h"
@@ -132,6 +134,39 @@ TEST(EskfScenario, SmoothingFromCheckpointsGivesTheOnePassTracks) {
     ASSERT_EQ(one_pass.causal->samples[k].p_n, segmented.causal->samples[k].p_n) << "causal sample " << k;
   }
   EXPECT_EQ(one_pass.calibration.gyro->bias_counts, segmented.calibration.gyro->bias_counts);
+}
+
+// The tracks report the board's attitude, whose tilt the filter cannot tell from the
+// accelerometer's misalignment (a trolley never turns over): the reported tilt variance must
+// cover the error the truth shows. Per axis over the modern board's trolley walk, the mean
+// squared tilt error over its variance: seeds 1-20 median 0.93 (0.05-5.4; a constant error per
+// run spreads like chi-square with one degree of freedom per axis); before the datasheet's
+// cross-axis sensitivity was added to it, median 173 (10-728). Here seeds 141-143: 4.1, 0.2, 3.1.
+TEST(EskfScenario, ReportedTiltUncertaintyCoversTheTriadsMisalignment) {
+  bench::Scenario scenario = bench::load_scenario("trolley_rectangle");
+  scenario.board.preset = "modern-mems";
+  std::vector<double> tilt_nees;
+  for (std::uint64_t seed : {141, 142, 143}) {
+    const auto dir = testing::fresh_dir("eskf_tilt_" + std::to_string(seed));
+    bench::simulate_to_dir(scenario, seed, dir);
+    const auto [recording, answer] = bench::simulation_dirs(dir);
+    bench::estimate_dir("eskf", recording, dir / "est");
+    const Truth truth = read_truth_csv(answer / "truth.csv");
+    const Track track = read_track(dir / "est" / "estimate.csv");
+    double sum = 0;
+    std::size_t n = 0, i = 0;
+    for (const TrackSample& s : track.samples) {
+      while (i + 1 < truth.samples.size() && truth.samples[i + 1].t_ns <= s.t_ns) ++i;
+      const Quat q_true = truth.samples[i].q_nb;
+      const Eigen::AngleAxisd turn((q_true * s.q_nb->conjugate()).normalized());  // q_true = Exp(e) q_est, ENU
+      const Vec3 e = turn.angle() * turn.axis();
+      for (int axis = 0; axis < 2; ++axis) sum += e[axis] * e[axis] / (*s.P_th_rad2)(axis, axis);
+      n += 2;
+    }
+    tilt_nees.push_back(sum / static_cast<double>(n));
+  }
+  EXPECT_LT(median(tilt_nees), 6.0) << tilt_nees[0] << " " << tilt_nees[1] << " " << tilt_nees[2];
+  EXPECT_GT(median(tilt_nees), 0.05);  // and not so loose as to say nothing
 }
 
 // What each part buys on a turning walk: the aided filter against dead reckoning and the seed's method.

@@ -1,0 +1,64 @@
+// The aided INS's start: the heading's dependence on an unknown hard iron, against numerical
+// derivatives of the heading it computes, and the prior that dependence gives.
+#include <cmath>
+#include <numbers>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+
+#include "common/board_datasheet.h"
+#include "estimator/ins/eskf_start.h"
+#include "estimator/start_frame.h"
+
+namespace navbench::estimator::ins {
+namespace {
+
+StaticStart tilted_start(const Vec3& b_b) {
+  StaticStart s;
+  s.f_b = Vec3(0.9, -0.6, 9.7);  // a hand-held board, tilted by about 6 deg
+  s.b_b = b_b;
+  return s;
+}
+
+TEST(EskfStart, HeadingGradientMatchesTheNumericalOne) {
+  SessionInfo session;  // no origin: magnetic north taken for north
+  for (const Vec3& b : {Vec3(20.0, 3.0, -43.0), Vec3(-5.0, 14.0, -50.0), Vec3(2.0, -21.0, -40.0)}) {
+    const StaticStart s = tilted_start(b);
+    const Eigen::RowVector3d g = start_heading_gradient(s);
+    for (int i = 0; i < 3; ++i) {
+      const double h = 1e-4;  // uT
+      Vec3 up = b, down = b;
+      up[i] -= h, down[i] += h;  // a hard iron h is taken out of the reading: b - h
+      const double numeric = std::remainder(start_heading_rad(s.f_b, up, session) - start_heading_rad(s.f_b, down, session), 2 * std::numbers::pi) / (2 * h);
+      EXPECT_NEAR(g[i], numeric, 1e-7) << "field " << b.transpose() << ", axis " << i;
+    }
+  }
+}
+
+// The start heading and the hard iron start correlated: a filter told the hard iron exactly
+// would know the heading to its own sigma, the correlation being (nearly) one otherwise.
+TEST(EskfStart, StartHeadingAndHardIronPriorsAreCorrelatedThroughTheGradient) {
+  BoardDatasheet sheet = load_board_datasheet_by_name("modern-mems");
+  EskfOptions o;
+  const StaticStart s = tilted_start(Vec3(20.0, 3.0, -43.0));
+  const ErrorCov P = initial_covariance(o, s, sheet);
+  const double hard_iron = sheet.mag.zero_sigma_counts / sheet.mag.counts_per_si();
+  ASSERT_NEAR(hard_iron, 5.0, 0.01);
+  const Eigen::RowVector3d g = start_heading_gradient(s);
+  EXPECT_NEAR(P(kTh + 2, kMag), g[0] * hard_iron * hard_iron, 1e-12);
+  // conditioned on the hard iron, the heading variance is the heading sigma's alone
+  const Eigen::Matrix<double, 4, 4> block = [&] {
+    Eigen::Matrix<double, 4, 4> m;
+    const int at[4] = {kTh + 2, kMag, kMag + 1, kMag + 2};
+    for (int r = 0; r < 4; ++r)
+      for (int c = 0; c < 4; ++c) m(r, c) = P(at[r], at[c]);
+    return m;
+  }();
+  const double conditioned = block(0, 0) - block.block<1, 3>(0, 1) * block.block<3, 3>(1, 1).inverse() * block.block<3, 1>(1, 0);
+  EXPECT_NEAR(std::sqrt(conditioned), o.initial_heading_sigma_deg * std::numbers::pi / 180.0, 1e-9);
+  // and the prior is a covariance
+  EXPECT_GT(Eigen::SelfAdjointEigenSolver<ErrorCov>(P).eigenvalues().minCoeff(), 0.0);
+}
+
+}  // namespace
+}  // namespace navbench::estimator::ins
