@@ -197,7 +197,7 @@ class TruthReader {
 }  // namespace
 
 Truth simulate_carrier(const PhysicsSpec& spec, const PlatformMotion& platform, double gravity_mps2) {
-  const TimeNs dt_ns = from_seconds(spec.physics_dt_s);
+  const TimeNs dt_ns = from_seconds(spec.physics_dt());
   const Mount mount = platform.mount();
   const ModelPtr model = load_mjcf_string(carrier_mjcf(mount, to_seconds(dt_ns), gravity_mps2), "walker.xml");
   const DataPtr data(mj_makeData(model.get()));

@@ -18,12 +18,12 @@ void validate_physics(const PhysicsSpec& s, const YAML::Node& root) {
     fail("integrator", root["integrator"], "unknown integrator '" + s.integrator + "' (known: rk4, euler)");
   // the truth is held at every physics step until the recording is made: say so before a
   // run dies of std::bad_alloc (1e6 s at 5 ms is 200 M samples, 32 GB)
-  const double truth_gb = s.duration_s / s.physics_dt_s * static_cast<double>(sizeof(TruthSample)) / 1e9;
+  const double truth_gb = s.duration_s / s.physics_dt() * static_cast<double>(sizeof(TruthSample)) / 1e9;
   if (truth_gb > kMaxTruthMemoryGb)
     fail("duration_s", root["duration_s"],
          fmt::format("{} s at the {} s physics step holds {:.1f} GB of truth in memory (at most {} GB): shorten the recording "
                      "or lengthen physics_dt_s",
-                     s.duration_s, s.physics_dt_s, truth_gb, kMaxTruthMemoryGb));
+                     s.duration_s, s.physics_dt(), truth_gb, kMaxTruthMemoryGb));
   double previous = 0.0;
   for (std::size_t i = 0; i < s.path.legs.size(); ++i) {
     const Leg& leg = s.path.legs[i];

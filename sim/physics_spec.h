@@ -167,7 +167,7 @@ struct AmbientPoint {
 struct PhysicsSpec {
   std::string file;               // where it was loaded from (for messages)
   double duration_s = 60.0;       // length of the recording (s)
-  double physics_dt_s = 0.0025;   // physics step (s): RK4 at 2.5 ms keeps a full strapdown of the truth within 5 cm per minute with heel strikes
+  double physics_dt_s = 0.0;      // physics step (s); 0: physics_dt() chooses by hold
   std::string integrator = "rk4"; // rk4 (own loop, controller at every stage) | euler (MuJoCo's mj_step)
   double truth_rate_hz = 0.0;     // rate of truth.csv (Hz); 0: truth_rate() chooses by platform
   // The rate truth.csv is written at (Hz): as set, or by platform. Heel strikes have content a
@@ -176,6 +176,14 @@ struct PhysicsSpec {
   double truth_rate() const {
     if (truth_rate_hz > 0) return truth_rate_hz;
     return platform == Platform::kWalker ? 200.0 : platform == Platform::kRunner ? 500.0 : 100.0;
+  }
+  // The physics step (s): as set, or by hold. RK4 at 2.5 ms keeps a full strapdown of the
+  // truth within 5 cm per minute with heel strikes; the swing hold's arm (a 30 deg pitch once a
+  // stride, a quarter metre fore and aft) leaves 34 cm a minute there and 2 cm at 1.25 ms.
+  double physics_dt() const {
+    if (physics_dt_s > 0) return physics_dt_s;
+    const bool on_foot = platform == Platform::kWalker || platform == Platform::kRunner;
+    return on_foot && walker.hold == Hold::kSwing ? 0.00125 : 0.0025;
   }
   Platform platform = Platform::kWalker;  // what carries the board
   double temperature_degC = 25.88;  // board temperature at the start (degC)
@@ -190,7 +198,7 @@ struct PhysicsSpec {
 
   template <class V> void visit(V& v) {
     v("duration_s", duration_s, "length of the recording (s)", 0.1, 1e6);
-    v("physics_dt_s", physics_dt_s, "physics step (s)", 1e-5, 0.01);
+    v("physics_dt_s", physics_dt_s, "physics step (s); 0 (default): 2.5 ms, 1.25 ms for the swing hold", 0.0, 0.01);
     v("integrator", integrator, "rk4 (fourth order, controller at every stage) | euler (MuJoCo's mj_step)");
     v("truth_rate_hz", truth_rate_hz, "rate of truth.csv (Hz); 0 (default): 200 for walkers, 500 for runners, 100 for trolleys and cars", 0.0, 10000.0);
     v("platform", platform, "what carries the board (sim/pedestrian.h, sim/trolley.h, sim/car.h)");

@@ -163,7 +163,7 @@ TEST(Walker, PassesTheSeedsPointsAndStandsStillWhenFlaggedStationary) {
       EXPECT_LT(s.v_n.norm(), 0.01) << to_seconds(s.t_ns);
     }
   // 1 s + 2 s + 1 s of standing, whatever the physics step (truth comes at every step)
-  EXPECT_GT(stationary * thesis().physics_dt_s, 3.5);
+  EXPECT_GT(stationary * thesis().physics_dt(), 3.5);
 }
 
 TEST(Walker, SameSeedSameTruthOtherSeedOtherGaitSamePath) {
@@ -400,8 +400,9 @@ TEST(Platforms, AngularRateIntegratesToTheAttitudeOnEveryPlatform) {
 // within 5 cm over 60 s on every hold and platform, at the shipped physics steps.
 TEST(Platforms, FullStrapdownOfTheTruthStaysWithin5cmPerMinuteOnEveryHold) {
   struct Case { const char* scenario; Hold hold; };
-  // (the swing hold is left out: 33 cm over its first minute, an open item of issue 15)
+  // (the swing hold at 2.5 ms: 34 cm over its first minute; its step is 1.25 ms by default)
   for (const auto& [name, hold] : std::vector<Case>{{"walk_rectangle", Hold::kFlat}, {"walk_figure_eight", Hold::kFree},
+                                                    {"walk_rectangle", Hold::kSwing},
                                                     {"run_rectangle", Hold::kFlat},
                                                     {"stairs_3_floors", Hold::kFlat}, {"trolley_rectangle", Hold::kFlat},
                                                     {"car_tunnel", Hold::kFlat}}) {
