@@ -73,7 +73,10 @@ Estimate Eskf::finish() {
   const double dt = clock.dt_s();
   const std::size_t static_n = static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, "eskf");
   const Readings readings = board_readings(sheet_, rows);
-  const StaticStart at_rest = static_start(readings, static_n, dt, sheet_);
+  StaticStart at_rest = static_start(readings, static_n, dt, sheet_);
+  // a hard iron carried from an earlier recording is known: the start heading reads the field without it
+  const bool carried_hard_iron = carried_ && options_.mag_model == MagModel::kVector;
+  if (carried_hard_iron) at_rest.b_b -= carried_->mag_hard_iron_uT.value;
   const double gravity = session_.has_origin ? normal_gravity_mps2(session_.origin_lat_deg, session_.origin_height_m) : kStandardGravity_mps2;
 
   NominalState x0;
@@ -101,6 +104,7 @@ Estimate Eskf::finish() {
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
   if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
+  if (carried_hard_iron) correlate_start_heading(P0, at_rest, options_.initial_heading_sigma_deg * kRadPerDeg);
   const std::vector<PositionEvent> fixes = position_events(references_, gnss_, options_, clock);
   const FilterInputs inputs{q, still, steps, fixes};
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);

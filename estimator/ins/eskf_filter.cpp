@@ -144,12 +144,6 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
   throw std::logic_error("eskf: no epoch after the board log's last sample");
 }
 
-std::vector<Epoch> ForwardFilter::run(const NominalState& x, const ErrorCov& P) {
-  std::vector<Epoch> epochs;
-  run(start(x, P), static_cast<std::size_t>(-1), [&](Epoch&& e) { epochs.push_back(std::move(e)); });
-  return epochs;
-}
-
 std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& refs, const std::vector<GnssPosition>& gnss,
                                            const EskfOptions& o, const SampleClock& clock) {
   std::vector<PositionEvent> events;

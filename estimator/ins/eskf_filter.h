@@ -62,17 +62,15 @@ class ForwardFilter {
   bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
   // At most this many epochs in the whole recording: one every epoch_s, one at every fix, the last.
   std::size_t max_epochs() const { return r_.imu.size() / epoch_samples_ + in_.fixes.size() + 2; }
-  // Runs on from the cursor until max_epochs epochs are made (or the board log ends), handing
+  // Runs on from the cursor until `count` epochs are made (or the board log ends), handing
   // each to sink; returns the cursor after the last.
   template <class Sink>
-  FilterCursor run(FilterCursor c, std::size_t max_epochs, Sink&& sink) {
+  FilterCursor run(FilterCursor c, std::size_t count, Sink&& sink) {
     resume(c);
-    for (std::size_t made = 0; made < max_epochs && !done(c); ++made) sink(next_epoch(c));
+    for (std::size_t made = 0; made < count && !done(c); ++made) sink(next_epoch(c));
     checkpoint(c);
     return c;
   }
-  // The whole recording at once.
-  std::vector<Epoch> run(const NominalState& x, const ErrorCov& P);
 
  private:
   // The state from the cursor, and into it: the state itself stays in the filter while it runs.

@@ -91,6 +91,21 @@ Eigen::RowVector3d start_heading_gradient(const StaticStart& s) {
   return Eigen::RowVector3d(-L.y(), L.x(), 0.0) * R_l / horizontal_sq;
 }
 
+// The start heading is the magnetometer's, read from the field less the hard iron the filter
+// starts from: the hard iron's error d turns it by g d, so the two errors start correlated.
+// Set independent, the first field updates would take the same field twice and believe the
+// heading known (modern-mems, 5 uT of hard iron: attitude NEES in the hundreds until the
+// first turn).
+void correlate_start_heading(ErrorCov& P, const StaticStart& s, double heading_sigma_rad) {
+  const Eigen::RowVector3d g = start_heading_gradient(s);
+  const Mat3 P_hard_iron = P.block<3, 3>(kMag, kMag);
+  P.row(kTh + 2).setZero();
+  P.col(kTh + 2).setZero();
+  P(kTh + 2, kTh + 2) = heading_sigma_rad * heading_sigma_rad + (g * P_hard_iron * g.transpose())(0, 0);
+  P.block<1, 3>(kTh + 2, kMag) = g * P_hard_iron;
+  P.block<3, 1>(kMag, kTh + 2) = P.block<1, 3>(kTh + 2, kMag).transpose();
+}
+
 ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet) {
   ErrorCov P = ErrorCov::Zero();
   const auto set = [&](int at, int n, double sigma) {
@@ -108,21 +123,13 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   set(kGnss, 2, o.gnss_correlated_sigma_h_m);
   set(kGnss + 2, 1, o.gnss_correlated_sigma_v_m);
   const double hard_iron = zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT);
-  const double heading_sigma = o.initial_heading_sigma_deg * kRadPerDeg;
   if (o.mag_model == MagModel::kVector) {
-    // The start heading is the magnetometer's, read as if it had no hard iron: a hard iron h
-    // turns it by g h, so the two errors start correlated. Set independent, the first field
-    // updates would take the same field twice and believe the heading known (modern-mems,
-    // 5 uT of hard iron: attitude NEES in the hundreds until the first turn).
     set(kMag, 3, hard_iron);
-    const Eigen::RowVector3d g = start_heading_gradient(s);
-    P(kTh + 2, kTh + 2) = heading_sigma * heading_sigma + g.squaredNorm() * hard_iron * hard_iron;
-    P.block<1, 3>(kTh + 2, kMag) = g * hard_iron * hard_iron;
-    P.block<3, 1>(kMag, kTh + 2) = P.block<1, 3>(kTh + 2, kMag).transpose();
+    correlate_start_heading(P, s, o.initial_heading_sigma_deg * kRadPerDeg);
   } else {
     // the heading alone, the hard iron not estimated: it turns the heading by up to atan(h / B_h)
     const double horizontal_uT = std::max(1.0, s.b_b.norm() * 0.3);
-    P(kTh + 2, kTh + 2) = std::pow(std::hypot(heading_sigma, std::atan(hard_iron / horizontal_uT)), 2);
+    P(kTh + 2, kTh + 2) = std::pow(std::hypot(o.initial_heading_sigma_deg * kRadPerDeg, std::atan(hard_iron / horizontal_uT)), 2);
   }
   return P;
 }

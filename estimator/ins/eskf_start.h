@@ -38,6 +38,10 @@ double zero_sigma_si(const TriadDatasheet& triad, double fallback);
 
 // How the start heading (rad) moves with a hard iron (uT) the magnetometer reading it held.
 Eigen::RowVector3d start_heading_gradient(const StaticStart& s);
+// Sets the start heading's variance and its covariance with the hard iron from the hard
+// iron's covariance already in P (heading_sigma_rad: the heading's own, the hard iron known).
+void correlate_start_heading(ErrorCov& P, const StaticStart& s, double heading_sigma_rad);
+// The prior covariance of the error state.
 ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet);
 
 // The Earth's field where the session is (the model's); without an origin, the static
