@@ -45,7 +45,6 @@ FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, 
     const std::vector<SmoothedEpoch> part = rts_smooth_segment(segment, carry);
     for (std::size_t j = 0; j < segment.size(); ++j) smoothed.samples[first_epochs[s] + j] = smoothed_sample(segment[j], part[j], clock, frame_rad2);
   }
-  run.segments = checkpoints.size();
   return run;
 }
 

@@ -20,7 +20,6 @@ struct FilteredRun {
   Track causal;                    // the filter's state at every epoch
   std::optional<Track> smoothed;   // when asked for
   Epoch last;                      // the filter's last epoch (the calibration it ended with)
-  std::size_t segments = 0;        // how many segments the smoother went through
 };
 
 // The epochs a segment may hold within memory_mb (MB) of the smoother's storage.

@@ -122,14 +122,10 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   set(kStep, 1, o.step_length_sigma_m);
   set(kGnss, 2, o.gnss_correlated_sigma_h_m);
   set(kGnss + 2, 1, o.gnss_correlated_sigma_v_m);
-  const double hard_iron = zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT);
+  // the heading-only model estimates no hard iron: its heading prior is the heading sigma alone
   if (o.mag_model == MagModel::kVector) {
-    set(kMag, 3, hard_iron);
+    set(kMag, 3, zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT));
     correlate_start_heading(P, s, o.initial_heading_sigma_deg * kRadPerDeg);
-  } else {
-    // the heading alone, the hard iron not estimated: it turns the heading by up to atan(h / B_h)
-    const double horizontal_uT = std::max(1.0, s.b_b.norm() * 0.3);
-    P(kTh + 2, kTh + 2) = std::pow(std::hypot(o.initial_heading_sigma_deg * kRadPerDeg, std::atan(hard_iron / horizontal_uT)), 2);
   }
   return P;
 }
