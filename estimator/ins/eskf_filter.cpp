@@ -45,7 +45,10 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     if (detector_still) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
     fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
   } else if (carrier_ == Carrier::kWheeled) {
-    fuse(nonholonomic_measurement(x_, true, o_.nonholonomic_sigma_mps), 0.0);
+    const double vertical_sigma_mps = speed_scaled_sigma_mps(x_, o_.wheeled_pitch_sigma_rad, o_.wheeled_suspension_sigma_mps);
+    fuse(nonholonomic_measurement(x_, true, o_.wheeled_sideways_sigma_mps, vertical_sigma_mps), 0.0);
+    if (o_.wheeled_grade_sigma > 0)
+      fuse(level_motion_measurement(x_, speed_scaled_sigma_mps(x_, o_.wheeled_grade_sigma, o_.wheeled_suspension_sigma_mps)), 0.0);
   } else if (is_pedestrian(carrier_)) {
     // a walker moves along the board's x and, on level ground, not up. Known defect: fused
     // every epoch these damp the gait's own sway and bob, and through their correlation with
@@ -53,7 +56,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
     // model on cloned positions avoids that but scored worse on position so far.
     if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
-    if (o_.walker_vertical_sigma_mps > 0) fuse(level_walk_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
+    if (o_.walker_vertical_sigma_mps > 0) fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     // the speed says nothing of the direction: only once the filter's own velocity has one
     // (twice its uncertainty) is a step taken, and one that disagrees too much is not
     const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
@@ -61,7 +64,11 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
       fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
   }
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
-  if (o_.use_magnetometer && mag_due) {
+  // at rest the magnetometer reads the same place's field every time: its error there (the
+  // room's field, the soft iron at this heading) does not average out, and fusing it again and
+  // again would make the heading overconfident
+  const bool same_place = still && t_s > o_.static_start_s && !o_.mag_while_still;
+  if (o_.use_magnetometer && mag_due && !same_place) {
     const Vec3 b_earth = r_.b_b[k] - x_.hard_iron_b_uT;
     const FieldTest test = test_field(x_, b_earth, field_.field_n_uT);
     // while the hard iron is uncertain, so is the earth field's norm and dip the board sees

@@ -49,6 +49,7 @@ struct EskfOptions {
   int gate_reset_fixes = 5;              // after this many fixes rejected in a row, take the next one untested (1)
   bool use_magnetometer = true;          // fuse the magnetometer's heading
   double mag_rate_hz = 2.0;              // how often (Hz)
+  bool mag_while_still = false;          // fuse it at rest too (after the static start), where every reading repeats the same place's error
   MagModel mag_model = MagModel::kVector;  // the field and the hard iron, or the heading only
   double mag_heading_sigma_deg = 3.0;    // the heading's 1-sigma (deg): calibration and soft iron, not noise
   double mag_field_sigma_uT = 1.5;       // the vector's 1-sigma per axis (uT): soft iron and scale, not noise
@@ -60,7 +61,17 @@ struct EskfOptions {
   double zero_rate_sigma_dps = 0.05;     // at rest, the window mean's (deg/s)
   double tilt_sigma_mps2 = 0.05;         // gravity at rest (m/s^2)
   double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2)
-  double nonholonomic_sigma_mps = 0.3;   // sideways/vertical speed of a wheeled carrier (m/s): the body pitches, the road tilts
+  double wheeled_sideways_sigma_mps = 0.3;  // sideways speed of a wheeled board (m/s): off the axle it swings through turns
+  // a wheeled board moves along its own z only as the body pitches on its suspension (the
+  // speed times the pitch: the simulated car 0.10 m/s RMS at 15 m/s, the trolley 4 mm/s at
+  // 0.8 m/s) and as the suspension travels; with the ground's slope this holds the tilt while
+  // it rolls, which nothing else does: a tilt error leaks gravity into the speed (1 deg: 0.17 m/s^2)
+  double wheeled_pitch_sigma_rad = 0.01;        // the body's pitch against its path (rad)
+  double wheeled_suspension_sigma_mps = 0.005;  // the suspension's vertical speed (m/s)
+  // the ground under a wheeled carrier is level within this slope (an indoor floor; a road
+  // through a flat town): its vertical speed in ENU is this times its horizontal speed, 1-sigma.
+  // Hilly roads want more (a 6 % climb is 0.06); 0 turns it off.
+  double wheeled_grade_sigma = 0.01;  // (1)
   double walker_sideways_sigma_mps = 0.25;  // sideways speed of a walker (m/s)
   double step_speed_sigma_mps = 0.15;    // step length times cadence against speed (m/s)
   // a walker on level ground has no mean vertical speed; this board's accelerometer cannot
@@ -106,6 +117,7 @@ struct EskfOptions {
     v("gate_reset_fixes", gate_reset_fixes, "after this many GNSS fixes rejected in a row, take the next one untested (1)", 1, 1000000);
     v("use_magnetometer", use_magnetometer, "fuse the magnetometer's heading");
     v("mag_rate_hz", mag_rate_hz, "magnetometer heading updates per second (Hz)", 0.01, 1000.0);
+    v("mag_while_still", mag_while_still, "fuse the magnetometer at rest too, after the static start");
     v("mag_model", mag_model, "\"vector\" (the field and the board's hard iron) or \"heading\" (its heading only)");
     v("mag_heading_sigma_deg", mag_heading_sigma_deg, "1-sigma of the magnetometer heading (deg)", 0.01, 180.0);
     v("mag_field_sigma_uT", mag_field_sigma_uT, "1-sigma of the magnetometer vector per axis (uT)", 0.001, 1000.0);
@@ -117,7 +129,10 @@ struct EskfOptions {
     v("zero_rate_sigma_dps", zero_rate_sigma_dps, "1-sigma of zero rate at rest, the window mean's (deg/s)", 1e-6, 100.0);
     v("tilt_sigma_mps2", tilt_sigma_mps2, "1-sigma of gravity at rest (m/s^2)", 1e-6, 10.0);
     v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest the force is gravity where the filter expects it, within this (m/s^2)", 0.0, 100.0);
-    v("nonholonomic_sigma_mps", nonholonomic_sigma_mps, "1-sigma of a wheeled carrier's sideways and vertical speed (m/s)", 1e-4, 10.0);
+    v("wheeled_sideways_sigma_mps", wheeled_sideways_sigma_mps, "1-sigma of a wheeled board's sideways speed (m/s)", 1e-4, 10.0);
+    v("wheeled_pitch_sigma_rad", wheeled_pitch_sigma_rad, "1-sigma of a wheeled body's pitch against its path (rad)", 0.0, 1.0);
+    v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);
+    v("wheeled_grade_sigma", wheeled_grade_sigma, "1-sigma of the slope of the ground under a wheeled carrier (1); 0: not used", 0.0, 1.0);
     v("walker_sideways_sigma_mps", walker_sideways_sigma_mps, "1-sigma of a walker's sideways speed (m/s)", 1e-4, 10.0);
     v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero (m/s); 0: not used", 0.0, 10.0);
     v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);

@@ -2,7 +2,7 @@
 
 namespace navbench::estimator::ins {
 
-Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sigma_mps) {
+Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sideways_sigma_mps, double vertical_sigma_mps) {
   const int rows = vertical ? 2 : 1;
   Measurement m("nonholonomic", rows);
   const Mat3 Rt = x.q_nb.toRotationMatrix().transpose();
@@ -13,6 +13,7 @@ Measurement nonholonomic_measurement(const NominalState& x, bool vertical, doubl
     m.residual[r] = -v_b[axis];
     m.H.block<1, 3>(r, kV) = H_v.row(axis);
     m.H.block<1, 3>(r, kTh) = H_th.row(axis);
+    const double sigma_mps = r == 0 ? sideways_sigma_mps : vertical_sigma_mps;
     m.R(r, r) = sigma_mps * sigma_mps;
   }
   return m;

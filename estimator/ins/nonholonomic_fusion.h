@@ -8,7 +8,9 @@
 
 namespace navbench::estimator::ins {
 
-// lateral: the board's y axis; vertical: its z axis too. sigma: 1-sigma of each (m/s).
-Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sigma_mps);
+// The board's y axis, with 1-sigma sideways_sigma_mps (m/s); with vertical, its z axis too,
+// with 1-sigma vertical_sigma_mps (m/s): a wheel on the ground moves the board up and down by
+// the suspension's travel only, while sideways the board, off the axle, swings through turns.
+Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sideways_sigma_mps, double vertical_sigma_mps = 0.0);
 
 }  // namespace navbench::estimator::ins

@@ -1,5 +1,7 @@
 #include "estimator/ins/zero_motion_fusion.h"
 
+#include <cmath>
+
 namespace navbench::estimator::ins {
 
 Measurement zero_velocity_measurement(const NominalState& x, double sigma_mps) {
@@ -10,12 +12,16 @@ Measurement zero_velocity_measurement(const NominalState& x, double sigma_mps) {
   return m;
 }
 
-Measurement level_walk_measurement(const NominalState& x, double sigma_mps) {
-  Measurement m("level_walk", 1);
+Measurement level_motion_measurement(const NominalState& x, double sigma_mps) {
+  Measurement m("level_motion", 1);
   m.residual[0] = -x.v_n.z();
   m.H(0, kV + 2) = 1.0;
   m.R(0, 0) = sigma_mps * sigma_mps;
   return m;
+}
+
+double speed_scaled_sigma_mps(const NominalState& x, double angle_sigma, double floor_sigma_mps) {
+  return std::hypot(floor_sigma_mps, angle_sigma * x.v_n.head<2>().norm());
 }
 
 Measurement zero_rate_measurement(const NominalState& x, const Vec3& omega_meas_b, double sigma_rads) {

@@ -8,8 +8,12 @@
 namespace navbench::estimator::ins {
 
 Measurement zero_velocity_measurement(const NominalState& x, double sigma_mps);
-// A walker on level ground: no vertical speed, h(x) = v_up, sigma its 1-sigma (m/s).
-Measurement level_walk_measurement(const NominalState& x, double sigma_mps);
+// A carrier on level ground (a walker, a trolley on a floor, a car on a flat road): no vertical
+// speed, h(x) = v_up, sigma its 1-sigma (m/s).
+Measurement level_motion_measurement(const NominalState& x, double sigma_mps);
+// A vertical speed that grows with the horizontal one: an angle's 1-sigma (rad, or a slope)
+// times the speed, and in quadrature a floor_sigma_mps (m/s) that does not (the suspension).
+double speed_scaled_sigma_mps(const NominalState& x, double angle_sigma, double floor_sigma_mps);
 // omega_meas_b: the mean measured rate over the still window (rad/s); sigma its 1-sigma (rad/s).
 Measurement zero_rate_measurement(const NominalState& x, const Vec3& omega_meas_b, double sigma_rads);
 

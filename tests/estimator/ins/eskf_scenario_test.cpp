@@ -2,6 +2,7 @@
 // tuning (1-6) did not use, and two properties of its contract: the causal track is causal,
 // and the smoother only ever improves on it where fixes lie on both sides.
 #include <algorithm>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -167,6 +168,50 @@ TEST(EskfScenario, ReportedTiltUncertaintyCoversTheTriadsMisalignment) {
   }
   EXPECT_LT(median(tilt_nees), 6.0) << tilt_nees[0] << " " << tilt_nees[1] << " " << tilt_nees[2];
   EXPECT_GT(median(tilt_nees), 0.05);  // and not so loose as to say nothing
+}
+
+// The trolley on its level floor, on the seed's board: nothing measures its speed, so a tilt
+// error of 1 deg leaks 0.17 m/s^2 of gravity into it. The ground's level (no vertical speed in
+// ENU, nor along the body's z beyond its pitch) is what holds the tilt while it rolls, and the
+// rest detector must not take a quietly rolling cart for a stop. Over seeds 111-117 the
+// smoothed max error's median went from 9.6 to 4.0 m and the causal one's from 44 to 12 m.
+TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
+  const auto scenario = bench::load_scenario("trolley_rectangle");
+  std::vector<double> smoothed, causal;
+  for (std::uint64_t seed = 121; seed <= 125; ++seed) {
+    const auto scores = run_eskf(scenario, seed, "level");
+    smoothed.push_back(metric(scores, TrackKind::kSmoothed, "max_error_m"));
+    causal.push_back(metric(scores, TrackKind::kCausal, "max_error_m"));
+  }
+  EXPECT_LT(median(smoothed), 6.0);
+  EXPECT_LT(median(causal), 25.0);
+}
+
+// At a stop the magnetometer reads the same place's field again and again; its error there
+// (the room's field, the soft iron at that heading) does not average out, so the filter fuses
+// it only while the board moves. Fusing it at rest too makes the attitude more overconfident:
+// on the modern board's trolley the smoothed attitude NEES median over seeds 1-20 is 4.5
+// without and 6.0 with; here the mean over seeds 141-146 (12.7 against 15.3 when measured).
+TEST(EskfScenario, MagnetometerAtRestIsNotFusedAgainAndAgain) {
+  bench::Scenario scenario = bench::load_scenario("trolley_rectangle");
+  scenario.board.preset = "modern-mems";
+  const auto dir = testing::fresh_dir("eskf_mag_at_rest");
+  {
+    std::ofstream(dir / "at_rest.yaml") << "mag_while_still: true\n";
+  }
+  double moving_only = 0, at_rest_too = 0;
+  for (std::uint64_t seed = 141; seed <= 146; ++seed) {
+    const auto sim = dir / std::to_string(seed);
+    bench::simulate_to_dir(scenario, seed, sim);
+    const auto [recording, answer] = bench::simulation_dirs(sim);
+    auto nees = [&, &recording = recording, &answer = answer](const std::filesystem::path& options, const char* name) {
+      bench::estimate_dir("eskf", recording, sim / name, options);
+      return metric(bench::score_estimate(answer, sim / name), TrackKind::kSmoothed, "nees_attitude_mean");
+    };
+    moving_only += nees({}, "moving");
+    at_rest_too += nees(dir / "at_rest.yaml", "at_rest");
+  }
+  EXPECT_LT(moving_only, at_rest_too);
 }
 
 // What each part buys on a turning walk: the aided filter against dead reckoning and the seed's method.

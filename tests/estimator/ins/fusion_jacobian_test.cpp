@@ -1,6 +1,7 @@
 // Every measurement model's analytic Jacobian against a central-difference one taken through
 // the filter's own error injection (x (+) dx), at a state far from the identity: tilted,
 // turned, moving, with biases, scale errors, a GNSS error and a hard iron.
+#include <cmath>
 #include <functional>
 
 #include <gtest/gtest.h>
@@ -58,13 +59,13 @@ TEST(FusionJacobian, ReferencePoint) {
 TEST(FusionJacobian, ZeroVelocityAndRate) {
   expect_jacobian_matches([](const NominalState& x) { return zero_velocity_measurement(x, 0.01); });
   expect_jacobian_matches([](const NominalState& x) { return zero_rate_measurement(x, {0.01, 0.0, -0.02}, 1e-3); });
-  expect_jacobian_matches([](const NominalState& x) { return level_walk_measurement(x, 0.3); });
+  expect_jacobian_matches([](const NominalState& x) { return level_motion_measurement(x, 0.3); });
 }
 TEST(FusionJacobian, Tilt) {
   expect_jacobian_matches([](const NominalState& x) { return tilt_measurement(x, {0.5, -0.3, 9.7}, 9.806, 0.05); });
 }
 TEST(FusionJacobian, NonholonomicWheeledAndWalker) {
-  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, true, 0.3); });
+  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, true, 0.3, 0.01); });
   expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, false, 0.25); });
 }
 TEST(FusionJacobian, MagnetometerHeadingAndField) {
@@ -74,6 +75,19 @@ TEST(FusionJacobian, MagnetometerHeadingAndField) {
 }
 TEST(FusionJacobian, StepSpeed) {
   expect_jacobian_matches([](const NominalState& x) { return step_speed_measurement(x, 1.8, 0.15); });
+}
+
+// A wheeled board: sideways it swings through turns, along its z only the body's pitch times
+// the speed and the suspension move it, and the ground's slope times the speed lifts it in ENU.
+TEST(FusionModels, WheeledNoiseGrowsWithTheSpeed) {
+  NominalState x = busy_state();
+  const Measurement m = nonholonomic_measurement(x, true, 0.3, 0.02);
+  EXPECT_DOUBLE_EQ(m.R(0, 0), 0.3 * 0.3);
+  EXPECT_DOUBLE_EQ(m.R(1, 1), 0.02 * 0.02);
+  x.v_n = Vec3(3.0, -4.0, 0.7);  // 5 m/s over the ground; the vertical speed plays no part
+  EXPECT_NEAR(speed_scaled_sigma_mps(x, 0.01, 0.005), std::hypot(0.005, 0.05), 1e-15);
+  x.v_n.setZero();
+  EXPECT_DOUBLE_EQ(speed_scaled_sigma_mps(x, 0.01, 0.005), 0.005);  // at rest, the suspension only
 }
 
 // A measurement that agrees with the state leaves a zero residual: the models predict what
