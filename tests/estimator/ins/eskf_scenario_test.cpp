@@ -3,6 +3,7 @@
 // and the smoother only ever improves on it where fixes lie on both sides.
 #include <algorithm>
 #include <fstream>
+#include <utility>
 
 #include <gtest/gtest.h>
 
@@ -45,6 +46,19 @@ double median(std::vector<double> v) {
   return v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
 }
 
+// eskf over seeds first..last: the median of each (track, metric) asked for, in that order.
+std::vector<double> eskf_medians(const bench::Scenario& scenario, std::uint64_t first, std::uint64_t last, const std::string& tag,
+                                 const std::vector<std::pair<TrackKind, std::string>>& wanted) {
+  std::vector<std::vector<double>> values(wanted.size());
+  for (std::uint64_t seed = first; seed <= last; ++seed) {
+    const auto scores = run_eskf(scenario, seed, tag);
+    for (std::size_t i = 0; i < wanted.size(); ++i) values[i].push_back(metric(scores, wanted[i].first, wanted[i].second));
+  }
+  std::vector<double> medians;
+  for (const auto& v : values) medians.push_back(median(v));
+  return medians;
+}
+
 // Issue 14 asks 0.4 m (median) on the seed's walk facing east, 0.5 m facing north. Over
 // seeds 1-20 the smoothed track reaches 0.50 m (the seed's best method 0.95 m); held here:
 // the median under 0.7 m at either heading, and below the seed's method on the same seeds.
@@ -64,16 +78,11 @@ TEST(EskfScenario, SeedsWalkAtEitherHeadingBeatsTheSeedsMethod) {
 // The GNSS walk with outages: the smoothed track beats the fixes it was given, and the
 // filter carries the position through every outage to a few per cent of the distance.
 TEST(EskfScenario, OutagesAreBridged) {
-  const auto scenario = bench::load_scenario("walk_rectangle_outages");
-  std::vector<double> drift, ate;
-  for (std::uint64_t seed = 111; seed <= 113; ++seed) {
-    const auto scores = run_eskf(scenario, seed, "");
-    drift.push_back(metric(scores, TrackKind::kCausal, "outage_drift_pct"));
-    ate.push_back(metric(scores, TrackKind::kSmoothed, "ate_rmse_m"));
-  }
-  EXPECT_LT(median(drift), 6.0);
-  EXPECT_GT(median(drift), 0.0);
-  EXPECT_LT(median(ate), 2.5);  // the receiver's own error is 1.6 m RMS per axis
+  const auto m = eskf_medians(bench::load_scenario("walk_rectangle_outages"), 111, 113, "",
+                              {{TrackKind::kCausal, "outage_drift_pct"}, {TrackKind::kSmoothed, "ate_rmse_m"}});
+  EXPECT_LT(m[0], 6.0);
+  EXPECT_GT(m[0], 0.0);
+  EXPECT_LT(m[1], 2.5);  // the receiver's own error is 1.6 m RMS per axis
 }
 
 // What the filter knew at time t does not depend on anything recorded after it: the log
@@ -176,15 +185,10 @@ TEST(EskfScenario, ReportedTiltUncertaintyCoversTheTriadsMisalignment) {
 // rest detector must not take a quietly rolling cart for a stop. Over seeds 111-117 the
 // smoothed max error's median went from 9.6 to 4.0 m and the causal one's from 44 to 12 m.
 TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
-  const auto scenario = bench::load_scenario("trolley_rectangle");
-  std::vector<double> smoothed, causal;
-  for (std::uint64_t seed = 121; seed <= 125; ++seed) {
-    const auto scores = run_eskf(scenario, seed, "level");
-    smoothed.push_back(metric(scores, TrackKind::kSmoothed, "max_error_m"));
-    causal.push_back(metric(scores, TrackKind::kCausal, "max_error_m"));
-  }
-  EXPECT_LT(median(smoothed), 6.0);
-  EXPECT_LT(median(causal), 25.0);
+  const auto m = eskf_medians(bench::load_scenario("trolley_rectangle"), 121, 125, "level",
+                              {{TrackKind::kSmoothed, "max_error_m"}, {TrackKind::kCausal, "max_error_m"}});
+  EXPECT_LT(m[0], 6.0);
+  EXPECT_LT(m[1], 25.0);
 }
 
 // At a stop the magnetometer reads the same place's field again and again; its error there
