@@ -55,7 +55,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     // the accelerometer's scale errors the filter learns scales that shrink the gait (the y
     // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
     // model on cloned positions avoids that but scored worse on position so far.
-    if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps), 0.0);
+    if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
     if (o_.walker_vertical_sigma_mps > 0) fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     // the speed says nothing of the direction: only once the filter's own velocity has one
     // (twice its uncertainty) is a step taken, and one that disagrees too much is not

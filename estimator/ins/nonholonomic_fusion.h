@@ -9,8 +9,9 @@
 namespace navbench::estimator::ins {
 
 // The board's y axis, with 1-sigma sideways_sigma_mps (m/s); with vertical, its z axis too,
-// with 1-sigma vertical_sigma_mps (m/s): a wheel on the ground moves the board up and down by
-// the suspension's travel only, while sideways the board, off the axle, swings through turns.
-Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sideways_sigma_mps, double vertical_sigma_mps = 0.0);
+// with 1-sigma vertical_sigma_mps (m/s, not read without vertical): along its z a wheeled
+// board moves only as the body pitches and the suspension travels, while sideways the board,
+// off the axle, swings through turns.
+Measurement nonholonomic_measurement(const NominalState& x, bool vertical, double sideways_sigma_mps, double vertical_sigma_mps);
 
 }  // namespace navbench::estimator::ins

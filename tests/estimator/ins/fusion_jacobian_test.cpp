@@ -66,7 +66,7 @@ TEST(FusionJacobian, Tilt) {
 }
 TEST(FusionJacobian, NonholonomicWheeledAndWalker) {
   expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, true, 0.3, 0.01); });
-  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, false, 0.25); });
+  expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, false, 0.25, 0.0); });
 }
 TEST(FusionJacobian, MagnetometerHeadingAndField) {
   const Vec3 b_meas(18.0, -9.0, -40.0), field_n(1.3, 21.5, -43.3);
@@ -103,7 +103,7 @@ TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
   EXPECT_LT(tilt_measurement(x, f_rest, 9.806, 0.05).residual.norm(), 1e-12);
   EXPECT_LT(position_measurement(x, x.p_n + x.gnss_error_n, 1, 1, true).residual.norm(), 1e-12);
   x.v_n = x.q_nb * Vec3(1.2, 0, 0);  // straight along the board's x
-  EXPECT_LT(nonholonomic_measurement(x, true, 0.3).residual.norm(), 1e-12);
+  EXPECT_LT(nonholonomic_measurement(x, true, 0.3, 0.01).residual.norm(), 1e-12);
   EXPECT_NEAR(step_speed_measurement(x, x.v_n.head<2>().norm() / x.step_length_m, 0.1).residual[0], 0.0, 1e-12);
 }
 
