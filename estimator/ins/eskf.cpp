@@ -1,7 +1,6 @@
 #include "estimator/ins/eskf.h"
 
 #include <cmath>
-#include <limits>
 #include <numbers>
 
 #include <fmt/format.h>
@@ -100,12 +99,11 @@ Estimate Eskf::finish() {
 
   std::vector<Vec3> f(rows.size()), w(rows.size());
   for (std::size_t k = 0; k < rows.size(); ++k) f[k] = readings.imu[k].f_b_mps2, w[k] = readings.imu[k].omega_b_rads - at_rest.omega_b;
-  RestForce rest = rest_force(f, static_n);
-  rest.norm_mps2 = at_rest.f_b.norm();  // the norm of the mean, as the tilt and step tests read it
   // only wheels roll quietly: a walker's steps shake the board far above any rest, while the
   // hand at a stop can tremble more than it did during the static start
-  if (session_.carrier != Carrier::kWheeled) rest.spread_mps2 = std::numeric_limits<double>::infinity();
-  std::vector<bool> still = detect_still(f, w, dt, rest, options_.still);
+  StillDetectorOptions still_options = options_.still;
+  if (session_.carrier != Carrier::kWheeled) still_options.spread_over_rest = 0.0;
+  std::vector<bool> still = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
   const std::vector<Step> steps = is_pedestrian(session_.carrier) ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);

@@ -65,6 +65,7 @@ StaticStart static_start(const Readings& r, std::size_t n, double dt_s, const Bo
   s.accel_density = sf * std::sqrt(dt_s);
   s.gyro_density = sw * std::sqrt(dt_s);
   s.gyro_mean_sigma = sw / std::sqrt(N);
+  if (n > 1) s.f_spread_mps2 = std::sqrt(var_f.sum() / (N - 1.0));
   remove_tilt_rate(r, n, dt_s, sf, s);
   return s;
 }

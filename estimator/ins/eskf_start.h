@@ -25,6 +25,7 @@ struct StaticStart {
   Vec3 f_b = Vec3::Zero(), omega_b = Vec3::Zero(), b_b = Vec3::Zero();
   double accel_density = 0.0, gyro_density = 0.0;  // (m/s^2/sqrt(Hz)), (rad/s/sqrt(Hz))
   double gyro_mean_sigma = 0.0;                     // standard error of the gyro zero (rad/s)
+  double f_spread_mps2 = 0.0;  // square root of the trace of f's sample covariance (m/s^2): the rest detector's yardstick
 };
 // Over the first n samples of period dt_s (s).
 StaticStart static_start(const Readings& r, std::size_t n, double dt_s, const BoardDatasheet& sheet);

@@ -8,22 +8,8 @@
 
 namespace navbench::estimator::ins {
 
-RestForce rest_force(const std::vector<Vec3>& f_b, std::size_t samples) {
-  const std::size_t n = std::min(samples, f_b.size());
-  RestForce rest;
-  if (n < 2) return rest;
-  Vec3 mean = Vec3::Zero();
-  for (std::size_t k = 0; k < n; ++k) mean += f_b[k], rest.norm_mps2 += f_b[k].norm();
-  mean /= static_cast<double>(n);
-  rest.norm_mps2 /= static_cast<double>(n);
-  double sum_sq = 0.0;
-  for (std::size_t k = 0; k < n; ++k) sum_sq += (f_b[k] - mean).squaredNorm();
-  rest.spread_mps2 = std::sqrt(sum_sq / static_cast<double>(n - 1));
-  return rest;
-}
-
-std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, const RestForce& rest,
-                               const StillDetectorOptions& options) {
+std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, double rest_norm_mps2,
+                               double rest_spread_mps2, const StillDetectorOptions& options) {
   const std::size_t n = f_b.size();
   const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * options.window_s / dt_s)));
   // running sums over the window [k - half, k + half]: prefix sums keep it O(n)
@@ -37,7 +23,7 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
   }
   const double rate_limit = options.rate_dps * std::numbers::pi / 180.0;
   const double spread_limit =
-      options.spread_over_rest > 0 ? std::min(options.accel_spread_mps2, options.spread_over_rest * rest.spread_mps2) : options.accel_spread_mps2;
+      options.spread_over_rest > 0 ? std::min(options.accel_spread_mps2, options.spread_over_rest * rest_spread_mps2) : options.accel_spread_mps2;
   std::vector<bool> still(n, false);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t lo = k > half ? k - half : 0, hi = std::min(n, k + half + 1);
@@ -48,7 +34,7 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
     const double spread = std::sqrt(std::max(0.0, (sq[hi] - sq[lo]) / count - mean_f.squaredNorm()));
     const double mean_norm = (sn[hi] - sn[lo]) / count;
     const Vec3 mean_rate = (sw[hi] - sw[lo]) / count;
-    still[k] = spread < spread_limit && mean_rate.norm() < rate_limit && std::abs(mean_norm - rest.norm_mps2) < options.norm_tolerance_mps2;
+    still[k] = spread < spread_limit && mean_rate.norm() < rate_limit && std::abs(mean_norm - rest_norm_mps2) < options.norm_tolerance_mps2;
   }
   return still;
 }

@@ -22,13 +22,13 @@ struct StillDetectorOptions {
   double accel_spread_mps2 = 0.15; // largest spread of f at rest, sqrt of its covariance's trace (m/s^2)
   double rate_dps = 1.0;           // largest |mean rate| at rest (deg/s)
   double norm_tolerance_mps2 = 0.15;  // |mean |f| - the static start's| at rest (m/s^2)
-  double spread_over_rest = 1.2;   // wheeled: largest spread at rest as a multiple of the static start's (1); 0: not used
+  double spread_over_rest = 1.2;   // largest spread at rest as a multiple of the static start's (1); 0: not used (eskf: on wheels only)
   template <class V> void visit(V& v) {
     v("window_s", window_s, "test window, centred on the sample (s)", 0.02, 60.0);
     v("accel_spread_mps2", accel_spread_mps2, "largest spread of f at rest, the square root of its covariance's trace (m/s^2)", 0.0, 100.0);
     v("rate_dps", rate_dps, "largest magnitude of the window's mean rate at rest (deg/s)", 0.0, 1000.0);
     v("norm_tolerance_mps2", norm_tolerance_mps2, "largest difference of the window's mean |f| from the static start's at rest (m/s^2)", 0.0, 100.0);
-    v("spread_over_rest", spread_over_rest, "wheeled carriers: largest spread of f at rest as a multiple of the static start's spread (1); 0: not used", 0.0, 100.0);
+    v("spread_over_rest", spread_over_rest, "largest spread of f at rest as a multiple of the static start's spread (1), on wheeled carriers; 0: not used", 0.0, 100.0);
   }
 };
 
@@ -52,17 +52,11 @@ struct Step {
   double cadence_hz = 0;   // steps per second over the interval that ends here (1/s)
 };
 
-// What the force reads at rest on this board, over the static start.
-struct RestForce {
-  double norm_mps2 = 0.0;    // mean |f| (m/s^2)
-  double spread_mps2 = 0.0;  // square root of the trace of f's covariance (m/s^2)
-};
-// Over the first `samples` samples (at least two).
-RestForce rest_force(const std::vector<Vec3>& f_b_mps2, std::size_t samples);
-
-// omega_b: rates with the static gyro zero removed (rad/s); dt_s: the sample period (s).
+// omega_b: rates with the static gyro zero removed (rad/s); dt_s: the sample period (s);
+// rest_norm_mps2: |f| at rest (the static start's mean); rest_spread_mps2: f's spread there,
+// the square root of its covariance's trace (m/s^2), which spread_over_rest multiplies.
 std::vector<bool> detect_still(const std::vector<Vec3>& f_b_mps2, const std::vector<Vec3>& omega_b_rads, double dt_s,
-                               const RestForce& rest, const StillDetectorOptions& options);
+                               double rest_norm_mps2, double rest_spread_mps2, const StillDetectorOptions& options);
 // rest_norm_mps2: what |f| reads at rest on this board (the static start's mean), not g: the
 // datasheet's zeros and scales put it 0.3 m/s^2 off on the seed's board.
 std::vector<Step> detect_steps(const std::vector<Vec3>& f_b_mps2, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options);

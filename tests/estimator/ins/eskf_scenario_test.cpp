@@ -207,10 +207,10 @@ TEST(EskfScenario, MagnetometerAtRestIsNotFusedAgainAndAgain) {
   for (std::uint64_t seed = 141; seed <= 146; ++seed) {
     const auto sim = dir / std::to_string(seed);
     bench::simulate_to_dir(scenario, seed, sim);
-    const auto [recording, answer] = bench::simulation_dirs(sim);
-    auto nees = [&, &recording = recording, &answer = answer](const std::filesystem::path& options, const char* name) {
-      bench::estimate_dir("eskf", recording, sim / name, options);
-      return metric(bench::score_estimate(answer, sim / name), TrackKind::kSmoothed, "nees_attitude_mean");
+    const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
+    auto nees = [&](const std::filesystem::path& options, const char* name) {
+      bench::estimate_dir("eskf", dirs.recording, sim / name, options);
+      return metric(bench::score_estimate(dirs.answer, sim / name), TrackKind::kSmoothed, "nees_attitude_mean");
     };
     moving_only += nees({}, "moving");
     at_rest_too += nees(dir / "at_rest.yaml", "at_rest");

@@ -20,6 +20,17 @@ StaticStart tilted_start(const Vec3& b_b) {
   return s;
 }
 
+// The rest detector's yardstick: +-a on x about gravity, so the covariance's trace is
+// a^2 n / (n - 1); one sample has no spread.
+TEST(EskfStart, RestSpreadIsTheSampleStandardDeviationOfTheVector) {
+  const double a = 0.3;
+  Readings r;
+  for (int k = 0; k < 100; ++k) r.imu.push_back({Vec3::Zero(), Vec3(k % 2 ? a : -a, 0.0, 9.81)}), r.b_b.push_back(Vec3(20, 0, -43));
+  const BoardDatasheet sheet = load_board_datasheet_by_name("thesis2006");
+  EXPECT_NEAR(static_start(r, r.imu.size(), 0.01, sheet).f_spread_mps2, a * std::sqrt(100.0 / 99.0), 1e-12);
+  EXPECT_EQ(static_start(r, 1, 0.01, sheet).f_spread_mps2, 0.0);
+}
+
 TEST(EskfStart, HeadingGradientMatchesTheNumericalOne) {
   SessionInfo session;  // no origin: magnetic north taken for north
   for (const Vec3& b : {Vec3(20.0, 3.0, -43.0), Vec3(-5.0, 14.0, -50.0), Vec3(2.0, -21.0, -40.0)}) {

@@ -2,7 +2,6 @@
 // (white noise about gravity), and the same board rolling at constant speed with a vibration
 // only a little stronger than its noise, as a trolley on a smooth floor.
 #include <cmath>
-#include <limits>
 #include <numbers>
 #include <random>
 
@@ -35,17 +34,6 @@ double fraction_still(const std::vector<bool>& still, std::size_t from, std::siz
   return static_cast<double>(count) / static_cast<double>(to - from);
 }
 
-TEST(RestForce, SpreadIsTheSampleStandardDeviationOfTheVector) {
-  // +-a on x about gravity: the covariance's trace is a^2 n / (n - 1), |f| is sqrt(g^2 + a^2)
-  const double a = 0.3;
-  std::vector<Vec3> f;
-  for (int k = 0; k < 100; ++k) f.emplace_back(k % 2 ? a : -a, 0.0, kG);
-  const RestForce rest = rest_force(f, f.size());
-  EXPECT_NEAR(rest.spread_mps2, a * std::sqrt(100.0 / 99.0), 1e-12);
-  EXPECT_NEAR(rest.norm_mps2, std::hypot(kG, a), 1e-12);
-  EXPECT_EQ(rest_force(f, 1).spread_mps2, 0.0);  // one sample has no spread
-}
-
 // The seed's board reads 0.08 m/s^2 of spread at rest; rolling quietly it reads 0.11, under
 // the fixed limit of 0.15: only the limit relative to the rest tells the two apart.
 TEST(StillDetector, QuietRollingIsNotTakenForRest) {
@@ -53,17 +41,16 @@ TEST(StillDetector, QuietRollingIsNotTakenForRest) {
   const double sigma = 0.047;  // per axis: a spread of 0.081
   const auto f = rest_then_rolling(n, sigma, 0.075, 7);
   const std::vector<Vec3> w(f.size(), Vec3::Zero());
-  RestForce rest = rest_force(f, n);
-  ASSERT_NEAR(rest.spread_mps2, sigma * std::sqrt(3.0), 0.01);
+  const double rest_spread = sigma * std::sqrt(3.0);  // as the static start measures it (EskfStart.RestSpreadIsTheSampleStandardDeviationOfTheVector)
 
   StillDetectorOptions options;
-  const auto still = detect_still(f, w, kDt_s, rest, options);
+  const auto still = detect_still(f, w, kDt_s, kG, rest_spread, options);
   EXPECT_GT(fraction_still(still, 100, n - 100), 0.95);
   EXPECT_LT(fraction_still(still, n + 100, 2 * n), 0.02);
 
   // without it (the fixed limit alone, as for a walker) the rolling board looks at rest
-  rest.spread_mps2 = std::numeric_limits<double>::infinity();
-  const auto fixed_only = detect_still(f, w, kDt_s, rest, options);
+  options.spread_over_rest = 0.0;
+  const auto fixed_only = detect_still(f, w, kDt_s, kG, rest_spread, options);
   EXPECT_GT(fraction_still(fixed_only, n + 100, 2 * n), 0.9);
 }
 
@@ -71,8 +58,7 @@ TEST(StillDetector, TurningOnTheSpotIsNotRest) {
   const std::size_t n = 400;
   std::vector<Vec3> f(n, Vec3(0.0, 0.0, kG)), w(n, Vec3::Zero());
   for (std::size_t k = n / 2; k < n; ++k) w[k].z() = 2.0 * std::numbers::pi / 180.0;  // 2 deg/s, over the 1 deg/s limit
-  const RestForce rest{kG, 0.05};
-  const auto turning = detect_still(f, w, kDt_s, rest, {});
+  const auto turning = detect_still(f, w, kDt_s, kG, 0.05, {});
   EXPECT_EQ(fraction_still(turning, 0, n / 2 - 50), 1.0);
   EXPECT_EQ(fraction_still(turning, n / 2 + 50, n), 0.0);
 }
