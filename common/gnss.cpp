@@ -3,6 +3,7 @@
 #include <cmath>
 #include <cstdio>
 #include <fstream>
+#include <optional>
 
 #include <GeographicLib/LocalCartesian.hpp>
 #include <fmt/format.h>
@@ -118,16 +119,47 @@ GnssFix parse_gga(const std::vector<std::string>& f) {
   return fix;
 }
 
-void apply_rmc(const std::vector<std::string>& f, GnssFix& fix) {
+// RMC's fields, held until the GGA of its epoch is found.
+struct Rmc {
+  long line = 0;
+  double utc_time_of_day_s = 0.0;
+  bool has_velocity = false;
+  double speed_mps = 0.0, course_deg = 0.0;
+  int day = 1, month = 1, year = 2026;
+};
+
+Rmc parse_rmc(const std::vector<std::string>& f, long line) {
   if (f.size() != 13) throw BadSentence{fmt::format("RMC has {} fields, expected 13", f.size())};
   if (f[2] != "A") throw BadSentence{"field 'status': not A (valid)"};
-  parse_time(f[1]);
-  fix.speed_mps = in_range(number(f[7], "speed"), 0, 1000, "speed") / kKnotsPerMps;
-  fix.course_deg = in_range(number(f[8], "course"), 0, 360, "course");
+  Rmc r;
+  r.line = line;
+  r.utc_time_of_day_s = parse_time(f[1]);
+  r.has_velocity = !f[7].empty() && !f[8].empty();
+  if (r.has_velocity) {
+    r.speed_mps = in_range(number(f[7], "speed"), 0, 1000, "speed") / kKnotsPerMps;
+    r.course_deg = in_range(number(f[8], "course"), 0, 360, "course");
+  }
   if (f[9].size() != 6) throw BadSentence{fmt::format("field 'date': '{}' is not ddmmyy", printable_excerpt(f[9]))};
-  fix.day = static_cast<int>(in_range(number(f[9].substr(0, 2), "date"), 1, 31, "date"));
-  fix.month = static_cast<int>(in_range(number(f[9].substr(2, 2), "date"), 1, 12, "date"));
-  fix.year = 2000 + static_cast<int>(number(f[9].substr(4, 2), "date"));
+  r.day = static_cast<int>(in_range(number(f[9].substr(0, 2), "date"), 1, 31, "date"));
+  r.month = static_cast<int>(in_range(number(f[9].substr(2, 2), "date"), 1, 12, "date"));
+  r.year = 2000 + static_cast<int>(number(f[9].substr(4, 2), "date"));
+  return r;
+}
+
+bool same_epoch(double a_s, double b_s) { return std::abs(a_s - b_s) < 1e-3; }
+
+void apply_rmc(const Rmc& r, GnssFix& fix) {
+  fix.has_velocity = r.has_velocity;
+  fix.speed_mps = r.speed_mps;
+  fix.course_deg = r.course_deg;
+  fix.day = r.day;
+  fix.month = r.month;
+  fix.year = r.year;
+}
+
+void add_damage(NmeaLog& log, long line, std::string reason) {
+  ++log.damaged;
+  if (log.first_damages.size() < 20) log.first_damages.push_back({line, std::move(reason)});
 }
 
 }  // namespace
@@ -154,6 +186,11 @@ NmeaLog read_nmea(const std::filesystem::path& path) {
   std::ifstream in(path, std::ios::binary);
   if (!in) throw InputError(path.string(), 0, "", "cannot open NMEA log");
   NmeaLog log;
+  std::optional<Rmc> waiting;  // an RMC read before its GGA
+  bool last_fix_has_rmc = true;
+  const auto unpaired = [&](const Rmc& r) {
+    add_damage(log, r.line, fmt::format("RMC at {} has no GGA of the same time: its speed and course set aside", time_field(r.utc_time_of_day_s)));
+  };
   for_each_data_line(in, [&](long line_no, const std::string& line) {
     ++log.sentences;
     try {
@@ -161,17 +198,32 @@ NmeaLog read_nmea(const std::filesystem::path& path) {
       const std::string type = fields[0].size() == 5 ? fields[0].substr(2) : "";
       if (type == "GGA") {
         log.fixes.push_back(parse_gga(fields));
+        last_fix_has_rmc = false;
+        if (waiting && same_epoch(waiting->utc_time_of_day_s, log.fixes.back().utc_time_of_day_s)) {
+          apply_rmc(*waiting, log.fixes.back());
+          last_fix_has_rmc = true;
+        } else if (waiting) {
+          unpaired(*waiting);
+        }
+        waiting.reset();
       } else if (type == "RMC") {
-        if (log.fixes.empty()) throw BadSentence{"RMC before any GGA"};
-        apply_rmc(fields, log.fixes.back());
+        const Rmc r = parse_rmc(fields, line_no);
+        if (waiting) unpaired(*waiting);
+        waiting.reset();
+        if (!log.fixes.empty() && !last_fix_has_rmc && same_epoch(r.utc_time_of_day_s, log.fixes.back().utc_time_of_day_s)) {
+          apply_rmc(r, log.fixes.back());
+          last_fix_has_rmc = true;
+        } else {
+          waiting = r;
+        }
       } else {
         ++log.ignored;
       }
     } catch (const BadSentence& bad) {
-      ++log.damaged;
-      if (log.first_damages.size() < 20) log.first_damages.push_back({line_no, bad.reason});
+      add_damage(log, line_no, bad.reason);
     }
   });
+  if (waiting) unpaired(*waiting);
   return log;
 }
 

@@ -21,6 +21,7 @@ namespace navbench {
 struct GnssFix {
   double utc_time_of_day_s = 0.0;  // time of validity (s since midnight UTC)
   double lat_deg = 0.0, lon_deg = 0.0, height_m = 0.0;  // WGS84, ellipsoidal height (m)
+  bool has_velocity = false;       // an RMC of the same time gave speed and course
   double speed_mps = 0.0;          // over ground (m/s)
   double course_deg = 0.0;         // over ground, from north clockwise (deg)
   int satellites = 8;
@@ -39,13 +40,16 @@ struct NmeaDamage {
 };
 
 struct NmeaLog {
-  std::vector<GnssFix> fixes;  // one per GGA (with RMC's speed, course and date when present)
+  std::vector<GnssFix> fixes;  // one per GGA (with the speed, course and date of the RMC of the same time, before or after it)
   long sentences = 0, damaged = 0, ignored = 0;  // ignored: other sentence types
   std::vector<NmeaDamage> first_damages;         // up to 20
 };
 
 // Strict reader: '$', checksum, field count and every field checked; a damaged sentence is
-// counted, reported with its line number and skipped.
+// counted, reported with its line number and skipped. An RMC joins the GGA of the same time
+// (receivers send either first); one without such a GGA is damaged (its velocity would
+// otherwise be given to another moment's position). Empty speed or course fields (a receiver
+// at rest may leave the course empty) give the fix no velocity.
 NmeaLog read_nmea(const std::filesystem::path& path);
 
 // Geodetic <-> local ENU at an origin (GeographicLib::LocalCartesian).

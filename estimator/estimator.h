@@ -21,6 +21,7 @@ struct GnssPosition {
   TimeNs t_ns = 0;           // time of validity since t = 0
   Vec3 p_n = Vec3::Zero();   // ENU (m)
   double hdop = 1.0;
+  bool has_velocity = false; // the receiver gave speed and course (RMC)
   double speed_mps = 0.0;    // over ground (m/s)
   double course_deg = 0.0;   // over ground, from north (deg)
 };

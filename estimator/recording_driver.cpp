@@ -42,7 +42,7 @@ std::vector<GnssPosition> read_gnss(const std::filesystem::path& file, const Ses
                                           "{} s: set aside\n", file.string(), f.utc_time_of_day_s, t, session.duration_s);
       continue;
     }
-    fixes.push_back({from_seconds(t), frame.to_enu(f.lat_deg, f.lon_deg, f.height_m), f.hdop, f.speed_mps, f.course_deg});
+    fixes.push_back({from_seconds(t), frame.to_enu(f.lat_deg, f.lon_deg, f.height_m), f.hdop, f.has_velocity, f.speed_mps, f.course_deg});
   }
   if (!log.fixes.empty() && fixes.empty())
     throw InputError((file.parent_path() / "recording.json").string(), 0, "start_utc_s",

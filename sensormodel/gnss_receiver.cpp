@@ -21,7 +21,7 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
   GnssRecord out;
   const GnssSpec& g = sensors.gnss;
   if (!g.enabled) return out;
-  RandomStream white(seed, "gnss.white"), correlated(seed, "gnss.correlated");
+  RandomStream white(seed, "gnss.white"), correlated(seed, "gnss.correlated"), doppler(seed, "gnss.velocity");
   const LocalFrame frame(truth.origin.lat_deg, truth.origin.lon_deg, truth.origin.height_m);
   int year = 0, month = 0, day = 0;
   date_of_year(sensors.date_year, year, month, day);
@@ -45,6 +45,8 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
     Vec3 error = gm;
     for (int i = 0; i < 3; ++i) error[i] += sigma_white[i] * white.normal();
     error = path_to_enu * error;
+    // the Doppler velocity's error, horizontal, drawn like the position's (in the path's frame)
+    const Vec3 velocity_error = path_to_enu * Vec3(g.velocity_sigma_mps * doppler.normal(), g.velocity_sigma_mps * doppler.normal(), 0.0);
     bool out_of_view = false;
     for (const auto& o : g.outages) out_of_view |= t >= o.start_s && t < o.end_s;
     if (out_of_view) continue;
@@ -54,9 +56,11 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
     GnssFix fix;
     frame.to_geodetic(s.p_n + error, fix.lat_deg, fix.lon_deg, fix.height_m);
     fix.utc_time_of_day_s = std::fmod(g.start_utc_s + t, 86400.0);
-    fix.speed_mps = std::hypot(s.v_n.x(), s.v_n.y());
-    double course = std::atan2(s.v_n.x(), s.v_n.y()) * 180.0 / std::numbers::pi;
+    const Vec3 v_n = s.v_n + velocity_error;
+    fix.speed_mps = std::hypot(v_n.x(), v_n.y());
+    double course = std::atan2(v_n.x(), v_n.y()) * 180.0 / std::numbers::pi;
     fix.course_deg = course < 0 ? course + 360.0 : course;
+    fix.has_velocity = true;
     fix.hdop = 0.9;
     fix.satellites = 9;
     fix.year = year;

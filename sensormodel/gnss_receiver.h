@@ -1,7 +1,10 @@
 #pragma once
 // The GNSS receiver: truth position plus white and first-order Gauss-Markov errors (named
 // streams gnss.white, gnss.correlated), at the scenario's rate, none during outages; the
-// correlated error keeps evolving through an outage, as a real receiver's does.
+// correlated error keeps evolving through an outage, as a real receiver's does. Its speed and
+// course over ground (RMC) are the truth's horizontal velocity plus a white error (stream
+// gnss.velocity): a receiver measures them from the carrier's Doppler shift, not from
+// differenced positions, so they do not share the position's slow error.
 #include <vector>
 
 #include "common/gnss.h"

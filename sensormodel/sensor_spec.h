@@ -35,6 +35,9 @@ struct GnssSpec {
   double start_utc_s = 36000.0;        // UTC time of day at t = 0 (s)
   std::vector<OutageSpec> outages;     // intervals without fixes (tunnel, indoors)
   double latency_s = 0.0;              // a fix tagged t gives the position at t - latency (s)
+  // Doppler velocity error per horizontal axis: u-blox's M8 datasheet states 0.05 m/s in the
+  // open; a hand-held patch antenna near a body sees about twice that
+  double velocity_sigma_mps = 0.1;     // white, 1 sigma (m/s)
   template <class V> void visit(V& v) {
     v("enabled", enabled, "the scenario has a GNSS receiver");
     v("latency_s", latency_s, "a fix tagged t gives the position at t - latency (s)", 0.0, 10.0);
@@ -45,6 +48,7 @@ struct GnssSpec {
     v("correlated_sigma_v_m", correlated_sigma_v_m, "Gauss-Markov vertical error, 1 sigma (m)", 0.0, 100.0);
     v("correlation_time_s", correlation_time_s, "Gauss-Markov correlation time (s)", 0.1, 1e6);
     v("start_utc_s", start_utc_s, "UTC time of day at t = 0 (s)", 0.0, 86399.0);
+    v("velocity_sigma_mps", velocity_sigma_mps, "white error of the Doppler velocity (RMC speed and course) per horizontal axis, 1 sigma (m/s)", 0.0, 100.0);
     v("outages", outages, "intervals without fixes");
   }
 };

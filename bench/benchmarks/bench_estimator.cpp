@@ -200,7 +200,7 @@ void BM_EskfHour100Hz(benchmark::State& state) {
     eskf->feed_reference({0, Vec3::Zero(), 0.02});
     for (std::size_t k = 0; k < n; ++k) {
       eskf->feed_sample(slots[k]);
-      if (k % 100 == 50) eskf->feed_gnss({from_seconds(static_cast<double>(k) / sheet.sample_rate_hz), Vec3::Zero(), 1.0, 0.0, 0.0});
+      if (k % 100 == 50) eskf->feed_gnss({from_seconds(static_cast<double>(k) / sheet.sample_rate_hz), Vec3::Zero(), 1.0, true, 0.0, 0.0});
     }
     const auto estimate = eskf->finish();
     benchmark::DoNotOptimize(estimate.smoothed->samples.data());

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
 #include "estimator/ins/nonholonomic_fusion.h"
@@ -134,6 +135,9 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       const bool test = e.gated && c.rejected_fixes < o_.gate_reset_fixes;
       const bool taken = fuse(position_measurement(x_, e.p_n, e.sigma_h_m, e.sigma_v_m, e.gated), test ? gate3_ : 0.0);
       if (e.gated) c.rejected_fixes = taken ? 0 : c.rejected_fixes + 1;
+      // the velocity is tested on its own (multipath can spoil one and not the other), and
+      // taken untested when the position had to be
+      if (e.has_velocity) fuse(gnss_velocity_measurement(x_, e.v_en_mps, e.velocity_sigma_mps), test ? gate2_ : 0.0);
     }
     fuse_pseudo(k, in_.still[k] || k < static_n_, in_.still[k], pending_step);
     Epoch epoch;
@@ -162,8 +166,16 @@ std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& re
     const double sigma = std::max(r.sigma_m, 1e-3);
     events.push_back({sample_at(r.t_ns), r.p_n, sigma, sigma, false});
   }
-  for (const auto& g : gnss)
-    events.push_back({sample_at(g.t_ns), g.p_n, o.gnss_sigma_h_m * std::max(1.0, g.hdop), o.gnss_sigma_v_m * std::max(1.0, g.hdop), true});
+  for (const auto& g : gnss) {
+    const double dilution = std::max(1.0, g.hdop);
+    PositionEvent e{sample_at(g.t_ns), g.p_n, o.gnss_sigma_h_m * dilution, o.gnss_sigma_v_m * dilution, true};
+    if (o.use_gnss_velocity && g.has_velocity) {
+      e.has_velocity = true;
+      e.v_en_mps = velocity_over_ground_en(g.speed_mps, g.course_deg);
+      e.velocity_sigma_mps = o.gnss_velocity_sigma_mps * dilution;
+    }
+    events.push_back(e);
+  }
   std::stable_sort(events.begin(), events.end(), [](const auto& a, const auto& b) { return a.sample < b.sample; });
   return events;
 }

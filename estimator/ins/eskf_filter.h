@@ -25,6 +25,10 @@ struct PositionEvent {
   Vec3 p_n = Vec3::Zero();
   double sigma_h_m = 0, sigma_v_m = 0;
   bool gated = false;  // a GNSS fix (tested), or a reference point (always taken)
+  // a fix's velocity over ground, where the receiver gave one and the options take it
+  bool has_velocity = false;
+  Eigen::Vector2d v_en_mps = Eigen::Vector2d::Zero();
+  double velocity_sigma_mps = 0;
 };
 
 // Reference points and GNSS fixes as events at their nearest samples, in time order.
@@ -56,7 +60,7 @@ class ForwardFilter {
                 Carrier carrier, std::size_t static_n, const FilterInputs& in)
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
         static_n_(static_n), in_(in), epoch_samples_(static_cast<std::size_t>(std::max(1.0, std::round(o.epoch_s / dt_s)))),
-        gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)) {}
+        gate2_(chi_square_quantile(2, o.gate_probability)), gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)) {}
 
   static FilterCursor start(const NominalState& x, const ErrorCov& P);
   bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
@@ -101,7 +105,7 @@ class ForwardFilter {
   std::size_t static_n_;  // the user's static start (samples): the carrier stands, the hand may tilt
   const FilterInputs& in_;
   std::size_t epoch_samples_;  // an epoch at least every this many samples
-  double gate3_;               // the fixes' innovation gate
+  double gate2_, gate3_;       // the fixes' innovation gates: velocity, position
   double gnss_decay_;          // the GNSS error's decay over a sample
   NominalState x_;
   ErrorCov P_;

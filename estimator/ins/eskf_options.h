@@ -22,7 +22,12 @@ struct EskfOptions {
   double smoother_memory_mb = 256.0;     // the smoother's epochs held at once (MB); a longer recording re-runs the filter per segment
   double noise_inflation = 2.0;          // the static start's white noise times this (1)
   double accel_bias_walk = 2e-4;         // accelerometer bias random walk (m/s^3/sqrt(Hz))
-  double gyro_bias_walk_dps = 3e-3;      // gyro bias random walk (deg/s/sqrt(s)): the seed board class, and its uncorrected temperature drift
+  // gyro bias random walk (deg/s/sqrt(s)): the seed board class's own (3e-3) and its
+  // uncorrected temperature drift, plus its in-run instability, a flicker floor of 0.05 deg/s
+  // (180 deg/h, vibrating ceramic gyros) that a walk of 3e-3 (0.03 deg/s in 100 s) does not
+  // follow: measured against the truth on four simulated seed boards walking, the zeros
+  // wander by about 0.1 deg/s within 80 s. A random walk reaches that in 100 s at 1e-2.
+  double gyro_bias_walk_dps = 1e-2;
   double scale_walk_per_rts = 1e-5;      // scale-error random walk (1/sqrt(s))
   double step_length_walk = 1e-3;        // step-length random walk (m/sqrt(s))
   // prior 1-sigma at the start
@@ -45,6 +50,8 @@ struct EskfOptions {
   double gnss_correlated_sigma_h_m = 2.0;  // its correlated error, steady 1 sigma per coordinate (m)
   double gnss_correlated_sigma_v_m = 4.0;  // vertical (m)
   double gnss_correlation_s = 100.0;     // the correlated error's correlation time (s)
+  bool use_gnss_velocity = true;         // fuse the fixes' speed and course over ground (RMC) where the receiver gives them
+  double gnss_velocity_sigma_mps = 0.15; // their error per horizontal component, 1 sigma (m/s): Doppler, white
   double gate_probability = 0.9999;      // innovation gate of fixes and magnetometer (chi-square, 1)
   int gate_reset_fixes = 5;              // after this many fixes rejected in a row, take the next one untested (1)
   bool use_magnetometer = true;          // fuse the magnetometer's heading
@@ -113,6 +120,8 @@ struct EskfOptions {
     v("gnss_correlated_sigma_h_m", gnss_correlated_sigma_h_m, "GNSS correlated horizontal error, steady 1 sigma per coordinate (m)", 0.0, 1000.0);
     v("gnss_correlated_sigma_v_m", gnss_correlated_sigma_v_m, "GNSS correlated vertical error, steady 1 sigma (m)", 0.0, 1000.0);
     v("gnss_correlation_s", gnss_correlation_s, "correlation time of the GNSS correlated error (s)", 1.0, 1e6);
+    v("use_gnss_velocity", use_gnss_velocity, "fuse the fixes' speed and course over ground (RMC) where the receiver gives them");
+    v("gnss_velocity_sigma_mps", gnss_velocity_sigma_mps, "1-sigma of the GNSS velocity per horizontal component (m/s)", 0.001, 100.0);
     v("gate_probability", gate_probability, "innovation gate of fixes and magnetometer: chi-square probability (1)", 0.5, 0.999999);
     v("gate_reset_fixes", gate_reset_fixes, "after this many GNSS fixes rejected in a row, take the next one untested (1)", 1, 1000000);
     v("use_magnetometer", use_magnetometer, "fuse the magnetometer's heading");

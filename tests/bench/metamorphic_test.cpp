@@ -47,16 +47,6 @@ std::vector<std::string> track_estimators() {
   return names;
 }
 
-// Every estimator is held to the contract but one case, printed and not held: eskf carried
-// to 60.2 N on the straight walk. Its GNSS outage drift there follows the magnetometer's
-// heading, whose errors (the board's hard iron and scale, fixed in uT; the tilt error times
-// tan(dip)) grow as the horizontal field weakens from 21 to 15 uT and the dip steepens from 64
-// to 75 deg: over seeds 1-10 its heading error goes from 1.05 to 1.77 deg moved there without
-// turning, and its median max error from 0.57 to 0.94 m; turning alone changes neither.
-bool held_to_contract(const std::string& estimator, const std::string& scenario, const std::string& variant) {
-  return !(estimator == "eskf" && scenario == "walk_straight_100m" && variant == "north at 60.2 N");
-}
-
 // max_error_m of every (variant, estimator, seed); NaN where the estimator failed.
 using Scores = std::map<std::string, std::map<std::string, std::vector<double>>>;
 
@@ -131,7 +121,6 @@ void expect_heading_and_place_invariant(const std::string& scenario_name) {
       const double median = median_of_successes(runs);
       const auto failures = std::count_if(runs.begin(), runs.end(), [](double x) { return std::isnan(x); });
       table += fmt::format(" {:>8.3f} ({})", median, failures);
-      if (!held_to_contract(estimator, scenario_name, variant.name)) continue;
       for (std::size_t s = 0; s < seeds.size(); ++s)
         EXPECT_EQ(std::isnan(runs[s]), std::isnan(east[s]))
             << estimator << " seed " << seeds[s] << ": fails on one heading and not on the other (" << variant.name << ")";

@@ -53,6 +53,14 @@ TEST(Nmea, RoundTripsWithin1mmInEnu) {
     worst = std::max(worst, (frame.to_enu(f.lat_deg, f.lon_deg, f.height_m) - written[i]).norm());
   }
   EXPECT_LT(worst, 1e-3);
+  RandomStream again(11, "nmea.round_trip");
+  for (std::size_t i = 0; i < written.size(); ++i) {
+    for (int k = 0; k < 3; ++k) again.uniform(0, 1);
+    const double speed = again.uniform(0, 30), course = again.uniform(0, 359.99);
+    ASSERT_TRUE(log.fixes[i].has_velocity) << i;
+    EXPECT_NEAR(log.fixes[i].speed_mps, speed, 0.0005 / 1.9438445) << i;  // 3 decimals of knots
+    EXPECT_NEAR(log.fixes[i].course_deg, course, 0.005) << i;
+  }
   EXPECT_EQ(log.fixes[0].day, 1);
   EXPECT_EQ(log.fixes[0].year, 2026);
 }
@@ -75,6 +83,55 @@ TEST(Nmea, DamagedSentencesAreCountedWithTheirLineAndSkipped) {
   EXPECT_NE(log.first_damages[0].reason.find("checksum"), std::string::npos);
   EXPECT_EQ(log.first_damages[1].line, 3);
   EXPECT_NEAR(log.fixes[0].lon_deg, -8.25, 1e-9);
+}
+
+std::string rmc(double utc_s, const std::string& speed_knots, const std::string& course_deg) {
+  GnssFix fix;
+  fix.utc_time_of_day_s = utc_s;
+  std::string text = format_rmc(fix);
+  // the written speed and course fields (8th and 9th) replaced, the checksum made again
+  std::vector<std::string> fields;
+  std::string body = text.substr(1, text.find('*') - 1);
+  for (std::size_t start = 0, comma; ; start = comma + 1) {
+    comma = body.find(',', start);
+    fields.push_back(body.substr(start, comma == std::string::npos ? comma : comma - start));
+    if (comma == std::string::npos) break;
+  }
+  fields[7] = speed_knots;
+  fields[8] = course_deg;
+  body.clear();
+  for (std::size_t i = 0; i < fields.size(); ++i) body += (i ? "," : "") + fields[i];
+  return "$" + body + nmea_checksum(body) + "\r\n";
+}
+
+std::string gga_at(double utc_s) {
+  GnssFix fix;
+  fix.utc_time_of_day_s = utc_s;
+  fix.lat_deg = 47.5;
+  return format_gga(fix);
+}
+
+// Receivers send RMC before or after GGA: the velocity joins the fix of the same time either
+// way, never the neighbouring epoch's; an RMC whose GGA is missing is damage, named.
+TEST(Nmea, RmcJoinsTheGgaOfTheSameTimeWhicheverComesFirst) {
+  const std::string text = rmc(100, "2.000", "90.00") + gga_at(100) +   // RMC first
+                           gga_at(101) + rmc(101, "4.000", "180.00") +  // GGA first
+                           rmc(102, "6.000", "270.00") +                // its GGA lost
+                           gga_at(103) + rmc(103, "", "") +             // at rest, no course
+                           gga_at(104);                                 // no RMC at all
+  const NmeaLog log = read_nmea(write_temp("nb_rmc_order.nmea", text));
+  ASSERT_EQ(log.fixes.size(), 4u);
+  EXPECT_TRUE(log.fixes[0].has_velocity);
+  EXPECT_NEAR(log.fixes[0].speed_mps, 2.0 * 1852.0 / 3600.0, 1e-12);
+  EXPECT_DOUBLE_EQ(log.fixes[0].course_deg, 90.0);
+  EXPECT_TRUE(log.fixes[1].has_velocity);
+  EXPECT_DOUBLE_EQ(log.fixes[1].course_deg, 180.0);
+  EXPECT_FALSE(log.fixes[2].has_velocity);  // 103: the empty fields say nothing
+  EXPECT_FALSE(log.fixes[3].has_velocity);
+  EXPECT_DOUBLE_EQ(log.fixes[3].utc_time_of_day_s, 104.0);
+  ASSERT_EQ(log.damaged, 1);
+  EXPECT_EQ(log.first_damages[0].line, 5);
+  EXPECT_NE(log.first_damages[0].reason.find("no GGA of the same time"), std::string::npos) << log.first_damages[0].reason;
 }
 
 TEST(Nmea, MinutesMustHaveTwoWholeDigits) {

@@ -92,6 +92,43 @@ TEST(GnssReceiver, HorizontalErrorTurnsWithTheBoardsStartingHeading) {
   EXPECT_GT(largest, 0.5);  // there was an error to turn
 }
 
+// The Doppler velocity: the truth's horizontal velocity plus a white error of the stated
+// sigma per axis, uncorrelated from fix to fix; its stream leaves the positions' draws alone.
+TEST(GnssReceiver, VelocityErrorIsWhiteWithTheStatedSigmaAndMovesNoPosition) {
+  auto scenario = receiver_scenario();
+  scenario.gnss.outages.clear();
+  scenario.gnss.velocity_sigma_mps = 0.1;
+  Truth moving = resting(2000);
+  for (auto& s : moving.samples) {
+    s.v_n = Vec3(1.2, -0.5, 0.3);
+    s.p_n = s.v_n * to_seconds(s.t_ns);
+  }
+  double sum_sq = 0, sum_lag = 0;
+  long n = 0;
+  for (std::uint64_t seed = 1; seed <= 4; ++seed) {
+    const auto rec = simulate_gnss(scenario, moving, seed);
+    Vec3 previous = Vec3::Zero();
+    for (std::size_t i = 0; i < rec.fixes.size(); ++i) {
+      const auto& f = rec.fixes[i];
+      ASSERT_TRUE(f.has_velocity);
+      const double course = f.course_deg * M_PI / 180.0;
+      const Vec3 error(f.speed_mps * std::sin(course) - 1.2, f.speed_mps * std::cos(course) + 0.5, 0.0);
+      sum_sq += error.squaredNorm() / 2;
+      if (i > 0) sum_lag += error.dot(previous) / 2;
+      previous = error;
+      ++n;
+    }
+  }
+  EXPECT_NEAR(std::sqrt(sum_sq / n), 0.1, 0.005);
+  EXPECT_NEAR(sum_lag / sum_sq, 0.0, 0.05);
+  auto exact = scenario;
+  exact.gnss.velocity_sigma_mps = 0;
+  const auto a = simulate_gnss(scenario, moving, 3), b = simulate_gnss(exact, moving, 3);
+  ASSERT_EQ(a.error_n.size(), b.error_n.size());
+  for (std::size_t i = 0; i < a.error_n.size(); ++i) EXPECT_EQ(a.error_n[i], b.error_n[i]) << i;
+  EXPECT_NEAR(b.fixes[10].speed_mps, std::hypot(1.2, 0.5), 1e-12);
+}
+
 TEST(GnssReceiver, DateOfYear) {
   int y, m, d;
   date_of_year(2026.0, y, m, d);

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
 #include "estimator/ins/nonholonomic_fusion.h"
@@ -52,6 +53,15 @@ void expect_jacobian_matches(const Model& model, double tolerance = 1e-6) {
 
 TEST(FusionJacobian, GnssPosition) {
   expect_jacobian_matches([](const NominalState& x) { return position_measurement(x, {10, -3, 2}, 0.7, 1.5, true); });
+}
+TEST(FusionJacobian, GnssVelocity) {
+  expect_jacobian_matches([](const NominalState& x) { return gnss_velocity_measurement(x, {1.0, 0.6}, 0.15); });
+}
+// RMC's course is from north, clockwise: 90 deg is east, 180 deg south.
+TEST(FusionModels, CourseOverGroundIsClockwiseFromNorth) {
+  EXPECT_TRUE(velocity_over_ground_en(2.0, 90.0).isApprox(Eigen::Vector2d(2.0, 0.0), 1e-12));
+  EXPECT_TRUE(velocity_over_ground_en(2.0, 180.0).isApprox(Eigen::Vector2d(0.0, -2.0), 1e-12));
+  EXPECT_TRUE(velocity_over_ground_en(std::sqrt(2.0), 315.0).isApprox(Eigen::Vector2d(-1.0, 1.0), 1e-12));
 }
 TEST(FusionJacobian, ReferencePoint) {
   expect_jacobian_matches([](const NominalState& x) { return position_measurement(x, {10, -3, 2}, 0.02, 0.02, false); });
@@ -102,6 +112,9 @@ TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
   const Vec3 f_rest = (Vec3::Ones() + x.ka_b).cwiseProduct(x.q_nb.conjugate() * Vec3(0, 0, 9.806)) + x.ba_b;
   EXPECT_LT(tilt_measurement(x, f_rest, 9.806, 0.05).residual.norm(), 1e-12);
   EXPECT_LT(position_measurement(x, x.p_n + x.gnss_error_n, 1, 1, true).residual.norm(), 1e-12);
+  const Eigen::Vector2d v_en = x.v_n.head<2>();
+  const double course_deg = std::atan2(v_en.x(), v_en.y()) * 180.0 / M_PI;
+  EXPECT_LT(gnss_velocity_measurement(x, velocity_over_ground_en(v_en.norm(), course_deg), 0.15).residual.norm(), 1e-12);
   x.v_n = x.q_nb * Vec3(1.2, 0, 0);  // straight along the board's x
   EXPECT_LT(nonholonomic_measurement(x, true, 0.3, 0.01).residual.norm(), 1e-12);
   EXPECT_NEAR(step_speed_measurement(x, x.v_n.head<2>().norm() / x.step_length_m, 0.1).residual[0], 0.0, 1e-12);
