@@ -2,6 +2,7 @@
 // tuning (1-6) did not use, and two properties of its contract: the causal track is causal,
 // and the smoother only ever improves on it where fixes lie on both sides.
 #include <algorithm>
+#include <filesystem>
 #include <fstream>
 #include <utility>
 
@@ -83,6 +84,33 @@ TEST(EskfScenario, OutagesAreBridged) {
   EXPECT_LT(m[0], 6.0);
   EXPECT_GT(m[0], 0.0);
   EXPECT_LT(m[1], 2.5);  // the receiver's own error is 1.6 m RMS per axis
+}
+
+// The receiver's Doppler velocity (RMC) holds the heading where the compass is weak: on the
+// straight walk carried to 60.2 N (horizontal field 15 uT) and turned north, the same
+// recordings with their RMC sentences taken out (a receiver that sends GGA only) leave the
+// causal track further off through the underpass. Measured on seeds 201-206 of a copy of the
+// scenario under another name (another board): causal median 1.79 m with RMC, 2.20 m without.
+TEST(EskfScenario, ReceiverVelocityHoldsTheHeadingWhereTheCompassIsWeak) {
+  const auto scenario = bench::moved(bench::turned(bench::load_scenario("walk_straight_100m"), 90.0), 60.17, 24.94);
+  std::vector<double> with_rmc, without_rmc;
+  for (std::uint64_t seed = 141; seed <= 146; ++seed) {
+    const auto dir = testing::fresh_dir("eskf_rmc_" + std::to_string(seed));
+    bench::simulate_to_dir(scenario, seed, dir / "rec");
+    const auto recording = dir / "rec" / "recording", gga_only = dir / "gga_only";
+    std::filesystem::copy(recording, gga_only);
+    std::ifstream in(recording / "gnss.nmea", std::ios::binary);
+    std::ofstream out(gga_only / "gnss.nmea", std::ios::binary | std::ios::trunc);
+    for (std::string line; std::getline(in, line);)
+      if (line.find("RMC") == std::string::npos) out << line << '\n';
+    out.close();
+    for (const auto& [rec, scores] : {std::pair{recording, &with_rmc}, std::pair{gga_only, &without_rmc}}) {
+      const auto est = dir / ("est_" + rec.filename().string());
+      bench::estimate_dir("eskf", rec, est);
+      scores->push_back(metric(bench::score_estimate(dir / "rec" / "answer", est), TrackKind::kCausal, "max_error_m"));
+    }
+  }
+  EXPECT_LT(median(with_rmc), 0.9 * median(without_rmc)) << "with RMC " << median(with_rmc) << " m, without " << median(without_rmc) << " m";
 }
 
 // What the filter knew at time t does not depend on anything recorded after it: the log
