@@ -55,6 +55,9 @@ struct TriadDatasheet {
   // how far the triad's axes may sit off the board's, 1 sigma (rad): the datasheet's cross-axis
   // sensitivity; 0 = not stated. No measurement on a board that is not turned over sees it.
   double misalignment_sigma_rad = 0.0;
+  // how well the user knows the sensitivity above, 1 sigma relative (1): the datasheet's
+  // tolerance, or a rough derivation's uncertainty; 0 = not stated
+  double scale_sigma = 0.0;
   // the SI value of one unit of the sensitivity: 9.80665 m/s^2 (g), pi/180 rad/s (deg/s),
   // 1 uT (uT); not in the file: BoardDatasheet sets it per triad
   double si_per_unit = 1.0;
@@ -76,6 +79,7 @@ struct TriadDatasheet {
     v("temp_cal_counts", temp_cal_counts, "seed eq 4.7 calibration temperature (counts)");
     v("range", range, "measurement range +- (g, deg/s or uT)", 0.0, 1e9);
     v("zero_sigma_counts", zero_sigma_counts, "how well the zero is known, 1 sigma (counts); 0 = not stated", 0.0, 1e9);
+    v("scale_sigma", scale_sigma, "how well the sensitivity is known, 1 sigma relative (1); 0 = not stated", 0.0, 1.0);
     v("misalignment_sigma_rad", misalignment_sigma_rad, "the axes' misalignment to the board's, 1 sigma (rad): the cross-axis sensitivity; 0 = not stated", 0.0, 1.0);
   }
 };

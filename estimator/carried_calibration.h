@@ -23,6 +23,9 @@ struct CarriedCalibration {
   CarriedValue3 gyro_bias_rads;      // against the datasheet zero (rad/s)
   CarriedValue3 gyro_scale_error;    // (1)
   CarriedValue3 mag_hard_iron_uT;    // against the datasheet zero (uT)
+  // the magnetometer's sensitivity error per axis against the datasheet's (1); files written
+  // before it was learned lack it: then it is not carried (sigma 0)
+  CarriedValue3 mag_scale_error;
   double step_length_m = 0.0, step_length_sigma_m = 0.0;  // 0: not learned (no walk)
   int recordings = 1;                // how many recordings it has been carried through (1)
 };

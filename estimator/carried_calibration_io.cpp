@@ -53,6 +53,7 @@ void write_carried_calibration(const std::filesystem::path& path, const CarriedC
                                     {"gyro_bias_rads", triple(c.gyro_bias_rads)},
                                     {"gyro_scale_error", triple(c.gyro_scale_error)},
                                     {"mag_hard_iron_uT", triple(c.mag_hard_iron_uT)},
+                                    {"mag_scale_error", triple(c.mag_scale_error)},
                                     {"step_length_m", c.step_length_m},
                                     {"step_length_sigma_m", c.step_length_sigma_m}};
   write_file_atomic(path, j.dump(2) + "\n");
@@ -71,6 +72,7 @@ CarriedCalibration read_carried_calibration(const std::filesystem::path& path) {
   c.gyro_bias_rads = read_triple(j, "gyro_bias_rads", file);
   c.gyro_scale_error = read_triple(j, "gyro_scale_error", file);
   c.mag_hard_iron_uT = read_triple(j, "mag_hard_iron_uT", file);
+  if (j.contains("mag_scale_error")) c.mag_scale_error = read_triple(j, "mag_scale_error", file);
   c.step_length_m = read_number(j, "step_length_m", file, 0.0, 3.0);
   c.step_length_sigma_m = read_number(j, "step_length_sigma_m", file, 0.0, 3.0);
   return c;

@@ -35,7 +35,10 @@ void start_from_carried(const CarriedCalibration& c, const EskfOptions& o, const
   take(c.accel_bias_mps2, kBa, o.carry_bias_forgetting * zero_sigma_si(sheet.accel, o.accel_bias_sigma_mps2), x.ba_b);
   take(c.accel_scale_error, kKa, o.carry_scale_forgetting, x.ka_b);
   take(c.gyro_scale_error, kKg, o.carry_scale_forgetting, x.kg_b);
-  if (o.mag_model == MagModel::kVector) take(c.mag_hard_iron_uT, kMag, o.carry_hard_iron_forgetting_uT, x.hard_iron_b_uT);
+  if (o.mag_model == MagModel::kVector) {
+    take(c.mag_hard_iron_uT, kMag, o.carry_hard_iron_forgetting_uT, x.hard_iron_b_uT);
+    if (c.mag_scale_error.sigma.minCoeff() > 0) take(c.mag_scale_error, kMagScale, o.carry_scale_forgetting, x.mag_scale_b);
+  }
   if (c.step_length_m > 0) {
     x.step_length_m = c.step_length_m;
     P(kStep, kStep) = c.step_length_sigma_m * c.step_length_sigma_m + o.carry_step_forgetting_m * o.carry_step_forgetting_m;
@@ -55,6 +58,7 @@ CarriedCalibration carried_out(const Epoch& last, const std::string& board, int 
   c.gyro_bias_rads = triple(last.x.bg_b, kBg);
   c.gyro_scale_error = triple(last.x.kg_b, kKg);
   c.mag_hard_iron_uT = triple(last.x.hard_iron_b_uT, kMag);
+  c.mag_scale_error = triple(last.x.mag_scale_b, kMagScale);
   if (walked) c.step_length_m = last.x.step_length_m, c.step_length_sigma_m = std::sqrt(P(kStep, kStep));
   return c;
 }
@@ -74,9 +78,13 @@ Estimate Eskf::finish() {
   const std::size_t static_n = static_start_samples(rows.size(), session_.duration_s, options_.static_start_s, "eskf");
   const Readings readings = board_readings(sheet_, rows);
   StaticStart at_rest = static_start(readings, static_n, dt, sheet_);
-  // a hard iron carried from an earlier recording is known: the start heading reads the field without it
+  // a hard iron (and sensitivity) carried from an earlier recording is known: the start
+  // heading reads the field without it
   const bool carried_hard_iron = carried_ && options_.mag_model == MagModel::kVector;
-  if (carried_hard_iron) at_rest.b_b -= carried_->mag_hard_iron_uT.value;
+  if (carried_hard_iron) {
+    at_rest.b_b -= carried_->mag_hard_iron_uT.value;
+    if (carried_->mag_scale_error.sigma.minCoeff() > 0) at_rest.b_b = at_rest.b_b.cwiseQuotient(Vec3::Ones() + carried_->mag_scale_error.value);
+  }
   const double gravity = session_.has_origin ? normal_gravity_mps2(session_.origin_lat_deg, session_.origin_height_m) : kStandardGravity_mps2;
 
   NominalState x0;
@@ -93,6 +101,7 @@ Estimate Eskf::finish() {
   q.gyro_bias_walk = options_.gyro_bias_walk_dps * kRadPerDeg;
   q.scale_walk_per_rts = options_.scale_walk_per_rts;
   q.step_length_walk = options_.step_length_walk;
+  q.mag_scale_walk_per_rts = options_.mag_model == MagModel::kVector ? options_.mag_scale_walk_per_rts : 0.0;
   q.gnss_error_sigma_h_m = options_.gnss_correlated_sigma_h_m;
   q.gnss_error_sigma_v_m = options_.gnss_correlated_sigma_v_m;
   q.gnss_error_time_s = options_.gnss_correlation_s;

@@ -70,7 +70,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
   // again would make the heading overconfident
   const bool same_place = still && t_s > o_.static_start_s && !o_.mag_while_still;
   if (o_.use_magnetometer && mag_due && !same_place) {
-    const Vec3 b_earth = r_.b_b[k] - x_.hard_iron_b_uT;
+    const Vec3 b_earth = earth_field_b(x_, r_.b_b[k]);
     const FieldTest test = test_field(x_, b_earth, field_.field_n_uT);
     // while the hard iron is uncertain, so is the earth field's norm and dip the board sees
     const double slack = 2.0 * std::sqrt(P_.block<3, 3>(kMag, kMag).trace()) / field_.field_n_uT.norm();

@@ -60,6 +60,8 @@ struct EskfOptions {
   MagModel mag_model = MagModel::kVector;  // the field and the hard iron, or the heading only
   double mag_heading_sigma_deg = 3.0;    // the heading's 1-sigma (deg): calibration and soft iron, not noise
   double mag_field_sigma_uT = 1.5;       // the vector's 1-sigma per axis (uT): soft iron and scale, not noise
+  double mag_scale_sigma = 0.05;         // prior 1-sigma of the magnetometer's sensitivity error per axis, where the datasheet states no scale_sigma (1)
+  double mag_scale_walk_per_rts = 1e-3;  // its random walk (1/sqrt(s)): the AMR's -2700 ppm/degC as the board warms or cools
   double mag_hard_iron_sigma_uT = 5.0;   // prior 1-sigma of the hard iron, where the datasheet states no zero_sigma_counts (uT)
   int mag_iterations = 3;                // Gauss-Newton steps of the magnetometer's update (1): 1 = the plain EKF
   double mag_norm_tolerance = 0.08;      // |b| within this fraction of the model's |B| (1)
@@ -131,6 +133,8 @@ struct EskfOptions {
     v("mag_heading_sigma_deg", mag_heading_sigma_deg, "1-sigma of the magnetometer heading (deg)", 0.01, 180.0);
     v("mag_field_sigma_uT", mag_field_sigma_uT, "1-sigma of the magnetometer vector per axis (uT)", 0.001, 1000.0);
     v("mag_iterations", mag_iterations, "Gauss-Newton steps of the magnetometer update; 1 = the plain EKF (1)", 1, 20);
+    v("mag_scale_sigma", mag_scale_sigma, "prior 1-sigma of the magnetometer's sensitivity error per axis (1)", 1e-6, 1.0);
+    v("mag_scale_walk_per_rts", mag_scale_walk_per_rts, "random walk of the magnetometer's sensitivity error (1/sqrt(s))", 0.0, 1.0);
     v("mag_hard_iron_sigma_uT", mag_hard_iron_sigma_uT, "prior 1-sigma of the magnetometer hard iron (uT)", 0.0, 1000.0);
     v("mag_norm_tolerance", mag_norm_tolerance, "|b| within this fraction of the model's |B| (1)", 0.0, 10.0);
     v("mag_dip_tolerance_deg", mag_dip_tolerance_deg, "dip within this of the model's (deg)", 0.0, 180.0);

@@ -99,12 +99,17 @@ Eigen::RowVector3d start_heading_gradient(const StaticStart& s) {
 // first turn).
 void correlate_start_heading(ErrorCov& P, const StaticStart& s, double heading_sigma_rad) {
   const Eigen::RowVector3d g = start_heading_gradient(s);
-  const Mat3 P_hard_iron = P.block<3, 3>(kMag, kMag);
+  // a sensitivity error d_s reads like a hard iron d_s * b: the heading turns by g (d_s * b)
+  const Eigen::RowVector3d g_scale = g.cwiseProduct(s.b_b.transpose());
+  const Mat3 P_hard_iron = P.block<3, 3>(kMag, kMag), P_scale = P.block<3, 3>(kMagScale, kMagScale);
   P.row(kTh + 2).setZero();
   P.col(kTh + 2).setZero();
-  P(kTh + 2, kTh + 2) = heading_sigma_rad * heading_sigma_rad + (g * P_hard_iron * g.transpose())(0, 0);
+  P(kTh + 2, kTh + 2) = heading_sigma_rad * heading_sigma_rad + (g * P_hard_iron * g.transpose())(0, 0) +
+                        (g_scale * P_scale * g_scale.transpose())(0, 0);
   P.block<1, 3>(kTh + 2, kMag) = g * P_hard_iron;
   P.block<3, 1>(kMag, kTh + 2) = P.block<1, 3>(kTh + 2, kMag).transpose();
+  P.block<1, 3>(kTh + 2, kMagScale) = g_scale * P_scale;
+  P.block<3, 1>(kMagScale, kTh + 2) = P.block<1, 3>(kTh + 2, kMagScale).transpose();
 }
 
 ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const BoardDatasheet& sheet) {
@@ -126,6 +131,7 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   // the heading-only model estimates no hard iron: its heading prior is the heading sigma alone
   if (o.mag_model == MagModel::kVector) {
     set(kMag, 3, zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT));
+    set(kMagScale, 3, sheet.mag.scale_sigma > 0 ? sheet.mag.scale_sigma : o.mag_scale_sigma);
     correlate_start_heading(P, s, o.initial_heading_sigma_deg * kRadPerDeg);
   }
   return P;

@@ -26,6 +26,7 @@ NominalState inject(const NominalState& x, const ErrorVec& dx) {
   out.step_length_m += dx[kStep];
   out.gnss_error_n += dx.segment<3>(kGnss);
   out.hard_iron_b_uT += dx.segment<3>(kMag);
+  out.mag_scale_b += dx.segment<3>(kMagScale);
   return out;
 }
 
@@ -42,6 +43,7 @@ ErrorVec difference(const NominalState& a, const NominalState& b) {
   d[kStep] = a.step_length_m - b.step_length_m;
   d.segment<3>(kGnss) = a.gnss_error_n - b.gnss_error_n;
   d.segment<3>(kMag) = a.hard_iron_b_uT - b.hard_iron_b_uT;
+  d.segment<3>(kMagScale) = a.mag_scale_b - b.mag_scale_b;
   return d;
 }
 

@@ -12,15 +12,15 @@
 // Error convention (true = nominal (+) error): p = p^ + dp, v = v^ + dv,
 // q_nb = Exp(dtheta) * q^_nb (dtheta in n: a rotation of the navigation frame's estimate),
 // biases, scales, the step length, the GNSS receiver's slowly varying position error and the
-// magnetometer's hard iron add.
+// magnetometer's hard iron and sensitivity errors add.
 #include <Eigen/Core>
 
 #include "common/frames.h"
 
 namespace navbench::estimator::ins {
 
-constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12, kKa = 15, kKg = 18, kStep = 21, kGnss = 22, kMag = 25;
-constexpr int kStates = 28;
+constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12, kKa = 15, kKg = 18, kStep = 21, kGnss = 22, kMag = 25, kMagScale = 28;
+constexpr int kStates = 31;
 using ErrorVec = Eigen::Matrix<double, kStates, 1>;
 using ErrorCov = Eigen::Matrix<double, kStates, kStates>;
 
@@ -39,7 +39,16 @@ struct NominalState {
   // the magnetometer's hard iron against the datasheet zero: the board's own magnetised steel
   // and currents, a field that turns with the board, board axes (uT)
   Vec3 hard_iron_b_uT = Vec3::Zero();
+  // the magnetometer's sensitivity error per axis against the datasheet's (1): a part's
+  // tolerance and its temperature coefficient; turning with the board, it reads as a hard iron
+  // that changes with the heading (on the seed's board up to 8 %: 1.7 uT of the 21 uT field)
+  Vec3 mag_scale_b = Vec3::Zero();
 };
+
+// The earth field the magnetometer saw: its reading less the hard iron, over its sensitivity.
+inline Vec3 earth_field_b(const NominalState& x, const Vec3& b_meas_b) {
+  return (b_meas_b - x.hard_iron_b_uT).cwiseQuotient(Vec3::Ones() + x.mag_scale_b);
+}
 
 Mat3 skew(const Vec3& v);
 Quat rotation_from_vector(const Vec3& rotation_vector_rad);  // Exp: axis * angle -> quaternion

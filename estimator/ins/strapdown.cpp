@@ -67,6 +67,7 @@ void add_process_noise(const ProcessNoise& q, double dt_s, ErrorCov& Q) {
   add(kKa, 3, q.scale_walk_per_rts);
   add(kKg, 3, q.scale_walk_per_rts);
   add(kStep, 1, q.step_length_walk);
+  add(kMagScale, 3, q.mag_scale_walk_per_rts);
   // a Gauss-Markov process keeps its variance: 2 sigma^2 / tau per second
   const double rate = std::sqrt(2.0 / q.gnss_error_time_s);
   add(kGnss, 2, q.gnss_error_sigma_h_m * rate);

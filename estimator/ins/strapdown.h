@@ -34,6 +34,7 @@ struct ProcessNoise {
   double gyro_bias_walk = 0.0;           // (rad/s^2/sqrt(Hz))
   double scale_walk_per_rts = 0.0;       // scale errors (1/sqrt(s))
   double step_length_walk = 0.0;         // (m/sqrt(s))
+  double mag_scale_walk_per_rts = 0.0;   // the magnetometer's sensitivity errors (1/sqrt(s))
   double gnss_error_sigma_h_m = 0.0;     // steady 1-sigma of the receiver's correlated error (m)
   double gnss_error_sigma_v_m = 0.0;
   double gnss_error_time_s = 1.0;        // its correlation time (s)

@@ -46,6 +46,7 @@ datasheet:
     temp_cal_counts: 0
     range: 400                 # +-4 gauss in uT
     zero_sigma_counts: 342     # 5 uT: an uncalibrated board's own hard iron (class, phone-like)
+    scale_sigma: 0.02          # sensitivity tolerance and the board's soft iron, uncalibrated (class)
 
 errors:
   accel:

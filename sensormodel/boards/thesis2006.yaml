@@ -44,6 +44,7 @@ datasheet:
     temp_cal_counts: 2261.0136
     range: 600                               # +-6 gauss (datasheet)
     zero_sigma_counts: 4                     # Table 4.3's min/max calibration of this board
+    scale_sigma: 0.05                        # the sensitivity above is derived from one reading (rough); the HMC1053's own tolerance and tempco on top
 
 # The board's true imperfections, drawn per run; only the sensor model and the answer key
 # see them.

@@ -3,6 +3,7 @@
 // right (made here from the answer key, as a test may) brings the estimate's calibration
 // errors down against starting from the datasheet.
 #include <cmath>
+#include <fstream>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -24,6 +25,7 @@ TEST(CarriedCalibration, FileRoundTrips) {
   c.accel_bias_mps2 = {{0.1, -0.2, 0.3}, {0.01, 0.02, 0.03}};
   c.gyro_scale_error = {{0.01, 0.02, -0.03}, {0.001, 0.002, 0.003}};
   c.mag_hard_iron_uT = {{1, 2, 3}, {0.5, 0.5, 0.5}};
+  c.mag_scale_error = {{0.07, -0.08, 0.01}, {0.01, 0.01, 0.02}};
   c.step_length_m = 0.71;
   c.step_length_sigma_m = 0.02;
   write_carried_calibration(dir / "c.json", c);
@@ -33,7 +35,14 @@ TEST(CarriedCalibration, FileRoundTrips) {
   EXPECT_EQ(back.accel_bias_mps2.value, c.accel_bias_mps2.value);
   EXPECT_EQ(back.gyro_scale_error.sigma, c.gyro_scale_error.sigma);
   EXPECT_EQ(back.mag_hard_iron_uT.value, c.mag_hard_iron_uT.value);
+  EXPECT_EQ(back.mag_scale_error.value, c.mag_scale_error.value);
+  EXPECT_EQ(back.mag_scale_error.sigma, c.mag_scale_error.sigma);
   EXPECT_DOUBLE_EQ(back.step_length_m, 0.71);
+  // a file from before the magnetometer's sensitivity was learned still reads: it is not carried
+  auto j = nlohmann::json::parse(testing::read_file(dir / "c.json"));
+  j.erase("mag_scale_error");
+  std::ofstream(dir / "old.json") << j.dump();
+  EXPECT_EQ(read_carried_calibration(dir / "old.json").mag_scale_error.sigma, Vec3::Zero());
 }
 
 TEST(CarriedCalibration, BadFieldIsNamed) {

@@ -48,7 +48,7 @@ TEST(EskfStart, HeadingGradientMatchesTheNumericalOne) {
 
 // The start heading and the hard iron start correlated: a filter told the hard iron exactly
 // would know the heading to its own sigma, the correlation being (nearly) one otherwise.
-TEST(EskfStart, StartHeadingAndHardIronPriorsAreCorrelatedThroughTheGradient) {
+TEST(EskfStart, StartHeadingHardIronAndSensitivityPriorsAreCorrelatedThroughTheGradient) {
   BoardDatasheet sheet = load_board_datasheet_by_name("modern-mems");
   EskfOptions o;
   const StaticStart s = tilted_start(Vec3(20.0, 3.0, -43.0));
@@ -57,15 +57,19 @@ TEST(EskfStart, StartHeadingAndHardIronPriorsAreCorrelatedThroughTheGradient) {
   ASSERT_NEAR(hard_iron, 5.0, 0.01);
   const Eigen::RowVector3d g = start_heading_gradient(s);
   EXPECT_NEAR(P(kTh + 2, kMag), g[0] * hard_iron * hard_iron, 1e-12);
-  // conditioned on the hard iron, the heading variance is the heading sigma's alone
-  const Eigen::Matrix<double, 4, 4> block = [&] {
-    Eigen::Matrix<double, 4, 4> m;
-    const int at[4] = {kTh + 2, kMag, kMag + 1, kMag + 2};
-    for (int r = 0; r < 4; ++r)
-      for (int c = 0; c < 4; ++c) m(r, c) = P(at[r], at[c]);
+  // a sensitivity error reads as a hard iron of its size times the field on that axis
+  ASSERT_DOUBLE_EQ(sheet.mag.scale_sigma, 0.02);  // the datasheet states it: the option is the fallback
+  EXPECT_NEAR(P(kTh + 2, kMagScale + 2), g[2] * s.b_b.z() * 0.02 * 0.02, 1e-12);
+  // conditioned on the hard iron and the sensitivities, the heading variance is the heading sigma's alone
+  constexpr int n = 7;
+  const Eigen::Matrix<double, n, n> block = [&] {
+    Eigen::Matrix<double, n, n> m;
+    const int at[n] = {kTh + 2, kMag, kMag + 1, kMag + 2, kMagScale, kMagScale + 1, kMagScale + 2};
+    for (int r = 0; r < n; ++r)
+      for (int c = 0; c < n; ++c) m(r, c) = P(at[r], at[c]);
     return m;
   }();
-  const double conditioned = block(0, 0) - block.block<1, 3>(0, 1) * block.block<3, 3>(1, 1).inverse() * block.block<3, 1>(1, 0);
+  const double conditioned = block(0, 0) - block.block<1, n - 1>(0, 1) * block.block<n - 1, n - 1>(1, 1).inverse() * block.block<n - 1, 1>(1, 0);
   EXPECT_NEAR(std::sqrt(conditioned), o.initial_heading_sigma_deg * std::numbers::pi / 180.0, 1e-9);
   // and the prior is a covariance
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<ErrorCov>(P).eigenvalues().minCoeff(), 0.0);

@@ -31,6 +31,7 @@ NominalState busy_state() {
   x.step_length_m = 0.72;
   x.gnss_error_n = {0.8, -1.2, 2.0};
   x.hard_iron_b_uT = {3.0, -2.0, 1.0};
+  x.mag_scale_b = {0.04, -0.03, 0.02};
   return x;
 }
 
@@ -105,8 +106,9 @@ TEST(FusionModels, WheeledNoiseGrowsWithTheSpeed) {
 TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
   NominalState x = busy_state();
   const Vec3 field_n(1.3, 21.5, -43.3);
-  const Vec3 b_meas = x.q_nb.conjugate() * field_n + x.hard_iron_b_uT;
+  const Vec3 b_meas = (Vec3::Ones() + x.mag_scale_b).cwiseProduct(x.q_nb.conjugate() * field_n) + x.hard_iron_b_uT;
   EXPECT_LT(mag_field_measurement(x, b_meas, field_n, 1.0).residual.norm(), 1e-12);
+  EXPECT_LT((earth_field_b(x, b_meas) - x.q_nb.conjugate() * field_n).norm(), 1e-12);
   const Vec3 b_earth = x.q_nb.conjugate() * field_n;
   EXPECT_NEAR(mag_heading_measurement(x, b_earth, std::atan2(field_n.y(), field_n.x()), 0.05).residual[0], 0.0, 1e-12);
   const Vec3 f_rest = (Vec3::Ones() + x.ka_b).cwiseProduct(x.q_nb.conjugate() * Vec3(0, 0, 9.806)) + x.ba_b;
