@@ -82,8 +82,10 @@ Estimate Eskf::finish() {
   // heading reads the field without it
   const bool carried_hard_iron = carried_ && options_.mag_model == MagModel::kVector;
   if (carried_hard_iron) {
-    at_rest.b_b -= carried_->mag_hard_iron_uT.value;
-    if (carried_->mag_scale_error.sigma.minCoeff() > 0) at_rest.b_b = at_rest.b_b.cwiseQuotient(Vec3::Ones() + carried_->mag_scale_error.value);
+    NominalState carried_mag;
+    carried_mag.hard_iron_b_uT = carried_->mag_hard_iron_uT.value;
+    carried_mag.mag_scale_b = carried_->mag_scale_error.value;  // zero where the file had none
+    at_rest.b_b = earth_field_b(carried_mag, at_rest.b_b);
   }
   const double gravity = session_.has_origin ? normal_gravity_mps2(session_.origin_lat_deg, session_.origin_height_m) : kStandardGravity_mps2;
 
