@@ -50,6 +50,7 @@ add_library(navbench_estimator
   ins/position_fusion.cpp
   ins/rts_smoother.cpp
   ins/step_fusion.cpp
+  ins/stride_fusion.cpp
   ins/strapdown.cpp
   ins/tilt_fusion.cpp
   ins/zero_motion_fusion.cpp)

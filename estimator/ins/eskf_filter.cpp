@@ -23,11 +23,38 @@ constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 bool ForwardFilter::fuse(const Measurement& m, double gate_nis) {
   const UpdateResult u = kalman_update(x_, P_, m, gate_nis);
-  if (u.accepted) correction_ += u.correction;
+  corrected(u);
   return u.accepted;
 }
 
-void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step) {
+void ForwardFilter::corrected(const UpdateResult& u) {
+  if (!u.accepted) return;
+  correction_ += u.correction;
+  motion_.correct(u.correction.segment<3>(kV));
+}
+
+void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
+  // along the board's x: a walker holding it along the way it walks does not move sideways
+  // beyond the gait's sway. Fused as a stride mean, this one lost the heading the sway's
+  // instants carry (docs/ins.md): it stays instant by instant
+  if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
+  if (o_.walker_vertical_sigma_mps > 0) {
+    if (o_.walker_vertical_over_stride) {
+      const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : o_.walker_stride_s;
+      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s_)));
+      fuse(stride_vertical_measurement(motion_, std::min(n, motion_.capacity()), o_.walker_vertical_sigma_mps), 0.0);
+    } else {
+      fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
+    }
+  }
+  // the speed says nothing of the direction: only once the filter's own velocity has one
+  // (twice its uncertainty) is a step taken, and one that disagrees too much is not
+  const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
+  if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma)
+    fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+}
+
+void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz) {
   const double t_s = static_cast<double>(k) * dt_s_;
   if (o_.dead_reckoning && t_s > o_.static_start_s) return;
   const std::size_t half = static_cast<std::size_t>(std::max(1.0, 0.25 / dt_s_));
@@ -51,18 +78,8 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     if (o_.wheeled_grade_sigma > 0)
       fuse(level_motion_measurement(x_, speed_scaled_sigma_mps(x_, o_.wheeled_grade_sigma, o_.wheeled_suspension_sigma_mps)), 0.0);
   } else if (is_pedestrian(carrier_)) {
-    // a walker moves along the board's x and, on level ground, not up. Known defect: fused
-    // every epoch these damp the gait's own sway and bob, and through their correlation with
-    // the accelerometer's scale errors the filter learns scales that shrink the gait (the y
-    // scale reaches 10-20 % over the 12-minute sports-field walk; docs/ins.md). A stride
-    // model on cloned positions avoids that but scored worse on position so far.
-    if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
-    if (o_.walker_vertical_sigma_mps > 0) fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
-    // the speed says nothing of the direction: only once the filter's own velocity has one
-    // (twice its uncertainty) is a step taken, and one that disagrees too much is not
-    const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
-    if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma)
-      fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+    // a walker moves along the board's x and, on level ground, not up, at its steps' speed
+    fuse_walker(step, cadence_hz);
   }
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the
@@ -102,6 +119,7 @@ void ForwardFilter::resume(const FilterCursor& c) {
   P_ = c.P;
   last_mag_ = c.last_mag;
   mag_started_ = c.mag_started;
+  motion_ = c.motion.capacity() == motion_capacity_ ? c.motion : RecentMotion(motion_capacity_);
 }
 
 void ForwardFilter::checkpoint(FilterCursor& c) const {
@@ -109,6 +127,7 @@ void ForwardFilter::checkpoint(FilterCursor& c) const {
   c.P = P_;
   c.last_mag = last_mag_;
   c.mag_started = mag_started_;
+  c.motion = motion_;
 }
 
 Epoch ForwardFilter::next_epoch(FilterCursor& c) {
@@ -123,6 +142,7 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       add_process_noise(in_.q, dt_s_, Q);
       propagate_nominal(x_, r_.imu[k - 1], r_.imu[k], dt_s_, g_n_);
     }
+    motion_.push(x_.v_n);
     while (c.next_step < in_.steps.size() && in_.steps[c.next_step].sample <= k) pending_step = &in_.steps[c.next_step++];
     const bool fix_due = c.next_fix < in_.fixes.size() && in_.fixes[c.next_fix].sample <= k;
     if (!(k == 0 || fix_due || k - c.last_epoch >= epoch_samples_ || k + 1 == n)) continue;
@@ -139,7 +159,8 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       // taken untested when the position had to be
       if (e.has_velocity) fuse(gnss_velocity_measurement(x_, e.v_en_mps, e.velocity_sigma_mps), test ? gate2_ : 0.0);
     }
-    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.still[k], pending_step);
+    const double cadence_hz = c.next_step > 0 ? in_.steps[c.next_step - 1].cadence_hz : 0.0;
+    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.still[k], pending_step, cadence_hz);
     Epoch epoch;
     epoch.sample = k;
     epoch.x = x_;

@@ -15,6 +15,7 @@
 #include "estimator/ins/kalman_update.h"
 #include "estimator/ins/motion_detectors.h"
 #include "estimator/ins/rts_smoother.h"
+#include "estimator/ins/stride_fusion.h"
 #include "common/sample_clock.h"
 
 namespace navbench::estimator::ins {
@@ -52,6 +53,7 @@ struct FilterCursor {
   std::size_t next_fix = 0, next_step = 0, last_epoch = 0, last_mag = 0;
   int rejected_fixes = 0;
   bool mag_started = false;
+  RecentMotion motion;  // the last stride's velocities (stride_fusion.h)
 };
 
 class ForwardFilter {
@@ -60,7 +62,8 @@ class ForwardFilter {
                 Carrier carrier, std::size_t static_n, const FilterInputs& in)
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
         static_n_(static_n), in_(in), epoch_samples_(static_cast<std::size_t>(std::max(1.0, std::round(o.epoch_s / dt_s)))),
-        gate2_(chi_square_quantile(2, o.gate_probability)), gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)) {}
+        gate2_(chi_square_quantile(2, o.gate_probability)), gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)),
+        motion_capacity_(static_cast<std::size_t>(std::ceil(kLongestStride_s / dt_s)) + 1) {}
 
   static FilterCursor start(const NominalState& x, const ErrorCov& P);
   bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
@@ -84,14 +87,17 @@ class ForwardFilter {
   Epoch next_epoch(FilterCursor& c);
   // still: at rest (the detector's verdict, or the user's static start); detector_still: the
   // detector's own, which the zero-rate update needs (a hand that stands still still turns)
-  void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step);
+  // cadence_hz: the last step's (0 before the first)
+  void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz);
+  void fuse_walker(const Step* step, double cadence_hz);
   bool fuse(const Measurement& m, double gate_nis);
+  void corrected(const UpdateResult& u);
   template <class Model>
   bool fuse_iterated(const Model& model, double gate_nis) {
     // relinearising pays only while the heading is still uncertain (a hard iron being learned)
     const bool uncertain = P_(kTh + 2, kTh + 2) > std::pow(5.0 * 3.14159265358979323846 / 180.0, 2);
     const UpdateResult u = iterated_kalman_update(x_, P_, model, gate_nis, uncertain ? o_.mag_iterations : 1);
-    if (u.accepted) correction_ += u.correction;
+    corrected(u);
     return u.accepted;
   }
 
@@ -112,6 +118,10 @@ class ForwardFilter {
   ErrorVec correction_ = ErrorVec::Zero();
   std::size_t last_mag_ = 0;
   bool mag_started_ = false;
+  // the slowest stride the window holds (s): two steps at 0.8 steps per second
+  static constexpr double kLongestStride_s = 2.5;
+  std::size_t motion_capacity_;
+  RecentMotion motion_;
 };
 
 }  // namespace navbench::estimator::ins

@@ -86,6 +86,11 @@ struct EskfOptions {
   // a walker on level ground has no mean vertical speed; this board's accelerometer cannot
   // hold the height by itself for a minute (0.01 m/s^2 of z bias: 18 m). 0 turns it off.
   double walker_vertical_sigma_mps = 0.3;  // (m/s)
+  // the vertical speed as its mean over the last stride, two steps at the step detector's
+  // cadence (stride_fusion.h); false: instant by instant, as before 2026-12-21, when the
+  // gait's bob taught the filter a z scale 35 % off
+  bool walker_vertical_over_stride = true;
+  double walker_stride_s = 1.1;  // the stride's duration until the first step gives a cadence (s)
   // what a calibration carried from an earlier recording (--calibration-in) loses on the way,
   // added to its variance: a new power-up moves the zeros by the datasheet's spread (times
   // this), while scales, the board's own hard iron and the user's step length barely change
@@ -147,7 +152,9 @@ struct EskfOptions {
     v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);
     v("wheeled_grade_sigma", wheeled_grade_sigma, "1-sigma of the slope of the ground under a wheeled carrier (1); 0: not used", 0.0, 1.0);
     v("walker_sideways_sigma_mps", walker_sideways_sigma_mps, "1-sigma of a walker's sideways speed (m/s)", 1e-4, 10.0);
-    v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero (m/s); 0: not used", 0.0, 10.0);
+    v("walker_vertical_over_stride", walker_vertical_over_stride, "fuse a walker's vertical speed as its mean over the last stride (true) or instant by instant (false)");
+    v("walker_stride_s", walker_stride_s, "the stride's duration until the first step gives a cadence (s)", 0.2, 2.5);
+    v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero, its mean over a stride with walker_vertical_over_stride (m/s); 0: not used", 0.0, 10.0);
     v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);
     v("carry_bias_forgetting", carry_bias_forgetting, "a carried accelerometer zero's variance grows by this times the datasheet's zero 1-sigma, squared (1)", 0.0, 100.0);
     v("carry_scale_forgetting", carry_scale_forgetting, "a carried scale error's 1-sigma grows by this, in quadrature (1)", 0.0, 1.0);

@@ -263,5 +263,34 @@ TEST(EskfScenario, BeatsDeadReckoningAndTheSeedsMethodOnTheCircle) {
   EXPECT_GT(max_error["dead-reckoning"], 10 * max_error["eskf"]);
 }
 
+// A walker's vertical speed fused as its stride mean (stride_fusion.h) leaves the gait's bob
+// out of the residual, so the accelerometer's z sensitivity is learned near its true value;
+// fused instant by instant, the bob teaches a scale that shrinks the gait. On the straight
+// walk, seeds 161-166 (not used to choose the model, which was compared on the standard
+// suite's 1-10 and then on 101-110): stride mean 0.2-2.9 % off, instant by instant 9.8-12.8 %
+// off. The board's own sensitivities spread by 2 % (1-sigma), so the first is held to that.
+TEST(EskfScenario, WalkersZSensitivityIsLearnedNearTheTruth) {
+  const bench::Scenario scenario = bench::load_scenario("walk_straight_100m");
+  const auto dir = testing::fresh_dir("eskf_walker_z_scale");
+  {
+    std::ofstream(dir / "instant.yaml") << "walker_vertical_over_stride: false\n";
+  }
+  std::vector<double> over_stride, instant;
+  for (std::uint64_t seed = 161; seed <= 163; ++seed) {
+    const auto sim = dir / std::to_string(seed);
+    bench::simulate_to_dir(scenario, seed, sim);
+    const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
+    auto z_error = [&](const std::filesystem::path& options, const char* name) {
+      bench::estimate_dir("eskf", dirs.recording, sim / name, options);
+      return std::abs(metric(bench::score_estimate(dirs.answer, sim / name), TrackKind::kSmoothed, "cal_accel_z_scale_err_pct"));
+    };
+    over_stride.push_back(z_error({}, "stride"));
+    instant.push_back(z_error(dir / "instant.yaml", "instant"));
+  }
+  EXPECT_LT(median(over_stride), 2.0);
+  EXPECT_GT(median(instant), 5.0);
+}
+
 }  // namespace
 }  // namespace navbench::estimator
+
