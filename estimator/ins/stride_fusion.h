@@ -26,11 +26,12 @@ class RecentMotion {
   void correct(const Vec3& dv_n);
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return ring_.size(); }
-  // the mean over the newest n samples (at most size(); at least one)
+  // the mean over the newest n samples (at most size(); zero when none is held)
   Vec3 mean_of_newest(std::size_t n) const;
 
  private:
   std::vector<Vec3> ring_;
+  Vec3 corrections_ = Vec3::Zero();  // the sum of every correction so far (m/s)
   std::size_t head_ = 0, size_ = 0;
 };
 
