@@ -8,6 +8,7 @@ add_library(navbench_bench
   metrics.cpp
   track_scoring.cpp
   pipeline.cpp
+  imu_pipeline.cpp
   scoreboard.cpp
   suite_runner.cpp
   progress_bar.cpp

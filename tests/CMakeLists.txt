@@ -61,6 +61,7 @@ navbench_test(test_bench
   bench/cli_test.cpp
   bench/metrics_test.cpp
   bench/pipeline_test.cpp
+  bench/imu_pipeline_test.cpp
   bench/gate_test.cpp
   bench/external_test.cpp
   bench/shard_test.cpp

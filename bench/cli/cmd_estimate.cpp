@@ -7,6 +7,8 @@
 #include <unistd.h>
 
 #include "bench/cli/commands.h"
+#include "bench/imu_pipeline.h"
+#include "common/error.h"
 #include "bench/pipeline.h"
 
 namespace navbench::cli {
@@ -36,7 +38,10 @@ void add_estimate(CLI::App& app, Action& action) {
   };
   auto opt = std::make_shared<Options>();
   CLI::App* sub = app.add_subcommand("estimate", "Run an estimator on a recording: estimate.csv, estimate.tum (and estimate_causal.* beside a smoothed track), estimate.json");
-  sub->add_option("--in", opt->in, "recording folder (board.log, recording.json, ...), or a simulation's output (its recording/ is used)")->required();
+  sub->add_option("--in", opt->in,
+                  "recording folder (board.log, recording.json, ...), or a simulation's output (its recording/ is used), or an imported "
+                  "recording (imu.csv and imu_session.json from `navbench import`, for the estimators of SI recordings)")
+      ->required();
   sub->add_option("--estimator", opt->estimator, "estimator name (navbench list estimators)")->required();
   sub->add_option("--out", opt->out, "output directory")->required();
   sub->add_option("--options", opt->options, "YAML file with the estimator's options");
@@ -45,6 +50,13 @@ void add_estimate(CLI::App& app, Action& action) {
   sub->add_option("--calibration-out", opt->calibration_out, "write the calibration this recording leaves, for the next one (eskf)");
   sub->callback([opt, &action] {
     action = [opt] {
+      if (const auto imported = bench::imu_recording_dir(opt->in)) {
+        if (!opt->calibration_in.empty() || !opt->calibration_out.empty())
+          throw InputError(imported->string(), 0, "--calibration-in/--calibration-out", "carried calibrations are for board logs (eskf)");
+        const auto r = bench::estimate_imu_dir(opt->estimator, *imported, opt->out, opt->options);
+        std::cout << fmt::format("{}: {} samples -> {} ({:.3f} s)\n", opt->estimator, r.samples, opt->out, r.wall_s);
+        return 0;
+      }
       const std::string in = bench::resolve_recording_dir(opt->in).string();
       const auto r = bench::estimate_dir(opt->estimator, in, opt->out, opt->options, terminal_progress(),
                                          {opt->calibration_in, opt->calibration_out});
