@@ -60,6 +60,21 @@ std::vector<double> eskf_medians(const bench::Scenario& scenario, std::uint64_t 
   return medians;
 }
 
+// One simulated seed, estimated with the defaults and with an options file: the smoothed
+// track's `name` metric for each, {defaults, with options}.
+std::pair<double, double> smoothed_metric_with_and_without(const bench::Scenario& scenario, std::uint64_t seed,
+                                                            const std::filesystem::path& dir, const std::filesystem::path& options,
+                                                            const std::string& name) {
+  const auto sim = dir / std::to_string(seed);
+  bench::simulate_to_dir(scenario, seed, sim);
+  const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
+  auto score = [&](const std::filesystem::path& file, const char* out) {
+    bench::estimate_dir("eskf", dirs.recording, sim / out, file);
+    return metric(bench::score_estimate(dirs.answer, sim / out), TrackKind::kSmoothed, name);
+  };
+  return {score({}, "defaults"), score(options, "options")};
+}
+
 // Issue 14 asks 0.4 m (median) on the seed's walk facing east, 0.5 m facing north. Over
 // seeds 1-20 the smoothed track reaches 0.50 m (the seed's best method 0.95 m); held here:
 // the median under 0.7 m at either heading, and below the seed's method on the same seeds.
@@ -233,15 +248,9 @@ TEST(EskfScenario, MagnetometerAtRestIsNotFusedAgainAndAgain) {
   }
   double moving_only = 0, at_rest_too = 0;
   for (std::uint64_t seed = 141; seed <= 146; ++seed) {
-    const auto sim = dir / std::to_string(seed);
-    bench::simulate_to_dir(scenario, seed, sim);
-    const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
-    auto nees = [&](const std::filesystem::path& options, const char* name) {
-      bench::estimate_dir("eskf", dirs.recording, sim / name, options);
-      return metric(bench::score_estimate(dirs.answer, sim / name), TrackKind::kSmoothed, "nees_attitude_mean");
-    };
-    moving_only += nees({}, "moving");
-    at_rest_too += nees(dir / "at_rest.yaml", "at_rest");
+    const auto [moving, at_rest] = smoothed_metric_with_and_without(scenario, seed, dir, dir / "at_rest.yaml", "nees_attitude_mean");
+    moving_only += moving;
+    at_rest_too += at_rest;
   }
   EXPECT_LT(moving_only, at_rest_too);
 }
@@ -277,15 +286,9 @@ TEST(EskfScenario, WalkersZSensitivityIsLearnedNearTheTruth) {
   }
   std::vector<double> over_stride, instant;
   for (std::uint64_t seed = 161; seed <= 163; ++seed) {
-    const auto sim = dir / std::to_string(seed);
-    bench::simulate_to_dir(scenario, seed, sim);
-    const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
-    auto z_error = [&](const std::filesystem::path& options, const char* name) {
-      bench::estimate_dir("eskf", dirs.recording, sim / name, options);
-      return std::abs(metric(bench::score_estimate(dirs.answer, sim / name), TrackKind::kSmoothed, "cal_accel_z_scale_err_pct"));
-    };
-    over_stride.push_back(z_error({}, "stride"));
-    instant.push_back(z_error(dir / "instant.yaml", "instant"));
+    const auto [stride, one_by_one] = smoothed_metric_with_and_without(scenario, seed, dir, dir / "instant.yaml", "cal_accel_z_scale_err_pct");
+    over_stride.push_back(std::abs(stride));
+    instant.push_back(std::abs(one_by_one));
   }
   EXPECT_LT(median(over_stride), 2.0);
   EXPECT_GT(median(instant), 5.0);
