@@ -26,6 +26,7 @@ std::vector<RoutePoint> tabulate(const std::vector<Piece>& pieces, double yaw, c
   table.reserve(static_cast<std::size_t>(total_m / kStep_m) + pieces.size() + 1);
   RoutePoint p{start, yaw, pieces.empty() ? 0.0 : pieces.front().kappa0, 0.0};
   for (const Piece& piece : pieces) {
+    if (!(piece.length_m > 0.0)) continue;  // a corner without clothoids: its transitions have no length
     const int steps = std::max(1, static_cast<int>(std::llround(piece.length_m / kStep_m)));
     const double h = piece.length_m / steps, rate = (piece.kappa1 - piece.kappa0) / piece.length_m;
     const bool straight = piece.kappa0 == 0.0 && piece.kappa1 == 0.0;
@@ -162,6 +163,7 @@ Route::Route(const RouteSpec& spec, const Vec3& start_n, double start_yaw_rad, d
   // the tabulation step is the piece's own (within 1e-4 of 1 cm): take the true length
   double length = 0;
   for (const Piece& p : pieces) length += p.length_m;
+  if (!(length > 0.0) || !std::isfinite(length)) throw InputError("route: its shape and sizes give no length to walk");
   if (length * laps_ > 1e5) throw InputError(fmt::format("route: {:.0f} km is longer than the 100 km the bench tabulates", length * laps_ / 1e3));
   table_ = tabulate(pieces, start_yaw_rad, start_n);
   lap_length_m_ = length;

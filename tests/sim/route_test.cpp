@@ -50,6 +50,26 @@ TEST(Route, RectangleClosesSpansTheFieldAndHasContinuousCurvature) {
   EXPECT_NEAR(route.at_distance(lap - 1e-6).heading_rad, 2 * kPi, 1e-6);
 }
 
+// Corners without clothoids (transition 0: plain arcs, the curvature jumps): still a closed
+// 100 m x 60 m lap, of the closed-form length 2 (L + W) - 8 r + 2 pi r. Found by the
+// scenario fuzzer: the transitions' zero lengths had made the table NaN.
+TEST(Route, RectangleWithPlainArcCornersClosesAtItsClosedFormLength) {
+  RouteSpec spec = rectangle();
+  spec.transition_m = 0.0;
+  const Route route(spec, Vec3::Zero(), 0.0, 2.0);
+  const double lap = route.length_m() / 3;
+  EXPECT_NEAR(lap, 2 * (100.0 + 60.0) - 8 * 3.0 + 2 * kPi * 3.0, 1e-3);  // the table's 1 cm steps
+  for (int k = 0; k <= 3; ++k) EXPECT_LT(route.at_distance(k * lap).p_n.norm(), 0.01) << k;
+  double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
+  for (double d = 0; d < lap; d += 0.05) {
+    const Vec3 p = route.at_distance(d).p_n;
+    min_x = std::min(min_x, p.x()), max_x = std::max(max_x, p.x());
+    min_y = std::min(min_y, p.y()), max_y = std::max(max_y, p.y());
+  }
+  EXPECT_NEAR(max_x - min_x, 100.0, 0.02);
+  EXPECT_NEAR(max_y - min_y, 60.0, 0.02);
+}
+
 // A circle: every point at the radius from the centre, heading along the tangent, and the
 // heading is the direction the position moves in.
 TEST(Route, CircleIsACircleAndHeadingIsTheTangent) {
