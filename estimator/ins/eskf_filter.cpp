@@ -142,7 +142,7 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       add_process_noise(in_.q, dt_s_, Q);
       propagate_nominal(x_, r_.imu[k - 1], r_.imu[k], dt_s_, g_n_);
     }
-    motion_.push(x_.v_n);
+    if (motion_capacity_ > 1) motion_.push(x_.v_n);  // only where the stride window is used
     while (c.next_step < in_.steps.size() && in_.steps[c.next_step].sample <= k) pending_step = &in_.steps[c.next_step++];
     const bool fix_due = c.next_fix < in_.fixes.size() && in_.fixes[c.next_fix].sample <= k;
     if (!(k == 0 || fix_due || k - c.last_epoch >= epoch_samples_ || k + 1 == n)) continue;

@@ -63,7 +63,7 @@ class ForwardFilter {
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
         static_n_(static_n), in_(in), epoch_samples_(static_cast<std::size_t>(std::max(1.0, std::round(o.epoch_s / dt_s)))),
         gate2_(chi_square_quantile(2, o.gate_probability)), gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)),
-        motion_capacity_(static_cast<std::size_t>(std::ceil(kLongestStride_s / dt_s)) + 1) {}
+        motion_capacity_(stride_window_capacity(o, carrier, dt_s)) {}
 
   static FilterCursor start(const NominalState& x, const ErrorCov& P);
   bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
@@ -120,6 +120,11 @@ class ForwardFilter {
   bool mag_started_ = false;
   // the slowest stride the window holds (s): two steps at 0.8 steps per second
   static constexpr double kLongestStride_s = 2.5;
+  // samples the stride window holds: none kept (one slot) for a carrier that does not use it
+  static std::size_t stride_window_capacity(const EskfOptions& o, Carrier carrier, double dt_s) {
+    const bool used = is_pedestrian(carrier) && o.walker_vertical_over_stride && o.walker_vertical_sigma_mps > 0;
+    return used ? static_cast<std::size_t>(std::ceil(kLongestStride_s / dt_s)) + 1 : 1;
+  }
   std::size_t motion_capacity_;
   RecentMotion motion_;
 };
