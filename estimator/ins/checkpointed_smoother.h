@@ -6,7 +6,8 @@
 // then goes back segment by segment, re-running each earlier one from its checkpoint. The
 // result is bit for bit that of one pass over all epochs; a recording that fits in one
 // segment runs the forward pass once, a longer one about twice. Each epoch is held for the
-// smoother in about 7 kB (its covariance and transition), so an hour at 10 Hz is 250 MB.
+// smoother in about 4 kB (its covariance and transition, compacted: rts_smoother.h), so an
+// hour at 10 Hz is 150 MB and fits in the default 256 MB segment.
 #include <cstddef>
 #include <optional>
 

@@ -46,7 +46,7 @@ void start_from_carried(const CarriedCalibration& c, const EskfOptions& o, const
 }
 
 CarriedCalibration carried_out(const Epoch& last, const std::string& board, int recordings, bool walked) {
-  const ErrorCov P = last.P.cast<double>();
+  const ErrorCov P = last.P.unpacked();
   const auto triple = [&P](const Vec3& v, int at) {
     return CarriedValue3{v, Vec3(std::sqrt(P(at, at)), std::sqrt(P(at + 1, at + 1)), std::sqrt(P(at + 2, at + 2)))};
   };

@@ -164,8 +164,8 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
     Epoch epoch;
     epoch.sample = k;
     epoch.x = x_;
-    epoch.P = P_.cast<float>();
-    epoch.Phi = Phi.cast<float>();
+    epoch.P = PackedCovarianceF(P_);
+    epoch.Phi = TransitionF(Phi);
     epoch.Q_diag = Q.diagonal();
     epoch.correction = correction_;
     c.k = k + 1;

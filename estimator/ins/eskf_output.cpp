@@ -26,7 +26,7 @@ Mat3 frame_covariance_rad2(const BoardDatasheet& sheet) {
 }
 
 TrackSample causal_sample(const Epoch& e, const SampleClock& clock, const Mat3& frame_rad2) {
-  const ErrorCov P = e.P.cast<double>();
+  const ErrorCov P = e.P.unpacked();
   return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), (P.block<3, 3>(kTh, kTh) + frame_rad2).eval()};
 }
 
@@ -37,7 +37,7 @@ TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const
 }
 
 Estimate with_calibration(Estimate estimate, const Epoch& last, const BoardDatasheet& sheet) {
-  const ErrorCov P = last.P.cast<double>();
+  const ErrorCov P = last.P.unpacked();
   estimate.calibration.accel = triad_calibration(sheet.accel, last.x.ba_b, last.x.ka_b, P, kBa, kKa);
   estimate.calibration.gyro = triad_calibration(sheet.gyro, last.x.bg_b, last.x.kg_b, P, kBg, kKg);
   return estimate;

@@ -10,22 +10,49 @@
 // error relative to the predicted nominal there is e_{j+1} + correction_{j+1}. Backwards:
 //   C_j = P_j Phi_{j+1}^T (Phi_{j+1} P_j Phi_{j+1}^T + Q_{j+1})^-1
 //   e_j = C_j (e_{j+1} + correction_{j+1}),  P^s_j = P_j + C_j (P^s_{j+1} - P^-_{j+1}) C_j^T.
-// Matrices are stored in single precision: with the nominal state about 7 kB an epoch, 250 MB
-// for an hour at 10 Hz; checkpointed_smoother.h bounds that for recordings of any length.
+// Matrices are stored in single precision and only as far as they are not known: the
+// covariance's lower triangle, the transition's dense rows and its diagonal below them. With
+// the nominal state that is about 3.8 kB an epoch, 140 MB for an hour at 10 Hz (8.5 kB before:
+// an hour no longer fits in one of checkpointed_smoother.h's 256 MB segments, and the filter
+// ran twice over it); checkpointed_smoother.h bounds it for recordings of any length.
+#include <array>
 #include <optional>
 #include <vector>
 
 #include "estimator/ins/nav_state.h"
+#include "estimator/ins/strapdown.h"
 
 namespace navbench::estimator::ins {
 
-using ErrorCovF = Eigen::Matrix<float, kStates, kStates>;
+// A symmetric covariance in single precision: its lower triangle, column by column.
+class PackedCovarianceF {
+ public:
+  PackedCovarianceF() { values_.fill(0.0f); }
+  explicit PackedCovarianceF(const ErrorCov& P);
+  ErrorCov unpacked() const;  // both triangles, from the lower one
+
+ private:
+  std::array<float, kStates * (kStates + 1) / 2> values_;
+};
+
+// A transition built by accumulate_transition in single precision: its dense first rows and
+// the diagonal of the rest (which has nothing off its diagonal; strapdown.h).
+class TransitionF {
+ public:
+  TransitionF() : TransitionF(ErrorCov::Identity()) {}
+  explicit TransitionF(const ErrorCov& Phi);
+  ErrorCov unpacked() const;
+
+ private:
+  Eigen::Matrix<float, kTransitionDenseRows, kStates> dense_;
+  Eigen::Matrix<float, kStates - kTransitionDenseRows, 1> diagonal_;
+};
 
 struct Epoch {
   std::size_t sample = 0;   // the IMU sample the epoch is at
   NominalState x;           // after the epoch's updates
-  ErrorCovF P;              // after them
-  ErrorCovF Phi;            // from the previous epoch to this one (identity at the first)
+  PackedCovarianceF P;      // after them
+  TransitionF Phi;          // from the previous epoch to this one (identity at the first)
   ErrorVec Q_diag = ErrorVec::Zero();  // process noise added since the previous epoch (diagonal)
   ErrorVec correction = ErrorVec::Zero();  // what this epoch's updates folded in
 };

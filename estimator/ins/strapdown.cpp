@@ -44,17 +44,23 @@ void accumulate_transition(const NominalState& x, const ImuReading& reading, dou
   Phi.block<3, 3>(kTh, kKg) -= dt_s * RDg * omega.asDiagonal();
 }
 
-ErrorCov propagate_covariance(const ErrorCov& Phi, const ErrorCov& P) {
-  constexpr int kDense = 9, kRest = kStates - kDense;
-  const Eigen::Matrix<double, kRest, 1> d = Phi.diagonal().tail<kRest>();
-  ErrorCov A;  // Phi P
+ErrorCov transition_times(const ErrorCov& Phi, const ErrorCov& P) {
+  constexpr int kDense = kTransitionDenseRows, kRest = kStates - kDense;
+  ErrorCov A;
   A.topRows<kDense>().noalias() = Phi.topRows<kDense>() * P;
-  A.bottomRows<kRest>() = d.asDiagonal() * P.bottomRows<kRest>();
-  ErrorCov B;  // A Phi^T
+  A.bottomRows<kRest>() = Phi.diagonal().tail<kRest>().asDiagonal() * P.bottomRows<kRest>();
+  return A;
+}
+
+ErrorCov times_transition_transposed(const ErrorCov& A, const ErrorCov& Phi) {
+  constexpr int kDense = kTransitionDenseRows, kRest = kStates - kDense;
+  ErrorCov B;
   B.leftCols<kDense>().noalias() = A * Phi.topRows<kDense>().transpose();
-  B.rightCols<kRest>() = A.rightCols<kRest>() * d.asDiagonal();
+  B.rightCols<kRest>() = A.rightCols<kRest>() * Phi.diagonal().tail<kRest>().asDiagonal();
   return B;
 }
+
+ErrorCov propagate_covariance(const ErrorCov& Phi, const ErrorCov& P) { return times_transition_transposed(transition_times(Phi, P), Phi); }
 
 void add_process_noise(const ProcessNoise& q, double dt_s, ErrorCov& Q) {
   const auto add = [&](int at, int n, double density) {

@@ -39,13 +39,19 @@ struct ProcessNoise {
   double gnss_error_sigma_v_m = 0.0;
   double gnss_error_time_s = 1.0;        // its correlation time (s)
 };
+// Transitions built by accumulate_transition change only the position, velocity and attitude
+// rows; every row below them stays an identity row (the GNSS error's scaled by its decay).
+constexpr int kTransitionDenseRows = 9;
 // Phi <- (I + F dt) Phi for the F of error_dynamics, using its structure: only the position,
 // velocity and attitude rows change, from the velocity, attitude and sensor-error rows (400
 // multiply-adds a sample instead of 7,000 for the dense product).
 void accumulate_transition(const NominalState& x, const ImuReading& reading, double dt_s, ErrorCov& Phi);
 // Phi P Phi^T for a transition built by accumulate_transition (and the GNSS error's decay):
-// dense in its first 9 rows, diagonal below (a third of the dense product's cost).
+// dense in its first kTransitionDenseRows rows, diagonal below (a third of the dense
+// product's cost). The two halves: Phi P, and A Phi^T for A = Phi P.
 ErrorCov propagate_covariance(const ErrorCov& Phi, const ErrorCov& P);
+ErrorCov transition_times(const ErrorCov& Phi, const ErrorCov& P);
+ErrorCov times_transition_transposed(const ErrorCov& A, const ErrorCov& Phi);
 // The GNSS error's decay over dt, exp(-dt / tau) (1), applied to its state and its rows of Phi.
 double gnss_error_decay(const ProcessNoise& q, double dt_s);
 // Adds the process noise over dt to the diagonal blocks of Q (s).

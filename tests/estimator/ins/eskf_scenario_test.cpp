@@ -173,12 +173,12 @@ TEST(EskfScenario, SmoothingFromCheckpointsGivesTheOnePassTracks) {
     return run_on_recording(eskf, bench::simulation_dirs(dir).recording).estimate;
   };
   const Estimate one_pass = estimate(256.0);
-  // about 7 kB an epoch: 0.5 MB holds some 70 of the walk's 860 epochs, so 12 segments
-  const Estimate segmented = estimate(0.5);
+  // about 4 kB an epoch: 0.25 MB holds some 60 of the walk's 940 epochs, so 15 segments
+  const Estimate segmented = estimate(0.25);
   ASSERT_TRUE(one_pass.smoothed && segmented.smoothed);
   ASSERT_EQ(one_pass.smoothed->samples.size(), segmented.smoothed->samples.size());
   ASSERT_GT(one_pass.smoothed->samples.size(), 800u);
-  ASSERT_LT(ins::segment_epochs_within(0.5) * 8, one_pass.smoothed->samples.size());  // several segments
+  ASSERT_LT(ins::segment_epochs_within(0.25) * 8, one_pass.smoothed->samples.size());  // several segments
   for (std::size_t k = 0; k < one_pass.smoothed->samples.size(); ++k) {
     const TrackSample &a = one_pass.smoothed->samples[k], &b = segmented.smoothed->samples[k];
     ASSERT_EQ(a.p_n, b.p_n) << "smoothed sample " << k;
