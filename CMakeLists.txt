@@ -19,6 +19,7 @@ endif()
 list(APPEND CMAKE_MODULE_PATH "${CMAKE_CURRENT_SOURCE_DIR}/cmake")
 include(NavbenchWarnings)
 include(NavbenchPrecompiledHeaders)
+include(NavbenchUnityBuild)
 include(NavbenchDependencies)
 include(NavbenchLayers)
 

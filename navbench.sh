@@ -31,7 +31,8 @@ install_missing_packages() {
 }
 
 configure_and_build() {
-  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DNAVBENCH_PRECOMPILED_HEADERS=ON >/dev/null
+  cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release -DNAVBENCH_PRECOMPILED_HEADERS=ON \
+    -DNAVBENCH_UNITY_BUILD=ON >/dev/null
   cmake --build "$build" -j "$jobs"
 }
 

@@ -10,7 +10,6 @@
 namespace navbench::bench {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr TimeNs kEventGrace_ns = 500'000'000;  // a flag up to 0.5 s after an event still finds it
 
 struct Event {

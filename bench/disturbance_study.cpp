@@ -40,7 +40,6 @@
 namespace navbench::bench {
 namespace {
 
-constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 constexpr double kStaticStart_s = 1.0;  // every study scenario starts at rest this long (the gyro zero)
 
 // The gates the attitude core's heading correction is run with: none, its own, every test.
@@ -50,13 +49,13 @@ std::vector<std::string> gate_names() {
   return gates;
 }
 
-struct Job {
+struct StudyJob {
   std::string scenario, board;
   std::uint64_t seed = 0;
   bool control = false;  // no magnetic source: every flag is a false alarm
 };
 
-struct JobResult {
+struct StudyJobResult {
   // [detector][threshold]
   std::vector<std::vector<DetectionCounts>> counts;
   std::vector<double> heading_rmse_deg;  // [gate]: over the whole walk after the static start
@@ -170,14 +169,14 @@ std::map<std::string, DetectorSettings> detector_settings(const DisturbanceStudy
   return out;
 }
 
-JobResult run_job(const Job& job, const DisturbanceStudyOptions& options, const std::vector<std::string>& detectors,
+StudyJobResult run_job(const StudyJob& job, const DisturbanceStudyOptions& options, const std::vector<std::string>& detectors,
                   const std::map<std::string, DetectorSettings>& settings, const std::filesystem::path& dir) {
   Scenario scenario = load_scenario(job.scenario);
   scenario.board.preset = job.board;
   simulate_to_dir(scenario, job.seed, dir);
   const auto [recording, answer] = simulation_dirs(dir);
   const auto labels = read_disturbance_key(answer / "disturbance.csv");
-  JobResult result;
+  StudyJobResult result;
   for (const auto& name : detectors) {
     auto detector = estimator::make_estimator(name, settings.at(name).options, options.options_file.string());
     const auto estimate = estimator::run_on_recording(*detector, recording).estimate;
@@ -214,7 +213,7 @@ struct Row {
   std::map<std::string, double> control_false_alarms_per_min;
 };
 
-Row pool(const std::vector<Job>& jobs, const std::vector<JobResult>& results, const std::string& board, std::size_t d, std::size_t t) {
+Row pool(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results, const std::string& board, std::size_t d, std::size_t t) {
   DetectionCounts sum;
   double disturbed_minutes = 0;
   int disturbed_alarms = 0;
@@ -318,10 +317,10 @@ nlohmann::ordered_json broad_disturbed(const DisturbanceStudyOptions& options, c
   return out;
 }
 
-std::vector<Job> plan(const DisturbanceStudyOptions& options) {
+std::vector<StudyJob> plan(const DisturbanceStudyOptions& options) {
   if (options.seeds < 1) throw InputError("study disturbance: --seeds must be at least 1");
   if (options.boards.empty()) throw InputError("study disturbance: no board preset given");
-  std::vector<Job> jobs;
+  std::vector<StudyJob> jobs;
   bool any_control = false, any_disturbed = false;
   for (const auto& name : load_suite(options.suite)) {
     const Scenario scenario = load_scenario(name);
@@ -347,15 +346,15 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   for (const auto& d : detectors) estimator::make_estimator(d);  // an unknown name fails before any simulation
   const auto settings = detector_settings(options, detectors);
   if (options.thresholds.empty()) throw InputError("study disturbance: no threshold to sweep");
-  const std::vector<Job> jobs = plan(options);
+  const std::vector<StudyJob> jobs = plan(options);
 
-  std::vector<JobResult> results(jobs.size());
+  std::vector<StudyJobResult> results(jobs.size());
   std::vector<std::string> failures(jobs.size());
   ProgressBar progress(jobs.size(), options.quiet);
   std::atomic<std::size_t> next{0};
   auto worker = [&] {
     for (std::size_t j; (j = next++) < jobs.size();) {
-      const Job& job = jobs[j];
+      const StudyJob& job = jobs[j];
       const std::string what = fmt::format("{} {} seed {}", job.scenario, job.board, job.seed);
       try {
         results[j] = run_job(job, options, detectors, settings, options.out / "runs" / job.scenario / job.board / fmt::format("seed{}", job.seed));

@@ -6,6 +6,7 @@
 #include <yaml-cpp/yaml.h>
 
 #include "bench/pipeline.h"
+#include "bench/stopwatch.h"
 #include "common/error.h"
 #include "common/imu_io.h"
 #include "common/yaml_options.h"
@@ -43,7 +44,7 @@ ImuEstimateResult estimate_imu_dir(const std::string& name, const std::filesyste
   const auto start = std::chrono::steady_clock::now();
   const estimator::Estimate estimate = estimator::run_imu_estimator(*estimator, recording);
   ImuEstimateResult result;
-  result.wall_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+  result.wall_s = seconds_since(start);
   result.samples = recording.samples.size();
   write_estimate(out_dir, estimate);
   return result;

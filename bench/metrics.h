@@ -3,6 +3,7 @@
 // frame, with no alignment (the fixes give the frame); truth is interpolated at the
 // estimate's times (cubic Hermite on the 100 Hz truth).
 #include <deque>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -14,6 +15,8 @@ namespace navbench::bench {
 
 // Metrics of one run, in a fixed order; names carry their unit.
 using Metrics = std::vector<std::pair<std::string, double>>;
+// A metric without a value (no samples to take it over); JSON writes it as null.
+inline constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 struct PositionErrors {
   std::vector<TimeNs> t_ns;

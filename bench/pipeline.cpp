@@ -1,5 +1,6 @@
 #include "bench/pipeline.h"
 
+#include "bench/stopwatch.h"
 #include "bench/track_scoring.h"
 
 #include <chrono>
@@ -28,10 +29,6 @@
 
 namespace navbench::bench {
 namespace {
-
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
 
 nlohmann::ordered_json vec_json(const Vec3& v) { return {v.x(), v.y(), v.z()}; }
 nlohmann::ordered_json mat_json(const Mat3& m) { return {vec_json(m.row(0)), vec_json(m.row(1)), vec_json(m.row(2))}; }

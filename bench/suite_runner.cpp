@@ -25,6 +25,7 @@
 #include "bench/pipeline.h"
 #include "bench/progress_bar.h"
 #include "bench/results_io.h"
+#include "bench/stopwatch.h"
 #include "common/atomic_file.h"
 #include "bench/scenario_transform.h"
 #include "common/error.h"
@@ -33,20 +34,16 @@
 namespace navbench::bench {
 namespace {
 
-struct Job {
+struct SuiteJob {
   bench::Scenario scenario;
   std::uint64_t seed = 0;
 };
 
-double seconds_since(std::chrono::steady_clock::time_point start) {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
-}
-
-std::filesystem::path job_dir(const SuiteOptions& options, const Job& job) {
+std::filesystem::path job_dir(const SuiteOptions& options, const SuiteJob& job) {
   return options.out / "runs" / job.scenario.name / fmt::format("seed{}", job.seed);
 }
 
-void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>& runs, JobTiming& timing) {
+void run_job(const SuiteJob& job, const SuiteOptions& options, std::vector<RunResult>& runs, JobTiming& timing) {
   const auto dir = job_dir(options, job);
   const auto [recording, answer] = simulation_dirs(dir);
   const SimulateResult sim = simulate_to_dir(job.scenario, job.seed, dir);
@@ -88,7 +85,7 @@ void run_job(const Job& job, const SuiteOptions& options, std::vector<RunResult>
 }
 
 // The job's results when an earlier, interrupted run of the same plan finished it.
-bool read_finished_job(const SuiteOptions& options, const Job& job, std::vector<RunResult>& runs, JobTiming& timing) {
+bool read_finished_job(const SuiteOptions& options, const SuiteJob& job, std::vector<RunResult>& runs, JobTiming& timing) {
   auto finished = read_job_file(job_dir(options, job), options.plan, job.scenario.name, job.seed);
   if (!finished) return false;
   runs = std::move(finished->runs);
@@ -121,8 +118,8 @@ void check_plan_names(const RunPlan& plan, const std::vector<bench::Scenario>& s
   }
 }
 
-std::vector<Job> plan_jobs(const RunPlan& plan) {
-  std::vector<Job> jobs;
+std::vector<SuiteJob> plan_jobs(const RunPlan& plan) {
+  std::vector<SuiteJob> jobs;
   std::vector<bench::Scenario> loaded;
   for (const auto& name : plan.scenarios) loaded.push_back(bench::load_scenario(name));
   check_plan_names(plan, loaded);
@@ -152,8 +149,8 @@ SuiteResult run_suite(const SuiteOptions& options) {
   const auto start = std::chrono::steady_clock::now();
   if (options.shard_count < 1 || options.shard_index < 1 || options.shard_index > options.shard_count)
     throw InputError(fmt::format("shard {}/{} does not exist", options.shard_index, options.shard_count));
-  std::vector<Job> jobs;
-  const std::vector<Job> all = plan_jobs(options.plan);
+  std::vector<SuiteJob> jobs;
+  const std::vector<SuiteJob> all = plan_jobs(options.plan);
   for (std::size_t j = 0; j < all.size(); ++j)
     if (static_cast<int>(j % static_cast<std::size_t>(options.shard_count)) == options.shard_index - 1) jobs.push_back(all[j]);
 

@@ -1,4 +1,5 @@
 #include "bench/svg_plot.h"
+#include "bench/html.h"
 
 #include <algorithm>
 #include <cmath>
@@ -36,17 +37,6 @@ std::vector<std::size_t> drawn_points(const std::vector<double>& y, std::size_t 
   }
   if (idx.back() != n - 1) idx.push_back(n - 1);
   return idx;
-}
-
-std::string escape(const std::string& text) {
-  std::string out;
-  for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
-  }
-  return out;
 }
 
 // "Nice" tick step (1, 2 or 5 times a power of ten) for about `count` ticks.

@@ -14,7 +14,7 @@ fuzz_seconds="${NAVBENCH_FUZZ_SECONDS:-6}"  # per target: 8 targets, about a min
 flags="-O1 -gline-tables-only -fno-omit-frame-pointer -fsanitize=address,undefined -fno-sanitize-recover=undefined"
 CC=clang CXX=clang++ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DCMAKE_CXX_FLAGS_RELWITHDEBINFO="$flags" -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" \
-  -DNAVBENCH_BUILD_BENCHMARKS=OFF -DNAVBENCH_BUILD_FUZZERS=ON -DNAVBENCH_PRECOMPILED_HEADERS=ON >/dev/null
+  -DNAVBENCH_BUILD_BENCHMARKS=OFF -DNAVBENCH_BUILD_FUZZERS=ON -DNAVBENCH_PRECOMPILED_HEADERS=ON -DNAVBENCH_UNITY_BUILD=ON >/dev/null
 cmake --build "$build" -j "$jobs"
 
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=0:strict_string_checks=1:detect_stack_use_after_return=1"

@@ -11,6 +11,9 @@
 // Specific force f_b = R_nb^T * (a_n - g_n), g_n = (0, 0, -g): a board at rest reads +g on z.
 // Time: integer nanoseconds (int64) inside loops; seconds only at file and CLI edges.
 // Units: SI in names (_m, _mps, _mps2, _rads, _uT, _degC, _s); ADC values are "counts".
+//   Options and reports give angles in degrees (_deg); kRadPerDeg and kDegPerRad convert.
+#include <numbers>
+
 #include <Eigen/Core>
 #include <Eigen/Geometry>
 
@@ -19,5 +22,8 @@ namespace navbench {
 using Vec3 = Eigen::Vector3d;
 using Mat3 = Eigen::Matrix3d;
 using Quat = Eigen::Quaterniond;
+
+inline constexpr double kRadPerDeg = std::numbers::pi / 180.0;
+inline constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 }  // namespace navbench

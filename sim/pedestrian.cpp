@@ -1,12 +1,11 @@
 #include "sim/pedestrian.h"
 
 #include <algorithm>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::sim {
 namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
 
 // a free hold turns and tilts the board by tens of degrees, as a person looking at a phone
 // does; the same wander, larger amplitudes
@@ -37,7 +36,7 @@ CarrierReference Pedestrian::at(double t_s) const {
   if (walker_.hold == Hold::kSwing) {
     // the arm swings the board forward and back once per stride, pitching it
     stride = gait_.stride(t_s, f.state);
-    swing_pitch = stride * (walker_.swing_deg * kDegToRad);
+    swing_pitch = stride * (walker_.swing_deg * kRadPerDeg);
   }
   CarrierReference r = carrier_.reference(t_s, f, gait_.at(t_s, f.state), swing_pitch);
   if (walker_.hold == Hold::kSwing)

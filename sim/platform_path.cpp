@@ -3,21 +3,18 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/frames.h"
+
 namespace navbench::sim {
-namespace {
-
-constexpr double kDegToRad = std::numbers::pi / 180.0;
-
-}  // namespace
 
 PlatformPath::PlatformPath(const PathSpec& path, double board_lever_m, double vibration_rms_mps2, double tilt_rms_deg,
                            double yaw_rms_deg, double still_until_s, std::uint64_t seed)
     : path_(path),
       heading_(path),
       wander_rng_(seed, "walker.hand_wander"),
-      roll_(tilt_rms_deg * kDegToRad, 0.03, 0.3, wander_rng_),
-      pitch_(tilt_rms_deg * kDegToRad, 0.03, 0.3, wander_rng_),
-      yaw_(yaw_rms_deg * kDegToRad, 0.02, 0.2, wander_rng_),
+      roll_(tilt_rms_deg * kRadPerDeg, 0.03, 0.3, wander_rng_),
+      pitch_(tilt_rms_deg * kRadPerDeg, 0.03, 0.3, wander_rng_),
+      yaw_(yaw_rms_deg * kRadPerDeg, 0.02, 0.2, wander_rng_),
       vibration_rng_(seed, "platform.vibration"),
       // position RMS of a vibration whose acceleration RMS is given, at the band's centre
       vibration_(vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),

@@ -1,12 +1,12 @@
 #include "bench/realdata/xio_import.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "common/csv.h"
 #include "common/error.h"
+#include "common/frames.h"
 
 namespace navbench::realdata {
 
@@ -16,7 +16,6 @@ XioWalk read_xio_walk(const std::filesystem::path& file) {
   const int g[3] = {table.column("Gyroscope X (deg/s)"), table.column("Gyroscope Y (deg/s)"), table.column("Gyroscope Z (deg/s)")};
   const int a[3] = {table.column("Accelerometer X (g)"), table.column("Accelerometer Y (g)"), table.column("Accelerometer Z (g)")};
   XioWalk walk;
-  constexpr double kRadPerDeg = std::numbers::pi / 180.0;
   for (std::size_t r = 0; r < table.rows.size(); ++r) {
     const auto& row = table.rows[r];
     const long line = table.row_lines[r];

@@ -2,12 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 Eigen::Vector2d norm_and_dip(const Vec3& field_n) {
   const double norm = field_n.norm();

@@ -1,6 +1,6 @@
 #include "estimator/attitude/rest_detector.h"
 
-#include <numbers>
+#include "common/frames.h"
 
 namespace navbench::estimator {
 
@@ -8,7 +8,6 @@ RestDetector::RestDetector(const RestDetectorOptions& options, double dt_s)
     : options_(options), dt_s_(dt_s), gyro_lp_(options.filter_tau_s, dt_s), accel_lp_(options.filter_tau_s, dt_s) {}
 
 void RestDetector::update(const Vec3& omega_b_rads, const Vec3& f_b_mps2) {
-  constexpr double kRadPerDeg = std::numbers::pi / 180.0;
   const Vec3 gyro_lp = gyro_lp_.step(omega_b_rads);
   const Vec3 accel_lp = accel_lp_.step(f_b_mps2);
   const bool gyro_still = (omega_b_rads - gyro_lp).norm() < options_.gyro_band_dps * kRadPerDeg &&

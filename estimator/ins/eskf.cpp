@@ -1,11 +1,11 @@
 #include "estimator/ins/eskf.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/frames.h"
 #include "common/normal_gravity.h"
 #include "common/sample_clock.h"
 #include "estimator/board_readings.h"
@@ -20,7 +20,6 @@ namespace navbench::estimator {
 namespace {
 
 using namespace ins;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A calibration from an earlier recording as the prior, each value's variance grown by what a
 // new power-up and a new day change (the forgetting options). The gyro zero is not carried:

@@ -5,6 +5,7 @@
 #include <numbers>
 #include <stdexcept>
 
+#include "common/frames.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
@@ -16,8 +17,6 @@
 
 namespace navbench::estimator::ins {
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 }  // namespace
 

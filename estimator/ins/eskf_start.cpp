@@ -2,9 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include "common/earth_field.h"
+#include "common/frames.h"
 #include "estimator/board_readings.h"
 #include "estimator/start_frame.h"
 
@@ -23,8 +23,6 @@ Readings board_readings(const BoardDatasheet& sheet, const CountRows& rows) {
 }
 
 namespace {
-
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 
 // A hand-held board is never as still as a table: over the seed's one-second "static" start
 // the hand tilts it by a degree or more (degrees per second), which the mean rate takes for

@@ -1,18 +1,17 @@
 #include "estimator/zupt/zupt_ins.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <Eigen/Dense>
 
 #include "common/error.h"
+#include "common/frames.h"
 #include "estimator/ins/nav_state.h"
 
 namespace navbench::estimator {
 namespace {
 
 using Mat15 = Eigen::Matrix<double, 15, 15>;
-constexpr double kRadPerDeg = std::numbers::pi / 180.0;
 // error-state blocks: position, velocity, attitude (navigation frame), accelerometer bias, gyro bias
 constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12;
 

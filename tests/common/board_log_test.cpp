@@ -15,7 +15,7 @@ const char* kListing51[] = {
     "934,7E6,7FC,846,889,7EA,7FA,226,259,593,7D5,5D4", "935,7F6,7F2,83B,885,7F1,7F7,22E,253,589,7D3,5D6",
     "92D,7F1,7EF,847,883,7F6,800,22D,259,595,7C4,5D7", "92B,7ED,7E7,852,886,7F6,7FE,224,259,59A,7DD,5D3"};
 
-std::filesystem::path write_temp(const std::string& name, const std::string& content) {
+std::filesystem::path write_log_file(const std::string& name, const std::string& content) {
   const auto path = std::filesystem::temp_directory_path() / name;
   std::ofstream(path, std::ios::binary) << content;
   return path;
@@ -47,7 +47,7 @@ TEST(BoardLog, ReaderDropsFirstAndLastLineAndReportsDamage) {
   for (const char* line : kListing51) text += std::string(line) + "\r\n";
   text.insert(text.find(kListing51[3]), "930,7ED,7F2,848,G86,7E8,7F5\r\n");  // line 5: damaged
   text += "92B,7ED,7";
-  const auto path = write_temp("navbench_reader_test.log", text);
+  const auto path = write_log_file("navbench_reader_test.log", text);
   // WHEN it is read
   const BoardLog log = read_board_log(path);
   // THEN every complete line is a slot, the damaged one kept as an invalid slot
@@ -91,7 +91,7 @@ TEST(BoardLog, DamageMessagesQuoteBinaryBytesPrintably) {
 TEST(BoardLog, ReaderAcceptsBareLineFeeds) {
   std::string text = "cut\n";
   for (const char* line : kListing51) text += std::string(line) + "\n";
-  const BoardLog log = read_board_log(write_temp("navbench_lf_test.log", text));
+  const BoardLog log = read_board_log(write_log_file("navbench_lf_test.log", text));
   EXPECT_EQ(log.report.samples, 7);  // the last complete line is dropped like a cut one
   EXPECT_EQ(log.report.damaged, 0);
 }

@@ -11,7 +11,7 @@
 namespace navbench {
 namespace {
 
-std::filesystem::path write_temp(const std::string& name, const std::string& text) {
+std::filesystem::path write_nmea_file(const std::string& name, const std::string& text) {
   const auto path = std::filesystem::temp_directory_path() / name;
   std::ofstream(path, std::ios::binary) << text;
   return path;
@@ -20,7 +20,7 @@ std::filesystem::path write_temp(const std::string& name, const std::string& tex
 // The textbook GGA sentence (NMEA 0183 documentation), checksum 47.
 TEST(Nmea, ReadsTheTextbookSentence) {
   EXPECT_EQ(nmea_checksum("GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,"), "*47");
-  const auto log = read_nmea(write_temp("nb_textbook.nmea", "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"));
+  const auto log = read_nmea(write_nmea_file("nb_textbook.nmea", "$GPGGA,123519,4807.038,N,01131.000,E,1,08,0.9,545.4,M,46.9,M,,*47\r\n"));
   ASSERT_EQ(log.fixes.size(), 1u) << (log.first_damages.empty() ? "" : log.first_damages[0].reason);
   EXPECT_NEAR(log.fixes[0].lat_deg, 48 + 7.038 / 60, 1e-12);
   EXPECT_NEAR(log.fixes[0].lon_deg, 11 + 31.0 / 60, 1e-12);
@@ -44,7 +44,7 @@ TEST(Nmea, RoundTripsWithin1mmInEnu) {
     text += format_gga(fix) + format_rmc(fix);
     written.push_back(p);
   }
-  const NmeaLog log = read_nmea(write_temp("nb_round_trip.nmea", text));
+  const NmeaLog log = read_nmea(write_nmea_file("nb_round_trip.nmea", text));
   EXPECT_EQ(log.damaged, 0) << (log.first_damages.empty() ? "" : log.first_damages[0].reason);
   ASSERT_EQ(log.fixes.size(), written.size());
   double worst = 0;
@@ -74,7 +74,7 @@ TEST(Nmea, DamagedSentencesAreCountedWithTheirLineAndSkipped) {
   bad_checksum[good.size() - 3] = bad_checksum[good.size() - 3] == '0' ? '1' : '0';
   const std::string text = good + bad_checksum + "$GPGGA,100000.00,4730.0000000,X,00815.0000000,W,1,08,0.9,1.0,M,0.0,M,,*00\r\n" +
                            "$GPGSV,1,1,00*79\r\n" + good;
-  const NmeaLog log = read_nmea(write_temp("nb_damaged.nmea", text));
+  const NmeaLog log = read_nmea(write_nmea_file("nb_damaged.nmea", text));
   EXPECT_EQ(log.fixes.size(), 2u);
   EXPECT_EQ(log.damaged, 2);
   EXPECT_EQ(log.ignored, 1);
@@ -119,7 +119,7 @@ TEST(Nmea, RmcJoinsTheGgaOfTheSameTimeWhicheverComesFirst) {
                            rmc(102, "6.000", "270.00") +                // its GGA lost
                            gga_at(103) + rmc(103, "", "") +             // at rest, no course
                            gga_at(104);                                 // no RMC at all
-  const NmeaLog log = read_nmea(write_temp("nb_rmc_order.nmea", text));
+  const NmeaLog log = read_nmea(write_nmea_file("nb_rmc_order.nmea", text));
   ASSERT_EQ(log.fixes.size(), 4u);
   EXPECT_TRUE(log.fixes[0].has_velocity);
   EXPECT_NEAR(log.fixes[0].speed_mps, 2.0 * 1852.0 / 3600.0, 1e-12);
@@ -136,7 +136,7 @@ TEST(Nmea, RmcJoinsTheGgaOfTheSameTimeWhicheverComesFirst) {
 
 TEST(Nmea, MinutesMustHaveTwoWholeDigits) {
   const std::string body = "GPGGA,100000.00,47022.6139696,N,008032.5009066,E,1,09,0.9,411.766,M,0.0,M,,";
-  const NmeaLog log = read_nmea(write_temp("nb_minutes.nmea", "$" + body + nmea_checksum(body) + "\r\n"));
+  const NmeaLog log = read_nmea(write_nmea_file("nb_minutes.nmea", "$" + body + nmea_checksum(body) + "\r\n"));
   EXPECT_EQ(log.fixes.size(), 0u);
   ASSERT_EQ(log.first_damages.size(), 1u);
   EXPECT_NE(log.first_damages[0].reason.find("latitude"), std::string::npos);
@@ -161,12 +161,12 @@ TEST(Nmea, ValuesOutsideTheirRangeAreDamagedSentences) {
       {gga(good_lat, good_lon, "1", "0.9", "1e9"), "altitude"},
   };
   for (const auto& [text, field] : cases) {
-    const NmeaLog log = read_nmea(write_temp("nb_range.nmea", text));
+    const NmeaLog log = read_nmea(write_nmea_file("nb_range.nmea", text));
     EXPECT_EQ(log.fixes.size(), 0u) << text;
     ASSERT_EQ(log.first_damages.size(), 1u) << text;
     EXPECT_NE(log.first_damages[0].reason.find(field), std::string::npos) << log.first_damages[0].reason;
   }
-  EXPECT_EQ(read_nmea(write_temp("nb_range_ok.nmea", gga(good_lat, good_lon, "1", "0.9", "411.0"))).fixes.size(), 1u);
+  EXPECT_EQ(read_nmea(write_nmea_file("nb_range_ok.nmea", gga(good_lat, good_lon, "1", "0.9", "411.0"))).fixes.size(), 1u);
 }
 
 }  // namespace

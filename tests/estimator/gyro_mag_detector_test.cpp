@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -10,8 +11,6 @@
 
 namespace navbench::estimator {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // A flat board at rest, 74.4 Hz, whose yaw follows yaw_deg(t) as the gyro reports it
 // (integer counts: the rate is a whole number of counts) and whose magnetometer sees the
@@ -33,7 +32,7 @@ std::vector<Detection> detect(double duration_s, double rate_counts, double turn
     const bool turning = t >= turn_start_s && t < turn_end_s;
     if (turning) yaw_deg += rate_dps * dt;
     const double seen_deg = yaw_deg + (t >= step_start_s && t < step_end_s ? step_deg : 0.0);
-    const Vec3 b_b = Eigen::AngleAxisd(-seen_deg * kPi / 180, Vec3::UnitZ()) * earth_n;
+    const Vec3 b_b = Eigen::AngleAxisd(-seen_deg * std::numbers::pi / 180, Vec3::UnitZ()) * earth_n;
     LogSlot slot;
     slot.valid = true;
     slot.line = k + 2;

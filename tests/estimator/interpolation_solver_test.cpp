@@ -13,7 +13,7 @@
 namespace navbench::estimator {
 namespace {
 
-constexpr double kDt = 1.0 / 74.4;
+constexpr double kThesisDt_s = 1.0 / 74.4;
 const Vec3 kZero(2040, 2040, 1980);          // datasheet zero c (counts)
 const Vec3 kScale = Vec3::Constant(9.80665 / 140);  // datasheet p (m/s^2 per count)
 
@@ -21,17 +21,17 @@ const Vec3 kScale = Vec3::Constant(9.80665 / 140);  // datasheet p (m/s^2 per co
 // v_j = v0 + dt sum acc_i, s_k = s0 + dt sum v_j. The board turns about z (heading psi) and
 // rolls about its x axis; it moves along its x axis at a positive speed, so the single-
 // integration model (s += dt |v| R d, d = x) describes the same path.
-struct Synthetic {
+struct NoiseFreeWalk {
   InterpolationProblem problem;
   std::vector<Vec3> path;  // k = 0..N
   Vec3 p, o, g_n;
 };
 
 // n: samples (2829: the seed's 38 s walk)
-Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool rotating = true, int n = 2829) {
-  Synthetic s;
+NoiseFreeWalk make_synthetic(bool free_board, std::vector<double> fix_times_s, bool rotating = true, int n = 2829) {
+  NoiseFreeWalk s;
   auto& pb = s.problem;
-  pb.dt_s = kDt;
+  pb.dt_s = kThesisDt_s;
   pb.free_board = free_board;
   pb.nominal_offset_counts = kZero;
   pb.nominal_scale = kScale;
@@ -41,14 +41,14 @@ Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool 
   s.g_n = free_board ? Vec3(0.12, -0.2, 9.8071) : Vec3::Zero();
   pb.start_n = {0.5, -1.0, 0.2};
   auto velocity = [&](int j) {
-    const double t = j * kDt;
+    const double t = j * kThesisDt_s;
     const double psi = rotating ? 0.6 * std::sin(0.15 * t) : 0.0;
     const double speed = 1.0 + 0.4 * std::sin(0.5 * t);
     return Vec3(speed * std::cos(psi), speed * std::sin(psi), 0.1 * std::sin(0.3 * t));
   };
   auto attitude = [&](int j) {
     // x along the velocity (heading psi, pitched up with the climb), rolling about x
-    const double t = j * kDt;
+    const double t = j * kThesisDt_s;
     const Vec3 v = velocity(j);
     const double psi = std::atan2(v.y(), v.x()), pitch = std::atan2(v.z(), v.head<2>().norm());
     const double roll = rotating ? 0.3 * std::sin(0.7 * t) : 0.0;
@@ -61,18 +61,18 @@ Synthetic make_synthetic(bool free_board, std::vector<double> fix_times_s, bool 
   s.path.push_back(pos);
   for (int j = 1; j <= n; ++j) {
     const Vec3 v_next = velocity(j);
-    const Vec3 acc = (v_next - v) / kDt;
+    const Vec3 acc = (v_next - v) / kThesisDt_s;
     const Quat q = free_board ? attitude(j) : Quat::Identity();
     if (free_board) pb.q_nb.push_back(q);
     // counts that make the model's acceleration exactly acc
     pb.counts.push_back(s.o + (q.conjugate() * (acc + s.g_n)).cwiseQuotient(s.p));
     v = v_next;
-    pos += kDt * v;
+    pos += kThesisDt_s * v;
     s.path.push_back(pos);
   }
   for (double t : fix_times_s) {
-    const auto k = static_cast<std::size_t>(std::llround(t / kDt));
-    pb.fixes.push_back({from_seconds(static_cast<double>(k) * kDt), s.path[k], 0.01});
+    const auto k = static_cast<std::size_t>(std::llround(t / kThesisDt_s));
+    pb.fixes.push_back({from_seconds(static_cast<double>(k) * kThesisDt_s), s.path[k], 0.01});
   }
   return s;
 }
@@ -83,7 +83,7 @@ InterpolationOptions no_priors() {
   return o;
 }
 
-double worst_path_error(const InterpolationSolution& sol, const Synthetic& s) {
+double worst_path_error(const InterpolationSolution& sol, const NoiseFreeWalk& s) {
   double worst = 0;
   for (std::size_t k = 0; k < s.path.size(); ++k) worst = std::max(worst, (sol.path_n[k] - s.path[k]).norm());
   return worst;
@@ -95,7 +95,7 @@ std::vector<double> every(double step_s, double end_s) {
   return t;
 }
 
-void expect_recovered(const InterpolationSolution& sol, const Synthetic& s) {
+void expect_recovered(const InterpolationSolution& sol, const NoiseFreeWalk& s) {
   for (int a = 0; a < 3; ++a) {
     const auto& c = sol.axes[static_cast<std::size_t>(a)];
     EXPECT_NEAR(c.scale_mps2_per_count / s.p[a] - 1.0, 0.0, 1e-6) << a;
@@ -109,7 +109,7 @@ void expect_recovered(const InterpolationSolution& sol, const Synthetic& s) {
 
 TEST(InterpolationSolver, AnalyticJacobianMatchesCentralDifferences) {
   for (const Integration mode : {Integration::kDouble, Integration::kSingle}) {
-    const Synthetic s = make_synthetic(true, {});
+    const NoiseFreeWalk s = make_synthetic(true, {});
     Eigen::VectorXd theta(9);
     theta << 0.07, 0.069, 0.071, 0.05, -0.02, 0.4, 0.1, -0.1, 9.8;
     Vec3 s_k;
@@ -132,10 +132,10 @@ TEST(InterpolationSolver, AnalyticJacobianMatchesCentralDifferences) {
 
 TEST(InterpolationSolver, ParallelDoubleAgreesWithTheLinearSolver) {
   // GIVEN the seed's three points on a parallel board, no priors
-  const Synthetic s = make_synthetic(false, {16.0, 2829 * kDt});
+  const NoiseFreeWalk s = make_synthetic(false, {16.0, 2829 * kThesisDt_s});
   const auto sol = solve_interpolation(s.problem, no_priors());
   ParallelDoubleProblem linear;
-  linear.dt_s = kDt;
+  linear.dt_s = kThesisDt_s;
   linear.counts = s.problem.counts;
   linear.start_n = s.problem.start_n;
   linear.v0_n = s.problem.v0_n;
@@ -152,13 +152,13 @@ TEST(InterpolationSolver, ParallelDoubleAgreesWithTheLinearSolver) {
 
 TEST(InterpolationSolver, FreeDoubleRecoversScaleOffsetGravityAndPath) {
   // GIVEN a turning, rolling board with a fix every 4 s and no priors
-  const Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  const NoiseFreeWalk s = make_synthetic(true, every(4.0, 38.0));
   const auto sol = solve_interpolation(s.problem, no_priors());
   expect_recovered(sol, s);
 }
 
 TEST(InterpolationSolver, FreeSingleRecoversThePathOfABoardMovingAlongItsAxis) {
-  Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  NoiseFreeWalk s = make_synthetic(true, every(4.0, 38.0));
   s.problem.integration = Integration::kSingle;
   const auto sol = solve_interpolation(s.problem, no_priors());
   expect_recovered(sol, s);
@@ -169,9 +169,9 @@ TEST(InterpolationSolver, FreeSingleRecoversThePathOfABoardMovingAlongItsAxis) {
 // Levenberg-Marquardt crawling 2 % per step, and single integration then started from a
 // point kilometres off. Both stages must converge to the truth in a few steps.
 TEST(InterpolationSolver, ConvergesToTheTruthOnATwoHourRecording) {
-  const int samples = static_cast<int>(2 * 3600 / kDt);
+  const int samples = static_cast<int>(2 * 3600 / kThesisDt_s);
   for (const Integration mode : {Integration::kDouble, Integration::kSingle}) {
-    Synthetic s = make_synthetic(true, every(600.0, samples * kDt), true, samples);
+    NoiseFreeWalk s = make_synthetic(true, every(600.0, samples * kThesisDt_s), true, samples);
     s.problem.integration = mode;
     InterpolationOptions options;  // the defaults: the priors decide what 12 fixes cannot
     const auto sol = solve_interpolation(s.problem, options);
@@ -191,7 +191,7 @@ TEST(InterpolationSolver, ConvergesToTheTruthOnATwoHourRecording) {
 TEST(InterpolationSolver, TheDefaultToleranceStopsEarlierAtAPathAsCloseToTheTruth) {
   int steps_default = 0, steps_strict = 0;
   for (int seed = 1; seed <= 5; ++seed) {
-    Synthetic s = make_synthetic(false, {16.0, 30.0, 2829 * kDt}, false);
+    NoiseFreeWalk s = make_synthetic(false, {16.0, 30.0, 2829 * kThesisDt_s}, false);
     s.problem.integration = Integration::kSingle;
     RandomStream rng(static_cast<std::uint64_t>(seed), "test.tolerance.counts");
     for (auto& c : s.problem.counts) c += 0.6 * Vec3(rng.normal(), rng.normal(), rng.normal());
@@ -215,7 +215,7 @@ TEST(InterpolationSolver, TheDefaultToleranceStopsEarlierAtAPathAsCloseToTheTrut
 // The step limit decides "converged" only when it stops a descent that had not finished: a
 // solve that converges on its last allowed step is converged.
 TEST(InterpolationSolver, ConvergingOnTheLastAllowedStepIsConverged) {
-  const Synthetic s = make_synthetic(true, every(4.0, 38.0));
+  const NoiseFreeWalk s = make_synthetic(true, every(4.0, 38.0));
   InterpolationOptions options;
   const auto free_run = solve_interpolation(s.problem, options);
   ASSERT_TRUE(free_run.converged);
@@ -230,7 +230,7 @@ TEST(InterpolationSolver, ConvergingOnTheLastAllowedStepIsConverged) {
 
 TEST(InterpolationSolver, SeedsThreePointsCannotDetermineTheFreeBoard) {
   // the seed's finding: start, reference and end give 6 equations for 9 unknowns
-  const Synthetic s = make_synthetic(true, {16.0, 2829 * kDt});
+  const NoiseFreeWalk s = make_synthetic(true, {16.0, 2829 * kThesisDt_s});
   try {
     solve_interpolation(s.problem, no_priors());
     FAIL() << "expected a SolveError";
@@ -247,7 +247,7 @@ TEST(InterpolationSolver, SeedsThreePointsCannotDetermineTheFreeBoard) {
 
 TEST(InterpolationSolver, ABoardThatNeverTurnsCannotSeparateOffsetFromGravity) {
   // a "free" board that keeps its attitude: R_i q and g_n are the same thing
-  Synthetic s = make_synthetic(true, every(4.0, 38.0), false);
+  NoiseFreeWalk s = make_synthetic(true, every(4.0, 38.0), false);
   try {
     solve_interpolation(s.problem, no_priors());
     FAIL() << "expected a SolveError";
@@ -261,21 +261,21 @@ TEST(InterpolationSolver, ABoardThatNeverTurnsCannotSeparateOffsetFromGravity) {
 
 TEST(InterpolationSolver, SingleIntegrationCannotWalkBackWithoutTurning) {
   // GIVEN a parallel board that goes out 10 m along x and comes back (the seed's walk)
-  Synthetic s = make_synthetic(false, {}, false);
+  NoiseFreeWalk s = make_synthetic(false, {}, false);
   auto& pb = s.problem;
   pb.counts.clear();
   pb.v0_n = Vec3::Zero();
   const int n = 2829;
   for (int i = 1; i <= n; ++i) {
-    const double t = i * kDt;
-    const double acc = 0.3 * std::sin(2 * std::numbers::pi * t / (n * kDt));  // out, brake, back
+    const double t = i * kThesisDt_s;
+    const double acc = 0.3 * std::sin(2 * std::numbers::pi * t / (n * kThesisDt_s));  // out, brake, back
     pb.counts.push_back(s.o + Vec3(acc, 0, 9.81).cwiseQuotient(s.p));
   }
   pb.integration = Integration::kSingle;
-  pb.fixes = {{from_seconds(n * kDt / 2), Vec3(pb.start_n + Vec3(0, 0, 0)), 0.02}, {from_seconds(n * kDt), pb.start_n, 0.02}};
+  pb.fixes = {{from_seconds(n * kThesisDt_s / 2), Vec3(pb.start_n + Vec3(0, 0, 0)), 0.02}, {from_seconds(n * kThesisDt_s), pb.start_n, 0.02}};
   // the double-integrated path at mid-time is well ahead; put the fix there
   {
-    Synthetic copy = s;
+    NoiseFreeWalk copy = s;
     copy.problem.integration = Integration::kDouble;
     copy.problem.fixes.clear();
     Vec3 sk;

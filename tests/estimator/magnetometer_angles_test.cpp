@@ -1,6 +1,7 @@
 #include "estimator/magnetometer_angles.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -8,8 +9,6 @@
 
 namespace navbench::estimator {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 TEST(MagnetometerAngles, SeedsCasesAreAtan2InZeroTo360) {
   EXPECT_NEAR(seed_field_angle_deg(1, 1), 45.0, 1e-12);
@@ -20,7 +19,7 @@ TEST(MagnetometerAngles, SeedsCasesAreAtan2InZeroTo360) {
   RandomStream rng(4, "angles");
   for (int i = 0; i < 1000; ++i) {
     const double a = rng.normal(), b = rng.normal();
-    double expected = std::atan2(b, a) * 180 / kPi;
+    double expected = std::atan2(b, a) * 180 / std::numbers::pi;
     if (expected < 0) expected += 360;
     EXPECT_NEAR(seed_field_angle_deg(a, b), expected, 1e-9);
   }
@@ -31,7 +30,7 @@ TEST(MagnetometerAngles, SeedsCasesAreAtan2InZeroTo360) {
 TEST(MagnetometerAngles, GammaFollowsARotationAboutZ) {
   const Vec3 field_n(1.33, 21.54, -43.28);
   const double d = 30.0;
-  const Vec3 b0 = field_n, b1 = Eigen::AngleAxisd(-d * kPi / 180, Vec3::UnitZ()) * field_n;
+  const Vec3 b0 = field_n, b1 = Eigen::AngleAxisd(-d * std::numbers::pi / 180, Vec3::UnitZ()) * field_n;
   const double change = std::remainder(seed_magnetometer_angles(b1).gamma_deg - seed_magnetometer_angles(b0).gamma_deg, 360.0);
   EXPECT_NEAR(change, -d, 1e-9);
 }

@@ -13,8 +13,6 @@
 namespace navbench::sim {
 namespace {
 
-constexpr double kPi = std::numbers::pi;
-
 RouteSpec rectangle() {
   RouteSpec r;
   r.shape = "rectangle";
@@ -47,7 +45,7 @@ TEST(Route, RectangleClosesSpansTheFieldAndHasContinuousCurvature) {
   // over 5 cm the curvature changes by at most (1/3 m) / 2 m * 5 cm
   EXPECT_LT(worst_jump, 1.01 * (1.0 / 3) / 2.0 * 0.05);
   // four corners of 90 deg per lap
-  EXPECT_NEAR(route.at_distance(lap - 1e-6).heading_rad, 2 * kPi, 1e-6);
+  EXPECT_NEAR(route.at_distance(lap - 1e-6).heading_rad, 2 * std::numbers::pi, 1e-6);
 }
 
 // Corners without clothoids (transition 0: plain arcs, the curvature jumps): still a closed
@@ -58,7 +56,7 @@ TEST(Route, RectangleWithPlainArcCornersClosesAtItsClosedFormLength) {
   spec.transition_m = 0.0;
   const Route route(spec, Vec3::Zero(), 0.0, 2.0);
   const double lap = route.length_m() / 3;
-  EXPECT_NEAR(lap, 2 * (100.0 + 60.0) - 8 * 3.0 + 2 * kPi * 3.0, 1e-3);  // the table's 1 cm steps
+  EXPECT_NEAR(lap, 2 * (100.0 + 60.0) - 8 * 3.0 + 2 * std::numbers::pi * 3.0, 1e-3);  // the table's 1 cm steps
   for (int k = 0; k <= 3; ++k) EXPECT_LT(route.at_distance(k * lap).p_n.norm(), 0.01) << k;
   double min_x = 1e9, max_x = -1e9, min_y = 1e9, max_y = -1e9;
   for (double d = 0; d < lap; d += 0.05) {
@@ -77,13 +75,13 @@ TEST(Route, CircleIsACircleAndHeadingIsTheTangent) {
   spec.shape = "circle";
   spec.radius_m = 15;
   spec.laps = 2;
-  const Route route(spec, Vec3::Zero(), kPi / 2, 2.0);  // start heading north: centre to the west
+  const Route route(spec, Vec3::Zero(), std::numbers::pi / 2, 2.0);  // start heading north: centre to the west
   const Vec3 centre(-15, 0, 0);
   for (double d = 0; d < route.length_m(); d += 1.7) {
     const RoutePoint p = route.at_distance(d);
     EXPECT_NEAR((p.p_n - centre).norm(), 15.0, 1e-4) << d;
     const Vec3 step = route.at_distance(d + 1e-3).p_n - route.at_distance(d - 1e-3).p_n;
-    EXPECT_NEAR(std::remainder(std::atan2(step.y(), step.x()) - p.heading_rad, 2 * kPi), 0.0, 1e-4) << d;
+    EXPECT_NEAR(std::remainder(std::atan2(step.y(), step.x()) - p.heading_rad, 2 * std::numbers::pi), 0.0, 1e-4) << d;
   }
 }
 
@@ -99,7 +97,7 @@ TEST(Route, FigureEightClosesWithALobeOnEachSide) {
   const double lap = route.length_m() / 2;
   for (int k = 1; k <= 2; ++k) {
     EXPECT_LT((route.at_distance(k * lap).p_n - Vec3(1, 2, 0)).norm(), 0.01) << k;
-    EXPECT_NEAR(std::remainder(route.at_distance(k * lap).heading_rad, 2 * kPi), 0.0, 1e-6) << k;
+    EXPECT_NEAR(std::remainder(route.at_distance(k * lap).heading_rad, 2 * std::numbers::pi), 0.0, 1e-6) << k;
   }
   EXPECT_NEAR(route.at_distance(lap / 4).p_n.y() - 2, 20.0, 0.5);   // top of the left lobe
   EXPECT_NEAR(route.at_distance(3 * lap / 4).p_n.y() - 2, -20.0, 0.5);  // bottom of the right lobe
@@ -132,7 +130,6 @@ TEST(Route, CornersTooBigForTheSidesAreAnError) {
   EXPECT_THROW(Route(spec, Vec3::Zero(), 0.0, 2.0), InputError);
 }
 
-
 RouteSpec polygon(std::vector<Vec3> waypoints, bool closed, int laps) {
   RouteSpec r;
   r.shape = "polygon";
@@ -160,7 +157,7 @@ TEST(Route, PolygonRunsAlongItsSidesRoundsItsCornersAndCloses) {
   EXPECT_LT((route.at_distance(0).p_n - corners[0]).norm(), 1e-9);
   EXPECT_NEAR(route.at_distance(0).heading_rad, 0.0, 1e-12);  // along the first side (east)
   EXPECT_LT((route.at_distance(route.length_m()).p_n - corners[0]).norm(), 0.01);
-  EXPECT_NEAR(route.at_distance(route.length_m()).heading_rad, 4 * kPi - (kPi - std::atan2(40.0, 20.0)), 1e-4);
+  EXPECT_NEAR(route.at_distance(route.length_m()).heading_rad, 4 * std::numbers::pi - (std::numbers::pi - std::atan2(40.0, 20.0)), 1e-4);
   double worst_off_side = 0, worst_heading = 0, worst_jump = 0, previous_kappa = 0;
   for (double d = 0; d < route.length_m(); d += 0.05) {
     const RoutePoint p = route.at_distance(d);
@@ -175,7 +172,7 @@ TEST(Route, PolygonRunsAlongItsSidesRoundsItsCornersAndCloses) {
     }
     worst_off_side = std::max(worst_off_side, nearest);
     const Vec3 along = corners[(side + 1) % corners.size()] - corners[side];
-    worst_heading = std::max(worst_heading, std::abs(std::remainder(p.heading_rad - std::atan2(along.y(), along.x()), 2 * kPi)));
+    worst_heading = std::max(worst_heading, std::abs(std::remainder(p.heading_rad - std::atan2(along.y(), along.x()), 2 * std::numbers::pi)));
   }
   EXPECT_LT(worst_off_side, 0.01);
   EXPECT_LT(worst_heading, 1e-6);
@@ -189,7 +186,7 @@ TEST(Route, OpenPolygonEndsAtItsLastWaypoint) {
   const RoutePoint end = route.at_distance(route.length_m());
   EXPECT_LT((end.p_n - Vec3(80, -30, 0)).norm(), 0.01);
   EXPECT_NEAR(end.heading_rad, 0.0, 1e-6);
-  EXPECT_NEAR(route.at_distance(60.0).heading_rad, -kPi / 2, 1e-6);  // on the southward side (53-75 m)
+  EXPECT_NEAR(route.at_distance(60.0).heading_rad, -std::numbers::pi / 2, 1e-6);  // on the southward side (53-75 m)
 }
 
 // What cannot be walked without stopping is refused with the reason.

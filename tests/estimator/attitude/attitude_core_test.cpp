@@ -12,7 +12,7 @@ namespace navbench::estimator {
 namespace {
 
 constexpr double kDeg = std::numbers::pi / 180.0;
-constexpr double kDt = 0.01;
+constexpr double kStep_s = 0.01;
 
 double heading_deg(const Quat& q) {
   const Vec3 x = q * Vec3::UnitX();
@@ -20,7 +20,7 @@ double heading_deg(const Quat& q) {
 }
 
 TEST(ButterworthLowpass, PassesAConstantAndSettlesOnAStep) {
-  ButterworthLowpass<1> lp(1.0, kDt);
+  ButterworthLowpass<1> lp(1.0, kStep_s);
   Eigen::Matrix<double, 1, 1> x(2.0);
   for (int i = 0; i < 50; ++i) lp.step(x);
   EXPECT_NEAR(lp.value()(0), 2.0, 1e-12);  // mean during the warm-up, then steady state
@@ -30,10 +30,10 @@ TEST(ButterworthLowpass, PassesAConstantAndSettlesOnAStep) {
 }
 
 TEST(AttitudeCore, AStillSensorFindsItsGyroBiasAndDoesNotDrift) {
-  AttitudeCore core({}, kDt);
+  AttitudeCore core({}, kStep_s);
   const Vec3 bias_b(0.4 * kDeg, -0.3 * kDeg, 0.5 * kDeg);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);  // level, facing north (field along +y)
-  for (int i = 0; i < 3000; ++i) core.update(bias_b, f_b, &b_b, kDt);
+  for (int i = 0; i < 3000; ++i) core.update(bias_b, f_b, &b_b, kStep_s);
   EXPECT_LT((core.gyro_bias_b_rads() - bias_b).norm() / kDeg, 0.01);
   EXPECT_TRUE(core.at_rest());
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 0.5);
@@ -43,42 +43,42 @@ TEST(AttitudeCore, AStillSensorFindsItsGyroBiasAndDoesNotDrift) {
 TEST(AttitudeCore, SixDFollowsASteadyTurnWithTheGyroAlone) {
   AttitudeCoreOptions options;
   options.use_magnetometer = false;
-  AttitudeCore core(options, kDt);
+  AttitudeCore core(options, kStep_s);
   const double rate = 20.0 * kDeg;  // about up, 10 s: 200 deg
   Quat q_true = Quat::Identity();
   const Vec3 field_n(0, 20, -40);
   for (int i = 0; i < 1000; ++i) {
-    q_true = (q_true * Quat(Eigen::AngleAxisd(rate * kDt, Vec3::UnitZ()))).normalized();
+    q_true = (q_true * Quat(Eigen::AngleAxisd(rate * kStep_s, Vec3::UnitZ()))).normalized();
     const Vec3 f_b = q_true.conjugate() * Vec3(0, 0, 9.81), b_b = q_true.conjugate() * field_n;
-    core.update(Vec3(0, 0, rate), f_b, &b_b, kDt);
+    core.update(Vec3(0, 0, rate), f_b, &b_b, kStep_s);
   }
   EXPECT_NEAR(std::remainder(heading_deg(core.q_nb()) - heading_deg(q_true), 360.0), 0.0, 0.5);
 }
 
 TEST(AttitudeCore, TheMagnetometerTurnsAWrongHeadingBack) {
   // the gyro says the sensor turned 30 deg that it did not turn: the field pulls it back
-  AttitudeCore core({}, kDt);
+  AttitudeCore core({}, kStep_s);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);
-  for (int i = 0; i < 100; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);
-  for (int i = 0; i < 100; ++i) core.update(Vec3(0, 0, 30.0 * kDeg), f_b, &b_b, kDt);  // 1 s at 30 deg/s
+  for (int i = 0; i < 100; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);
+  for (int i = 0; i < 100; ++i) core.update(Vec3(0, 0, 30.0 * kDeg), f_b, &b_b, kStep_s);  // 1 s at 30 deg/s
   const double off = std::abs(heading_deg(core.q_nb()));
   EXPECT_GT(off, 20.0);
-  for (int i = 0; i < 6000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);  // 60 s, tau 9 s
+  for (int i = 0; i < 6000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);  // 60 s, tau 9 s
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 0.5);
 }
 
 // A magnet near the sensor: the field turns 40 deg and grows by 50 % while the sensor does
 // not move. The norm test pauses the heading correction, so the heading stays.
 TEST(AttitudeCore, AStrongDisturbanceDoesNotTurnTheHeading) {
-  AttitudeCore core({}, kDt);
+  AttitudeCore core({}, kStep_s);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);
-  for (int i = 0; i < 1000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);
+  for (int i = 0; i < 1000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);
   const Vec3 disturbed = 1.5 * (Quat(Eigen::AngleAxisd(40 * kDeg, Vec3::UnitZ())) * b_b);
-  for (int i = 0; i < 2000; ++i) core.update(Vec3::Zero(), f_b, &disturbed, kDt);
+  for (int i = 0; i < 2000; ++i) core.update(Vec3::Zero(), f_b, &disturbed, kStep_s);
   EXPECT_TRUE(core.field_disturbed());
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 1.0);
   // undisturbed again: trusted again, still north
-  for (int i = 0; i < 200; ++i) core.update(Vec3::Zero(), f_b, &b_b, kDt);
+  for (int i = 0; i < 200; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);
   EXPECT_FALSE(core.field_disturbed());
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 1.0);
 }

@@ -11,21 +11,21 @@
 namespace navbench::estimator::ins {
 namespace {
 
-constexpr double kDt = 0.01;
+constexpr double kSample_s = 0.01;
 
 // a walker on level ground at 1.3 m/s, bobbing 0.2 m/s at 1.8 steps per second
 Vec3 bobbing_velocity(double t_s) { return {1.3, 0.0, 0.2 * std::sin(2.0 * std::numbers::pi * 1.8 * t_s)}; }
 
 TEST(StrideFusion, ABobOverAWholeStrideLeavesNoResidual) {
   const double stride_s = 2.0 / 1.8;
-  const auto n = static_cast<std::size_t>(std::round(stride_s / kDt));
+  const auto n = static_cast<std::size_t>(std::round(stride_s / kSample_s));
   RecentMotion motion(300);
   double worst_instant = 0.0, worst_mean = 0.0;
   for (int k = 0; k < 1000; ++k) {
-    motion.push(bobbing_velocity(k * kDt));
+    motion.push(bobbing_velocity(k * kSample_s));
     if (motion.size() < n) continue;
     NominalState x;
-    x.v_n = bobbing_velocity(k * kDt);
+    x.v_n = bobbing_velocity(k * kSample_s);
     worst_instant = std::max(worst_instant, std::abs(level_motion_measurement(x, 0.3).residual[0]));
     worst_mean = std::max(worst_mean, std::abs(stride_vertical_measurement(motion, n, 0.3).residual[0]));
   }
@@ -35,7 +35,7 @@ TEST(StrideFusion, ABobOverAWholeStrideLeavesNoResidual) {
 
 TEST(StrideFusion, ACorrectionReachesTheSamplesHeld) {
   RecentMotion motion(50);
-  for (int k = 0; k < 20; ++k) motion.push(bobbing_velocity(k * kDt));
+  for (int k = 0; k < 20; ++k) motion.push(bobbing_velocity(k * kSample_s));
   const Vec3 before = motion.mean_of_newest(20), dv(0.05, -0.02, 0.1);
   motion.correct(dv);
   EXPECT_LT((motion.mean_of_newest(20) - (before + dv)).norm(), 1e-12);
@@ -54,7 +54,7 @@ TEST(StrideFusion, TheWindowHoldsTheNewestSamples) {
 // the stride: a velocity error injected into every sample moves the residual by minus itself
 TEST(StrideFusion, JacobianIsTheSharedVelocityError) {
   RecentMotion motion(200);
-  for (int k = 0; k < 150; ++k) motion.push(bobbing_velocity(k * kDt));
+  for (int k = 0; k < 150; ++k) motion.push(bobbing_velocity(k * kSample_s));
   const Measurement m = stride_vertical_measurement(motion, 111, 0.3);
   const double eps = 1e-6;
   for (int axis = 0; axis < 3; ++axis) {
