@@ -1,11 +1,35 @@
 #include "estimator/ins/checkpointed_smoother.h"
 
 #include <algorithm>
+#include <cstdint>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
 
 #include "estimator/ins/eskf_output.h"
 
 namespace navbench::estimator::ins {
+namespace {
+
+// The held epochs are a run's largest allocation (150 MB for an hour), each page touched once:
+// in 4 kB pages their first-touch faults were an eighth of the hour's time. Asked for as 2 MB
+// pages (Linux's transparent huge pages, where the system allows them on request) they fault
+// 500 times fewer. Only advice: elsewhere, or refused, nothing changes but the time.
+void advise_huge_pages(const void* data, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr std::uintptr_t kPage = 4096;
+  const auto at = reinterpret_cast<std::uintptr_t>(data);
+  const std::uintptr_t begin = (at + kPage - 1) / kPage * kPage, end = (at + bytes) / kPage * kPage;
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)data;
+  (void)bytes;
+#endif
+}
+
+}  // namespace
 
 std::size_t segment_epochs_within(double memory_mb) {
   const double per_epoch_bytes = static_cast<double>(sizeof(Epoch) + sizeof(SmoothedEpoch));
@@ -20,6 +44,7 @@ FilteredRun filter_and_smooth(ForwardFilter& filter, const FilterCursor& start, 
   std::vector<std::size_t> first_epochs;   // each segment's first epoch's index
   std::vector<Epoch> segment;
   segment.reserve(smooth ? std::min(segment_epochs, filter.max_epochs()) : 1);
+  advise_huge_pages(segment.data(), segment.capacity() * sizeof(Epoch));
   run.causal.samples.reserve(filter.max_epochs());
   FilterCursor cursor = start;
   while (!filter.done(cursor)) {
