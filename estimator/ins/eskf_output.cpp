@@ -26,8 +26,8 @@ Mat3 frame_covariance_rad2(const BoardDatasheet& sheet) {
 }
 
 TrackSample causal_sample(const Epoch& e, const SampleClock& clock, const Mat3& frame_rad2) {
-  const ErrorCov P = e.P.unpacked();
-  return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, P.block<3, 3>(kP, kP), (P.block<3, 3>(kTh, kTh) + frame_rad2).eval()};
+  // two blocks of the covariance, once an epoch: read from the packed triangle, not unpacked
+  return {clock.sample_time_ns(e.sample), e.x.p_n, e.x.q_nb, e.P.block3(kP), (e.P.block3(kTh) + frame_rad2).eval()};
 }
 
 TrackSample smoothed_sample(const Epoch& e, const SmoothedEpoch& smoothed, const SampleClock& clock, const Mat3& frame_rad2) {

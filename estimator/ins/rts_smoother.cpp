@@ -20,6 +20,14 @@ ErrorCov PackedCovarianceF::unpacked() const {
   return P;
 }
 
+Mat3 PackedCovarianceF::block3(int at) const {
+  Mat3 block;
+  for (int c = 0; c < 3; ++c)
+    for (int r = c; r < 3; ++r)
+      block(r, c) = block(c, r) = static_cast<double>(values_[column_start(at + c) + static_cast<std::size_t>(r - c)]);
+  return block;
+}
+
 TransitionF::TransitionF(const ErrorCov& Phi)
     : dense_(Phi.topRows<kTransitionDenseRows>().cast<float>()),
       diagonal_(Phi.diagonal().tail<kStates - kTransitionDenseRows>().cast<float>()) {}

@@ -12,9 +12,10 @@
 //   e_j = C_j (e_{j+1} + correction_{j+1}),  P^s_j = P_j + C_j (P^s_{j+1} - P^-_{j+1}) C_j^T.
 // Matrices are stored in single precision and only as far as they are not known: the
 // covariance's lower triangle, the transition's dense rows and its diagonal below them. With
-// the nominal state that is about 3.8 kB an epoch, 140 MB for an hour at 10 Hz (8.5 kB before:
-// an hour no longer fits in one of checkpointed_smoother.h's 256 MB segments, and the filter
-// ran twice over it); checkpointed_smoother.h bounds it for recordings of any length.
+// the nominal state that is 3.9 kB an epoch, 140 MB for an hour at 10 Hz, so an hour fits in
+// one of checkpointed_smoother.h's 256 MB segments (as two dense matrices, 8.5 kB an epoch,
+// it did not, and the filter ran twice over it); that file bounds the memory for recordings
+// of any length.
 #include <array>
 #include <optional>
 #include <vector>
@@ -30,8 +31,11 @@ class PackedCovarianceF {
   PackedCovarianceF() { values_.fill(0.0f); }
   explicit PackedCovarianceF(const ErrorCov& P);
   ErrorCov unpacked() const;  // both triangles, from the lower one
+  Mat3 block3(int at) const;  // the 3 x 3 block on the diagonal from state `at`, without unpacking the rest
 
  private:
+  // where column c's lower part (rows c and below) starts
+  static constexpr std::size_t column_start(int c) { return static_cast<std::size_t>(c * kStates - c * (c - 1) / 2); }
   std::array<float, kStates * (kStates + 1) / 2> values_;
 };
 

@@ -169,6 +169,7 @@ TEST(RtsSmoother, EpochMatricesComeBackFromTheirCompactForm) {
   const ErrorCov P = L * L.transpose();
   const ErrorCov expected_P = P.cast<float>().cast<double>();
   EXPECT_EQ(PackedCovarianceF(P).unpacked(), expected_P);
+  for (int at : {kP, kTh, kStates - 3}) EXPECT_EQ(PackedCovarianceF(P).block3(at), (expected_P.block<3, 3>(at, at).eval())) << at;
 
   // a transition as the filter builds it: a turning, accelerating board over a second
   NominalState x;
