@@ -73,6 +73,20 @@ class AttitudeCoreEstimator final : public OrientationFilter {
   double dt_s_ = 0.0;
 };
 
+// The orientation filters of SI recordings (BROAD's IMU) lean on the gyro longer than the
+// core's own defaults, which stay the VQF paper's heading time constant for the synthetic
+// boards' noisier gyros (pdr's heading on the 10 minute walks is worse at 20 s: 13 -> 17 deg
+// on walk_rectangle). Both values were chosen on the 11 shipped BROAD trials over a grid
+// (mag_tau_s 9-30 s x disturbed_gain 0-1, mean total RMSE): 9 s and 0.25 gave 2.01 deg, these
+// 1.58 deg. No BROAD trial is held out, so the choice was also made leaving each trial out in
+// turn and scoring it with the other ten's best: a mean of 1.64 deg (docs/realdata.md).
+AttitudeCoreOptions si_recording_attitude_defaults() {
+  AttitudeCoreOptions opt;
+  opt.mag_tau_s = 25.0;
+  opt.disturbed_gain = 1.0;
+  return opt;
+}
+
 }  // namespace
 
 Estimate run_imu_estimator(ImuEstimator& estimator, const ImuRecording& recording) {
@@ -97,7 +111,7 @@ std::unique_ptr<ImuEstimator> make_imu_estimator(const std::string& name, const 
     return std::make_unique<MadgwickEstimator>(opt);
   }
   if (name == "attitude-9d" || name == "attitude-6d") {
-    AttitudeCoreOptions opt;
+    AttitudeCoreOptions opt = si_recording_attitude_defaults();
     opt.use_magnetometer = name == "attitude-9d";
     load_options(options, file, name, opt);
     return std::make_unique<AttitudeCoreEstimator>(opt);

@@ -37,7 +37,9 @@ struct AttitudeCoreOptions {
   // tolerance keeps this fraction of the gain, falling to none at twice the tolerance: a small
   // deviation means a small heading error, smaller than the gyro drifts through a long pause
   // (BROAD trial 36, a magnet at 5 cm: +8-15 % |B| for a minute, the gyro 6 deg off in 30 s).
-  // Chosen on the 11 shipped BROAD trials (0 = VQF: mean 2.02 deg, 0.25: 2.01, 0.5: 2.04).
+  // Chosen on the 11 shipped BROAD trials with the 9 s heading time constant (0 = VQF: mean
+  // 2.02 deg, 0.25: 2.01, 0.5: 2.04); the SI recordings' filters take 1.0 with 25 s
+  // (si_recording_attitude_defaults, imu_registry.cpp).
   double disturbed_gain = 0.25;     // fraction of the gain kept just over the tolerance (1); 0 = paused
   // What says the field is disturbed: "builtin" (the norm-and-dip reference below, as VQF),
   // or one of the disturbance tests (disturbance/disturbance_monitor.h), its score taking the

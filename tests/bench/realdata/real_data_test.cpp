@@ -2,6 +2,7 @@
 // against BROAD's published values, navbench's attitude core against them, and the
 // foot-mounted INS on x-io's closed walks. The full tables come from `navbench run --suite
 // broad|xio`; these are the smaller checks.
+#include <fmt/format.h>
 #include <gtest/gtest.h>
 
 #include <H5Cpp.h>
@@ -9,6 +10,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iostream>
 #include <nlohmann/json.hpp>
 
 #include "bench/realdata/broad_import.h"
@@ -31,17 +33,19 @@ fs::path scratch(const std::string& name) {
   return dir;
 }
 
-double published_madgwick_total(const std::string& trial) {
+double published_madgwick(const std::string& trial, const std::string& metric) {
   std::ifstream in(kData / "broad" / "results_madgwick_average_rmse.json");
   const auto j = nlohmann::json::parse(in);
-  return j["trials"][trial]["tagp_parameters"]["total_rmse_deg"].get<double>();
+  return j["trials"][trial]["tagp_parameters"][metric].get<double>();
 }
+double published_madgwick_total(const std::string& trial) { return published_madgwick(trial, "total_rmse_deg"); }
 
-double total_rmse(const std::string& estimator_name, const BroadTrial& trial) {
+BroadScores scores(const std::string& estimator_name, const BroadTrial& trial) {
   auto estimator = estimator::make_imu_estimator(estimator_name);
   const auto estimate = estimator::run_imu_estimator(*estimator, trial.recording);
-  return broad_scores(*estimate.causal, trial.answer).total_rmse_deg;
+  return broad_scores(*estimate.causal, trial.answer);
 }
+double total_rmse(const std::string& estimator_name, const BroadTrial& trial) { return scores(estimator_name, trial).total_rmse_deg; }
 
 TEST(BroadImport, ReadsATrialAndRoundTripsThroughTheRecordingFiles) {
   const BroadTrial trial = read_broad_trial(kData / "broad" / "02_undisturbed_slow_rotation_B.hdf5");
@@ -99,9 +103,10 @@ TEST(BroadMadgwick, ReproducesThePublishedTotals) {
   }
 }
 
-// navbench's attitude core, one parameter set (the VQF paper's values and one gain chosen on
-// these trials, attitude_core.h): below the published Madgwick on every shipped trial, and a
-// mean total of at most 2.6 deg (Madgwick's published mean here is 5.39 deg).
+// navbench's attitude core, one parameter set (the VQF paper's, with the heading time constant
+// and the graded pause chosen on these trials: imu_registry.cpp): below the published Madgwick
+// on every shipped trial, and a mean total of at most 2.6 deg (Madgwick's published mean here
+// is 5.39 deg; navbench 1.58, 1.64 with each trial left out of the choice).
 TEST(BroadAttitudeCore, BeatsThePublishedMadgwickOnEveryTrial) {
   double sum = 0;
   int trials = 0;
@@ -115,6 +120,23 @@ TEST(BroadAttitudeCore, BeatsThePublishedMadgwickOnEveryTrial) {
   }
   EXPECT_EQ(trials, 11);
   EXPECT_LE(sum / trials, 2.6);
+}
+
+// Issue 17 on real data: the attitude core's heading, its magnetometer gated by its own
+// norm-and-dip test, below the published Madgwick heading on at least 5 of BROAD's 6 disturbed
+// trials (6 with the chosen settings, 5 with each trial left out of the choice: trial 36, the
+// magnet at 5 cm, is 1.71 deg then against Madgwick's 1.56).
+TEST(BroadAttitudeCore, HoldsItsHeadingOnTheDisturbedTrials) {
+  int below = 0, trials = 0;
+  for (const std::string name : {"24_disturbed_tapping_A", "30_disturbed_stationary_magnet_C", "31_disturbed_stationary_magnet_D",
+                                 "32_disturbed_attached_magnet_1cm", "34_disturbed_attached_magnet_3cm", "36_disturbed_attached_magnet_5cm"}) {
+    const BroadTrial trial = read_broad_trial(kData / "broad" / (name + ".hdf5"));
+    const double ours = scores("attitude-9d", trial).heading_rmse_deg, madgwick = published_madgwick(name, "heading_rmse_deg");
+    std::cout << fmt::format("{}: heading RMSE attitude-9d {:.2f} deg, Madgwick published {:.2f}\n", name, ours, madgwick);
+    below += ours < madgwick, ++trials;
+  }
+  EXPECT_EQ(trials, 6);
+  EXPECT_GE(below, 5);
 }
 
 TEST(XioImport, DropsRepeatedRowsAndConvertsUnits) {
