@@ -50,6 +50,16 @@ std::vector<std::string> gate_names() {
   return gates;
 }
 
+// A perfect detector: the answer key's labelled samples kept out of the heading. It bounds
+// what any gate can buy on the synthetic walks (real recordings have no labels).
+constexpr const char* kOracleGate = "oracle";
+
+std::vector<std::string> synthetic_gate_names() {
+  auto gates = gate_names();
+  gates.push_back(kOracleGate);
+  return gates;
+}
+
 struct StudyJob {
   std::string scenario, board;
   std::uint64_t seed = 0;
@@ -91,6 +101,7 @@ struct GateInputs {
   std::vector<Vec3> p_n_true;
   Quat to_enu = Quat::Identity();  // the core's frame (north the field's) to ENU
   std::vector<bool> disturbed;    // labelled, or within kAfterDisturbance_s after
+  std::vector<bool> labelled;      // the answer key's disturbed samples (the oracle gate's verdicts)
   std::size_t static_samples = 0;
   double dt_s = 0.0;
 };
@@ -127,22 +138,26 @@ GateInputs gate_inputs(const std::filesystem::path& recording, const Truth& trut
     in.p_n_true.push_back(true_k.p_n);
     while (label + 1 < labels.size() && labels[label + 1].t_ns <= t_ns) ++label;
     if (!labels.empty() && labels[label].disturbed) last_disturbed_s = to_seconds(t_ns);
+    in.labelled.push_back(!labels.empty() && labels[label].disturbed);
     in.disturbed.push_back(to_seconds(t_ns) - last_disturbed_s <= kAfterDisturbance_s);
   }
   return in;
 }
 
-// The attitude core with its heading correction gated by `gate`: heading RMSE (deg) against
-// the truth after the static start, over the whole walk and over its disturbed part.
+// The attitude core with its heading correction gated by `gate` (the oracle: paused on the
+// labelled samples): heading RMSE (deg) against the truth after the static start, over the
+// whole walk and over its disturbed part.
 HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, const estimator::DisturbanceTestOptions& tests) {
   estimator::AttitudeCoreOptions options;
-  options.gate = gate;
+  const bool oracle = gate == kOracleGate;
+  options.gate = oracle ? "none" : gate;
   options.gate_tests = tests;
   estimator::AttitudeCore core(options, in.dt_s);
   double sum_sq = 0.0, disturbed_sq = 0.0;
   long n = 0, n_disturbed = 0;
   for (std::size_t k = 0; k < in.b_b_uT.size(); ++k) {
-    core.update(in.omega_b_rads[k], in.f_b_mps2[k], &in.b_b_uT[k], in.dt_s);
+    const bool field_out = oracle && in.labelled[k];  // as a paused heading correction
+    core.update(in.omega_b_rads[k], in.f_b_mps2[k], field_out ? nullptr : &in.b_b_uT[k], in.dt_s);
     if (k < in.static_samples) continue;
     const double e = realdata::orientation_error(in.to_enu * core.q_nb(), in.q_nb_true[k]).heading_deg;
     sum_sq += e * e, ++n;
@@ -152,15 +167,17 @@ HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, co
 }
 
 // The aided INS with its magnetometer gated by `gate` (EskfOptions::mag_gate, with the test's
-// options from the study's file): its causal heading RMSE after the static start, over the
+// options from the study's file; the oracle: the labelled samples as its verdicts): its causal heading RMSE after the static start, over the
 // walk and its disturbed part, and the largest position error of each track. The tracks meet
 // the truth at the board's sample nearest their times.
 StudyJobResult::Aided gated_aided_ins(const std::filesystem::path& recording, const GateInputs& in, const std::string& gate,
                                       const estimator::DisturbanceTestOptions& tests) {
+  const bool oracle = gate == kOracleGate;
   estimator::ins::EskfOptions options;
-  options.mag_gate = gate;
+  options.mag_gate = oracle ? "none" : gate;
   options.mag_gate_tests = tests;
   estimator::Eskf eskf(options);
+  if (oracle) eskf.override_mag_verdicts(in.labelled);
   const estimator::Estimate estimate = estimator::run_on_recording(eskf, recording).estimate;
   const auto sample_of = [&](TimeNs t_ns) {
     const auto k = static_cast<long>(std::llround(to_seconds(t_ns) / in.dt_s));
@@ -232,7 +249,7 @@ StudyJobResult run_job(const StudyJob& job, const DisturbanceStudyOptions& optio
     for (double threshold : options.thresholds) row.push_back(detection_counts(labels, estimate.detections, threshold, options.major_deg));
   }
   const GateInputs inputs = gate_inputs(recording, read_truth_csv(answer / "truth.csv"), labels);
-  for (const auto& gate : gate_names()) {
+  for (const auto& gate : synthetic_gate_names()) {
     // a test's gate with that detector's options (the builtin and none have none)
     const auto it = settings.find(gate);
     const auto tests = it != settings.end() ? it->second.parsed.tests : estimator::DisturbanceTestOptions{};
@@ -491,7 +508,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
                      {"meets_targets", within_limit && winner->worst.f1 >= 0.9 && winner->worst.latency_s <= 0.5}};
 
   // what gating buys: the attitude core's heading RMSE, median over the disturbed walks
-  const auto gates = gate_names();
+  const auto gates = synthetic_gate_names();
   for (const auto& board : options.boards) {
     for (std::size_t g = 0; g < gates.size(); ++g) {
       std::vector<double> on_disturbed, on_controls, while_disturbed;

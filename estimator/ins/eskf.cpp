@@ -144,9 +144,11 @@ Estimate Eskf::finish() {
   if (carried_) start_from_carried(*carried_, options_, sheet_, x0, P0);
   if (carried_hard_iron) correlate_start_heading(P0, at_rest, options_.initial_heading_sigma_deg * kRadPerDeg);
   const std::vector<PositionEvent> fixes = position_events(references_, gnss_, options_, clock);
-  const std::vector<bool> mag_disturbed = is_disturbance_test(options_.mag_gate)
-                                               ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_)
-                                               : std::vector<bool>{};
+  if (verdicts_override_ && verdicts_override_->size() != rows.size())
+    throw SolveError(fmt::format("eskf: {} magnetometer verdicts for {} board samples", verdicts_override_->size(), rows.size()));
+  const std::vector<bool> mag_disturbed = verdicts_override_                         ? *verdicts_override_
+                                          : is_disturbance_test(options_.mag_gate) ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_)
+                                                                                   : std::vector<bool>{};
   const FilterInputs inputs{q, still, steps, fixes, mag_disturbed};
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);
   FilteredRun run = filter_and_smooth(filter, ForwardFilter::start(x0, P0), !options_.dead_reckoning,

@@ -42,6 +42,10 @@ class Eskf final : public Estimator {
     carried_ = calibration;
     return true;
   }
+  // A study's perfect detector: these verdicts (true = keep this board sample's field out),
+  // one per board-log sample, take the place of the gate's. The disturbance study sets them
+  // from the answer key to measure what gating could buy at best; run and estimate never do.
+  void override_mag_verdicts(std::vector<bool> disturbed) { verdicts_override_ = std::move(disturbed); }
 
  private:
   ins::EskfOptions options_;
@@ -51,6 +55,7 @@ class Eskf final : public Estimator {
   std::vector<ReferencePoint> references_;
   std::vector<GnssPosition> gnss_;
   std::optional<CarriedCalibration> carried_;
+  std::optional<std::vector<bool>> verdicts_override_;
 };
 
 }  // namespace navbench::estimator

@@ -92,6 +92,11 @@ TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
   RecordProperty("aided_heading_ungated_deg", std::to_string(ungated));
   RecordProperty("aided_heading_dip_gated_deg", std::to_string(gated));
   EXPECT_LT(gated, 0.9 * ungated);
+  // a perfect detector, the answer key's labels as the gate, bounds what gating buys: it helps
+  // on the magnet walk too, the core and the aided INS alike
+  EXPECT_LT(gating.at("oracle").at("heading_rmse_deg_disturbed_walks").get<double>(),
+            0.9 * gating.at("none").at("heading_rmse_deg_disturbed_walks").get<double>());
+  EXPECT_LT(aided.at("oracle").at("heading_rmse_deg_while_disturbed").get<double>(), 0.9 * ungated);
 }
 
 // --first-seed: every scenario from that seed on (held-out seeds), and the study says so.

@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <optional>
 #include <utility>
 
 #include <gtest/gtest.h>
@@ -268,6 +269,37 @@ TEST(EskfScenario, AnUnknownMagnetometerGateIsRefused) {
     EXPECT_NE(what.find("unknown gate 'compass' (known: builtin, none, field-norm"), std::string::npos) << what;
   }
   EXPECT_NO_THROW(make_estimator("eskf", YAML::Load("mag_gate: combined")));
+}
+
+// A study's perfect detector hands the filter its verdicts (Eskf::override_mag_verdicts): none
+// set, the filter takes every field sample, exactly as with no gate; every one set, it takes
+// none, and its heading then comes from the start and the gyro alone; a count that is not the
+// board log's is refused.
+TEST(EskfScenario, MagnetometerVerdictsFromOutsideReplaceTheGate) {
+  const auto dir = testing::fresh_dir("eskf_mag_verdicts");
+  bench::simulate_to_dir(bench::load_scenario("walk_magnetic_sources"), 171, dir);
+  const auto recording = dir / "recording";
+  const std::size_t samples = read_board_log(recording / "board.log", 12).slots.size();
+  const auto causal = [&](const std::string& gate, std::optional<std::vector<bool>> verdicts) {
+    ins::EskfOptions options;
+    options.mag_gate = gate;
+    Eskf eskf(options);
+    if (verdicts) eskf.override_mag_verdicts(*verdicts);
+    return run_on_recording(eskf, recording).estimate.causal->samples;
+  };
+  const auto ungated = causal("none", std::nullopt);
+  const auto all_trusted = causal("builtin", std::vector<bool>(samples, false));
+  ASSERT_EQ(ungated.size(), all_trusted.size());
+  for (std::size_t k = 0; k < ungated.size(); k += 97) {
+    EXPECT_EQ(ungated[k].p_n, all_trusted[k].p_n) << k;
+    EXPECT_EQ(ungated[k].q_nb->coeffs(), all_trusted[k].q_nb->coeffs()) << k;
+  }
+  const auto none_trusted = causal("builtin", std::vector<bool>(samples, true));
+  EXPECT_NE(ungated.back().q_nb->coeffs(), none_trusted.back().q_nb->coeffs());
+  ins::EskfOptions options;
+  Eskf short_of_samples(options);
+  short_of_samples.override_mag_verdicts(std::vector<bool>(samples - 1, false));
+  EXPECT_THROW(run_on_recording(short_of_samples, recording), SolveError);
 }
 
 // What each part buys on a turning walk: the aided filter against dead reckoning and the seed's method.
