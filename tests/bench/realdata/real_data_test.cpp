@@ -11,6 +11,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <numbers>
 #include <nlohmann/json.hpp>
 
 #include "bench/realdata/broad_import.h"
@@ -137,6 +138,32 @@ TEST(BroadAttitudeCore, HoldsItsHeadingOnTheDisturbedTrials) {
   }
   EXPECT_EQ(trials, 6);
   EXPECT_GE(below, 5);
+}
+
+// The same trial with the IMU mounted another way round on the body (every reading turned by
+// one fixed rotation, the truth's sensor frame with it): the attitude core has no preferred
+// axis, so its scores must not move beyond the filter's own numerical noise.
+BroadTrial remounted(BroadTrial trial, const Quat& q_new_old) {
+  for (auto& s : trial.recording.samples) {
+    s.omega_b_rads = q_new_old * s.omega_b_rads;
+    s.f_b_mps2 = q_new_old * s.f_b_mps2;
+    if (s.b_b_uT) s.b_b_uT = q_new_old * *s.b_b_uT;
+  }
+  for (auto& s : trial.answer.samples)
+    if (s.q_nb) s.q_nb = (*s.q_nb * q_new_old.conjugate()).normalized();
+  return trial;
+}
+
+TEST(BroadAttitudeCore, ScoresTheSameWithTheImuMountedAnotherWay) {
+  const Quat turn = Quat(Eigen::AngleAxisd(0.5 * std::numbers::pi, Vec3::UnitX()) * Eigen::AngleAxisd(0.6, Vec3::UnitZ()));
+  for (const std::string name : {"05_undisturbed_slow_rotation_with_breaks_B", "15_undisturbed_fast_translation_A", "34_disturbed_attached_magnet_3cm"}) {
+    const BroadTrial trial = read_broad_trial(kData / "broad" / (name + ".hdf5"));
+    const BroadScores as_mounted = scores("attitude-9d", trial), turned = scores("attitude-9d", remounted(trial, turn));
+    std::cout << fmt::format("{}: total RMSE {:.3f} deg as mounted, {:.3f} turned; heading {:.3f}, {:.3f}\n", name, as_mounted.total_rmse_deg,
+                             turned.total_rmse_deg, as_mounted.heading_rmse_deg, turned.heading_rmse_deg);
+    EXPECT_NEAR(turned.total_rmse_deg, as_mounted.total_rmse_deg, 0.02 * as_mounted.total_rmse_deg) << name;
+    EXPECT_NEAR(turned.heading_rmse_deg, as_mounted.heading_rmse_deg, 0.02 * as_mounted.heading_rmse_deg) << name;
+  }
 }
 
 TEST(XioImport, DropsRepeatedRowsAndConvertsUnits) {
