@@ -1,8 +1,8 @@
 #include "bench/calibration_errors.h"
 
-#include <numbers>
 
 #include "common/board_datasheet.h"
+#include "common/frames.h"
 
 namespace navbench::bench {
 namespace {
@@ -15,7 +15,7 @@ Vec3 mean_input(const std::string& triad, const MeanInputs& truth) {
 // SI units in one of the answer key's "counts per unit" units: g, deg/s, uT.
 double si_per_key_unit(const std::string& triad) {
   if (triad == "accel") return kStandardGravity_mps2;
-  if (triad == "gyro") return std::numbers::pi / 180.0;
+  if (triad == "gyro") return kRadPerDeg;
   return 1.0;
 }
 

@@ -1,12 +1,13 @@
 #include "bench/scenario_transform.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::bench {
 
 Scenario turned(Scenario scenario, double deg) {
-  const Mat3 R = Eigen::AngleAxisd(deg * std::numbers::pi / 180.0, Vec3::UnitZ()).toRotationMatrix();
+  const Mat3 R = Eigen::AngleAxisd(deg * kRadPerDeg, Vec3::UnitZ()).toRotationMatrix();
   const Vec3 pivot = scenario.path.start;
   auto point = [&](Vec3& p) { p = pivot + R * (p - pivot); };
   auto vector = [&](Vec3& v) { v = R * v; };

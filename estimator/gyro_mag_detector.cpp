@@ -1,9 +1,9 @@
 #include "estimator/gyro_mag_detector.h"
 
+#include "common/frames.h"
 #include "common/sample_clock.h"
 
 #include <cmath>
-#include <numbers>
 
 #include "common/error.h"
 #include "estimator/attitude_filter.h"
@@ -39,7 +39,7 @@ Estimate GyroMagDetector::finish() {
   AttitudeFilter filter(gravity_b, field_b, readings.omega_b(as_count_row(counts_[0])),
                         {options_.tilt_time_s, options_.correction_time_s});
 
-  const double gate = options_.heading_gate_deg * std::numbers::pi / 180.0;
+  const double gate = options_.heading_gate_deg * kRadPerDeg;
   double flagged_for_s = 0.0;
   Estimate estimate;
   estimate.detections.reserve(n);

@@ -3,13 +3,13 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
-#include <numbers>
 #include <optional>
 
 #include <Eigen/Dense>
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/frames.h"
 #include "estimator/interpolation_pass.h"
 
 namespace navbench::estimator {
@@ -199,7 +199,7 @@ class LeastSquares {
       ++row;
     }
     if (opt_.gravity_tilt_prior_deg > 0) {
-      const double sigma = pb_.gravity_mps2 * std::sin(opt_.gravity_tilt_prior_deg * std::numbers::pi / 180.0);
+      const double sigma = pb_.gravity_mps2 * std::sin(opt_.gravity_tilt_prior_deg * kRadPerDeg);
       for (const Vec3& axis : {across1, across2}) {
         f.residual[row] = axis.dot(g) / sigma;
         f.jacobian.block<1, 3>(row, 6) = axis.transpose() / sigma;

@@ -1,14 +1,14 @@
 #include "estimator/magnetometer_angles.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 
 double seed_field_angle_deg(double a, double b) {
-  constexpr double kDeg = 180.0 / std::numbers::pi;
-  if (b > 0) return 90.0 - std::atan(a / b) * kDeg;
-  if (b < 0) return 270.0 - std::atan(a / b) * kDeg;
+  if (b > 0) return 90.0 - std::atan(a / b) * kDegPerRad;
+  if (b < 0) return 270.0 - std::atan(a / b) * kDegPerRad;
   return a < 0 ? 180.0 : 0.0;
 }
 

@@ -6,6 +6,7 @@
 #include <numbers>
 
 #include "common/error.h"
+#include "common/frames.h"
 #include "common/sample_clock.h"
 #include "common/normal_gravity.h"
 #include "estimator/board_readings.h"
@@ -15,7 +16,6 @@
 namespace navbench::estimator {
 namespace {
 
-constexpr double kRad = std::numbers::pi / 180.0;
 
 // The seed's attitude: the change of the eq 4.14-4.17 angles since the start, into eq 2.4.
 std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const CountRows& rows) {
@@ -24,8 +24,8 @@ std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const Coun
   out.reserve(rows.size());
   for (const auto& row : rows) {
     const SeedAngles a = seed_magnetometer_angles(readings.b_b(row));
-    out.emplace_back(seed_rotation((a.alpha_deg - start.alpha_deg) * kRad, (a.beta_deg - start.beta_deg) * kRad,
-                                   (a.gamma_deg - start.gamma_deg) * kRad));
+    out.emplace_back(seed_rotation((a.alpha_deg - start.alpha_deg) * kRadPerDeg, (a.beta_deg - start.beta_deg) * kRadPerDeg,
+                                   (a.gamma_deg - start.gamma_deg) * kRadPerDeg));
   }
   return out;
 }
@@ -148,7 +148,7 @@ template <class F> Minimum golden_minimum(F&& f, double a, double b, double tole
 // offset, gravity near up) cannot turn it, so the heading is observable from any fix that
 // lies away from the start. With none, the prior keeps the magnetometer's heading.
 double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const KnownPositions& known, double compass_rad) const {
-  const double sigma = options_.heading_sigma_deg * kRad, half_width = options_.heading_search_deg * kRad;
+  const double sigma = options_.heading_sigma_deg * kRadPerDeg, half_width = options_.heading_search_deg * kRadPerDeg;
   // fitted by double integration for either method (fit_interpolation): one pass over the
   // recording per heading, where single integration's descent costs a pass per step
   auto cost = [&](double offset) {
@@ -163,7 +163,7 @@ double ThesisInterpolation::searched_heading(InterpolationProblem& pb, const Kno
     const double offset = -half_width + i * step;
     if (const double c = cost(offset); c < best.cost) best = {offset, c};
   }
-  const Minimum refined = golden_minimum(cost, best.x - step, best.x + step, 0.02 * kRad);
+  const Minimum refined = golden_minimum(cost, best.x - step, best.x + step, 0.02 * kRadPerDeg);
   return compass_rad + (refined.cost < best.cost ? refined.x : best.x);
 }
 
@@ -229,7 +229,7 @@ Estimate ThesisInterpolation::finish() {
     track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), q_nb});
   }
   fill_calibration(solution, free_board_, estimate);
-  estimate.diagnostics.start_heading_deg = frame.heading_rad() / kRad;
+  estimate.diagnostics.start_heading_deg = frame.heading_rad() / kRadPerDeg;
   return estimate;
 }
 

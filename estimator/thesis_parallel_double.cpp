@@ -1,9 +1,9 @@
 #include "estimator/thesis_parallel_double.h"
 
 #include <algorithm>
-#include <numbers>
 
 #include "common/error.h"
+#include "common/frames.h"
 #include "common/sample_clock.h"
 #include "estimator/board_readings.h"
 #include "estimator/known_positions.h"
@@ -80,7 +80,7 @@ Estimate ThesisParallelDouble::finish() {
     track.samples.push_back({from_seconds(static_cast<double>(k) * pb.dt_s), frame.position_to_enu(solution.path_n[k]), std::nullopt});
   estimate.calibration.accel = accel_calibration(solution.axes, BiasDatum::kMeanInput);  // gravity is in the offsets
   estimate.diagnostics.axis_condition = axis_conditions(solution);
-  estimate.diagnostics.start_heading_deg = frame.heading_rad() * 180.0 / std::numbers::pi;
+  estimate.diagnostics.start_heading_deg = frame.heading_rad() * kDegPerRad;
   return estimate;
 }
 

@@ -3,11 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <numbers>
 
 #include "common/atomic_file.h"
 #include "common/board_log.h"
 #include "common/csv.h"
+#include "common/frames.h"
 #include "common/recording_io.h"
 #include "common/earth_field.h"
 #include "common/sample_clock.h"
@@ -16,7 +16,6 @@
 namespace navbench::sensormodel {
 namespace {
 
-constexpr double kRadToDeg = 180.0 / std::numbers::pi;
 
 // Noise streams of one recording, one per source (the triads hold their own).
 struct Streams {
@@ -66,7 +65,7 @@ class BoardSampler {
     const double temperature_counts = sheet_.degC_to_temperature_counts(s.temperature_degC);
     const Vec3 f_g = s.f_b / kStandardGravity_mps2;
     const Vec3 accel = accel_.counts({f_g, f_g, temperature_counts, s.temperature_degC}, streams_.accel_noise);
-    const Vec3 gyro = gyro_.counts({s.omega_b * kRadToDeg, f_g, temperature_counts, s.temperature_degC}, streams_.gyro_noise);
+    const Vec3 gyro = gyro_.counts({s.omega_b * kDegPerRad, f_g, temperature_counts, s.temperature_degC}, streams_.gyro_noise);
     const Vec3 mag = mag_.counts({s.q_nb.conjugate() * (local_n_uT + disturbance_n), f_g, temperature_counts, s.temperature_degC},
                                  streams_.mag_noise);
     out[LogColumn::kTemperature] =

@@ -1,8 +1,8 @@
 #include "sensormodel/gnss_receiver.h"
 
 #include <cmath>
-#include <numbers>
 
+#include "common/frames.h"
 #include "common/random_stream.h"
 
 namespace navbench::sensormodel {
@@ -58,7 +58,7 @@ GnssRecord simulate_gnss(const SensorSpec& sensors, const Truth& truth, std::uin
     fix.utc_time_of_day_s = std::fmod(g.start_utc_s + t, 86400.0);
     const Vec3 v_n = s.v_n + velocity_error;
     fix.speed_mps = std::hypot(v_n.x(), v_n.y());
-    double course = std::atan2(v_n.x(), v_n.y()) * 180.0 / std::numbers::pi;
+    double course = std::atan2(v_n.x(), v_n.y()) * kDegPerRad;
     fix.course_deg = course < 0 ? course + 360.0 : course;
     fix.has_velocity = true;
     fix.hdop = 0.9;

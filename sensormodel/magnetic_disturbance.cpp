@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/frames.h"
+
 namespace navbench::sensormodel {
 
 Vec3 dipole_field_uT(const DipoleSpec& dipole, const Vec3& p_n, double min_distance_m) {
@@ -50,7 +52,7 @@ Vec3 disturbance_field_uT(const MagneticSpec& spec, const Vec3& p_n, double t_s,
 double heading_error_deg(const Vec3& earth, const Vec3& disturbance) {
   const Vec3 total = earth + disturbance;
   const double a = std::atan2(total.x(), total.y()) - std::atan2(earth.x(), earth.y());
-  return std::remainder(a, 2.0 * std::numbers::pi) * 180.0 / std::numbers::pi;
+  return std::remainder(a, 2.0 * std::numbers::pi) * kDegPerRad;
 }
 
 }  // namespace navbench::sensormodel

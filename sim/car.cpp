@@ -1,15 +1,15 @@
 #include "sim/car.h"
 
-#include <numbers>
 
 #include "common/board_datasheet.h"
+#include "common/frames.h"
 
 namespace navbench::sim {
 
 Car::Car(const PhysicsSpec& spec, std::uint64_t seed)
     : carrier_(spec.path, spec.walker.board_lever_m, spec.car.vibration_rms_mps2, spec.car.road_tilt_deg, 0.0,
                spec.walker.still_until_s, seed),
-      body_tilt_rad_per_mps2_(spec.car.body_tilt_deg_per_g * (std::numbers::pi / 180.0) / kStandardGravity_mps2),
+      body_tilt_rad_per_mps2_(spec.car.body_tilt_deg_per_g * kRadPerDeg / kStandardGravity_mps2),
       mount_{spec.car.mount_natural_hz, spec.walker.wrist_damping_ratio, spec.walker.board_mass_kg, spec.walker.board_lever_m} {}
 
 CarrierReference Car::at(double t_s) const {

@@ -4,6 +4,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/frames.h"
+
 namespace navbench::sim {
 namespace {
 
@@ -32,7 +34,7 @@ LegTiming leg_timing(const PathSpec& spec, const Leg& leg, double length_m) {
 }  // namespace
 
 LegPath::LegPath(const PathSpec& spec) : start_(spec.start) {
-  if (!spec.route.shape.empty()) route_.emplace(spec.route, spec.start, spec.yaw_deg * std::numbers::pi / 180.0, spec.ramp_s);
+  if (!spec.route.shape.empty()) route_.emplace(spec.route, spec.start, spec.yaw_deg * kRadPerDeg, spec.ramp_s);
   Vec3 from = spec.start;
   double previous_arrival = 0.0;
   for (const Leg& leg : spec.legs) {
@@ -139,7 +141,7 @@ void LegPath::on_arc(const Segment& s, const Kin& d, PathState& out) {
   out.leg_rise_m = 0.0;
 }
 
-HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * std::numbers::pi / 180.0) {
+HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * kRadPerDeg) {
   double current = initial_, previous_arrival = 0.0;
   Vec3 from = spec.start;
   for (const Leg& leg : spec.legs) {
@@ -157,7 +159,7 @@ HeadingProfile::HeadingProfile(const PathSpec& spec) : initial_(spec.yaw_deg * s
       turns_.push_back(arc);
       current = arc.to;
     } else if (!std::isnan(leg.yaw_deg)) {
-      const double target = leg.yaw_deg * std::numbers::pi / 180.0;
+      const double target = leg.yaw_deg * kRadPerDeg;
       if (std::abs(target - current) > 1e-9) {
         const double duration = std::min(2.0, leg.depart_s - previous_arrival);
         turns_.push_back({leg.depart_s - duration, leg.depart_s, current, target, std::nullopt});

@@ -2,16 +2,15 @@
 
 #include <cmath>
 #include <limits>
-#include <numbers>
 
 #include <fmt/format.h>
 
 #include "common/error.h"
+#include "common/frames.h"
 
 namespace navbench::realdata {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 constexpr TimeNs kMatchTolerance_ns = 1'000'000;
 
 // For each truth sample, the estimate sample at the same time, or nullptr.

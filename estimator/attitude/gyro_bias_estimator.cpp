@@ -1,12 +1,12 @@
 #include "estimator/attitude/gyro_bias_estimator.h"
 
 #include <algorithm>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 namespace {
 
-constexpr double kDegPerRad = 180.0 / std::numbers::pi;
 
 // Measurement weight that makes the variance settle at p when every step adds `process`.
 double steady_weight(double p, double process) { return p * p / process + p; }

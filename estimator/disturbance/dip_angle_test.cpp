@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 
@@ -13,7 +14,7 @@ DipAngleTest::DipAngleTest(const DipAngleOptions& options, const PlaceField& pla
 namespace {
 // the field points down by the dip: its component along up is -|B| sin(dip) (deg)
 double dip_deg(const Vec3& up, const Vec3& field) {
-  return std::asin(std::clamp(-field.dot(up) / (field.norm() * up.norm()), -1.0, 1.0)) * 180.0 / std::numbers::pi;
+  return std::asin(std::clamp(-field.dot(up) / (field.norm() * up.norm()), -1.0, 1.0)) * kDegPerRad;
 }
 }  // namespace
 

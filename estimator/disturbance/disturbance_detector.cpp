@@ -1,11 +1,11 @@
 #include "estimator/disturbance/disturbance_detector.h"
 
 #include <cmath>
-#include <numbers>
 #include <utility>
 
 #include "common/earth_field.h"
 #include "common/error.h"
+#include "common/frames.h"
 #include "common/sample_clock.h"
 #include "estimator/board_readings.h"
 #include "estimator/disturbance/disturbance_monitor.h"
@@ -17,7 +17,7 @@ PlaceField place_field(const SessionInfo& session) {
   if (!session.has_origin) return place;
   const Vec3 b_n = EarthField().field_n_uT(session.origin_lat_deg, session.origin_lon_deg, session.origin_height_m, session.date_year);
   place.norm_uT = b_n.norm();
-  place.dip_deg = std::atan2(-b_n.z(), b_n.head<2>().norm()) * 180.0 / std::numbers::pi;
+  place.dip_deg = std::atan2(-b_n.z(), b_n.head<2>().norm()) * kDegPerRad;
   return place;
 }
 

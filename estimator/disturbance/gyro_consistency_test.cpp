@@ -2,7 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 
@@ -17,7 +18,7 @@ double GyroConsistencyTest::update(const MagSample& s) {
   reference_b_ = (rotation_over_step(s.omega_b_rads, s.dt_s).conjugate() * reference_b_).normalized();
   const double k = std::min(1.0, s.dt_s / options_.follow_s);
   recent_rotation_rad_ = (1.0 - k) * recent_rotation_rad_ + s.omega_b_rads.norm() * s.dt_s;
-  const double gate_rad = options_.gate_deg * std::numbers::pi / 180.0 + options_.gyro_scale_sigma * recent_rotation_rad_;
+  const double gate_rad = options_.gate_deg * kRadPerDeg + options_.gyro_scale_sigma * recent_rotation_rad_;
   const double score = angle_between(measured, reference_b_) / gate_rad;
   if (score <= 1.0) {
     flagged_s_ = 0.0;

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "common/frames.h"
 #include "estimator/disturbance/disturbance_test.h"
 
 namespace navbench::estimator {
@@ -26,7 +26,7 @@ const Vec3& HardIronTracker::update(const Vec3& omega_b_rads, const Vec3& b_b_uT
     // a world-fixed vector in board axes at k from the same at j
     const Mat3 delta = (q_sb_.conjugate() * j.q_sb).toRotationMatrix();
     const double angle = std::acos(std::clamp((delta.trace() - 1.0) / 2.0, -1.0, 1.0));
-    if (angle >= options_.min_rotation_deg * std::numbers::pi / 180.0) {
+    if (angle >= options_.min_rotation_deg * kRadPerDeg) {
       const Mat3 a = Mat3::Identity() - delta;
       normal_ += a.transpose() * a;
       rhs_ += a.transpose() * (b_b_uT - delta * j.b_b_uT);

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 #include <stdexcept>
 
 #include "common/frames.h"
@@ -109,7 +108,7 @@ bool ForwardFilter::field_trusted(std::size_t k, const Vec3& b_earth) const {
   // while the hard iron is uncertain, so is the earth field's norm and dip the board sees
   const double slack = 2.0 * std::sqrt(P_.block<3, 3>(kMag, kMag).trace()) / field_.field_n_uT.norm();
   return std::abs(test.norm_ratio - 1.0) <= o_.mag_norm_tolerance + slack &&
-         std::abs(test.dip_error_deg) <= o_.mag_dip_tolerance_deg + slack * 180.0 / std::numbers::pi;
+         std::abs(test.dip_error_deg) <= o_.mag_dip_tolerance_deg + slack * kDegPerRad;
 }
 
 FilterCursor ForwardFilter::start(const NominalState& x, const ErrorCov& P) {

@@ -1,12 +1,13 @@
 #include "estimator/ins/gnss_velocity_fusion.h"
 
 #include <cmath>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator::ins {
 
 Eigen::Vector2d velocity_over_ground_en(double speed_mps, double course_deg) {
-  const double course_rad = course_deg * std::numbers::pi / 180.0;
+  const double course_rad = course_deg * kRadPerDeg;
   return {speed_mps * std::sin(course_rad), speed_mps * std::cos(course_rad)};
 }
 

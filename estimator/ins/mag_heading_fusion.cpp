@@ -3,6 +3,8 @@
 #include <cmath>
 #include <numbers>
 
+#include "common/frames.h"
+
 namespace navbench::estimator::ins {
 
 Measurement mag_heading_measurement(const NominalState& x, const Vec3& b_meas_b, double field_heading_rad, double sigma_rad) {
@@ -19,7 +21,7 @@ Measurement mag_heading_measurement(const NominalState& x, const Vec3& b_meas_b,
 
 FieldTest test_field(const NominalState& x, const Vec3& b_meas_b, const Vec3& model_field_n_uT) {
   const Vec3 b_n = x.q_nb * b_meas_b;
-  const auto dip_deg = [](const Vec3& b) { return std::atan2(-b.z(), b.head<2>().norm()) * 180.0 / std::numbers::pi; };
+  const auto dip_deg = [](const Vec3& b) { return std::atan2(-b.z(), b.head<2>().norm()) * kDegPerRad; };
   return {b_n.norm() / model_field_n_uT.norm(), dip_deg(b_n) - dip_deg(model_field_n_uT)};
 }
 

@@ -2,8 +2,8 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
+#include "common/frames.h"
 #include "estimator/attitude/butterworth_lowpass.h"
 
 namespace navbench::estimator::ins {
@@ -21,7 +21,7 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
     sf[k + 1] = sf[k] + f_b[k];
     sw[k + 1] = sw[k] + omega_b[k];
   }
-  const double rate_limit = options.rate_dps * std::numbers::pi / 180.0;
+  const double rate_limit = options.rate_dps * kRadPerDeg;
   const double spread_limit =
       options.spread_over_rest > 0 ? std::min(options.accel_spread_mps2, options.spread_over_rest * rest_spread_mps2) : options.accel_spread_mps2;
   std::vector<bool> still(n, false);

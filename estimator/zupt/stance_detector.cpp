@@ -1,7 +1,8 @@
 #include "estimator/zupt/stance_detector.h"
 
 #include <algorithm>
-#include <numbers>
+
+#include "common/frames.h"
 
 namespace navbench::estimator {
 
@@ -9,7 +10,7 @@ std::vector<bool> detect_stance(const std::vector<Vec3>& f, const std::vector<Ve
   const std::size_t n = f.size();
   const int half = o.window_samples / 2;
   const double inv_var_a = 1.0 / (o.accel_sigma_mps2 * o.accel_sigma_mps2);
-  const double gyro_sigma = o.gyro_sigma_dps * std::numbers::pi / 180.0, inv_var_g = 1.0 / (gyro_sigma * gyro_sigma);
+  const double gyro_sigma = o.gyro_sigma_dps * kRadPerDeg, inv_var_g = 1.0 / (gyro_sigma * gyro_sigma);
   std::vector<bool> stance(n, false);
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t lo = k >= static_cast<std::size_t>(half) ? k - half : 0, hi = std::min(n - 1, k + half);

@@ -3,7 +3,6 @@
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <numbers>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -11,6 +10,7 @@
 #include <gtest/gtest.h>
 
 #include "bench/imu_pipeline.h"
+#include "common/frames.h"
 #include "common/imu_io.h"
 #include "tests/bench/test_util.h"
 
@@ -44,7 +44,7 @@ double yaw_deg(const std::string& csv_line) {
   std::stringstream in(csv_line);
   for (std::string cell; std::getline(in, cell, ',');) v.push_back(std::stod(cell));
   const double w = v[4], x = v[5], y = v[6], z = v[7];
-  return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * 180.0 / std::numbers::pi;
+  return std::atan2(2 * (w * z + x * y), 1 - 2 * (y * y + z * z)) * kDegPerRad;
 }
 
 TEST(ImuPipeline, AnImportedRecordingTurnsByItsRate) {
@@ -61,7 +61,7 @@ TEST(ImuPipeline, AnImportedRecordingTurnsByItsRate) {
   }
   EXPECT_EQ(rows, static_cast<std::size_t>(kDuration_s * kHz) + 1);
   const double turned = std::remainder(yaw_deg(last) - yaw_deg(first), 360.0);
-  const double expected = std::remainder(kRate_rads * kDuration_s * 180.0 / std::numbers::pi, 360.0);
+  const double expected = std::remainder(kRate_rads * kDuration_s * kDegPerRad, 360.0);
   EXPECT_NEAR(std::remainder(turned - expected, 360.0), 0.0, 1.0) << turned << " against " << expected;
 }
 

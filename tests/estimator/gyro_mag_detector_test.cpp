@@ -2,11 +2,11 @@
 
 #include <algorithm>
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
 #include "bench/pipeline.h"
+#include "common/frames.h"
 #include "tests/bench/test_util.h"
 
 namespace navbench::estimator {
@@ -32,7 +32,7 @@ std::vector<Detection> detect(double duration_s, double rate_counts, double turn
     const bool turning = t >= turn_start_s && t < turn_end_s;
     if (turning) yaw_deg += rate_dps * dt;
     const double seen_deg = yaw_deg + (t >= step_start_s && t < step_end_s ? step_deg : 0.0);
-    const Vec3 b_b = Eigen::AngleAxisd(-seen_deg * std::numbers::pi / 180, Vec3::UnitZ()) * earth_n;
+    const Vec3 b_b = Eigen::AngleAxisd(-seen_deg * kRadPerDeg, Vec3::UnitZ()) * earth_n;
     LogSlot slot;
     slot.valid = true;
     slot.line = k + 2;

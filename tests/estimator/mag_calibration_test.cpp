@@ -13,6 +13,7 @@
 
 #include "common/board_log.h"
 #include "common/error.h"
+#include "common/frames.h"
 #include "common/random_stream.h"
 #include "sensormodel/board_model.h"
 #include "sensormodel/board_preset.h"
@@ -32,7 +33,7 @@ std::vector<Vec3> readings(const Vec3& offset, const Mat3& gain, int n, double n
   for (int i = 0; i < n; ++i) {
     Vec3 b;
     if (yaw_only) {  // turned about z only: the field's direction sweeps a cone
-      const double yaw = 2 * std::numbers::pi * i / n, dip = 63.5 * std::numbers::pi / 180;
+      const double yaw = 2 * std::numbers::pi * i / n, dip = 63.5 * kRadPerDeg;
       b = kField_uT * Vec3(std::cos(dip) * std::cos(yaw), std::cos(dip) * std::sin(yaw), -std::sin(dip));
     } else {
       const double z = 1.0 - 2.0 * (i + 0.5) / n, r = std::sqrt(1 - z * z), phi = golden * i;

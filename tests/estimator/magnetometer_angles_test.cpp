@@ -1,10 +1,10 @@
 #include "estimator/magnetometer_angles.h"
 
 #include <cmath>
-#include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "common/frames.h"
 #include "common/random_stream.h"
 
 namespace navbench::estimator {
@@ -19,7 +19,7 @@ TEST(MagnetometerAngles, SeedsCasesAreAtan2InZeroTo360) {
   RandomStream rng(4, "angles");
   for (int i = 0; i < 1000; ++i) {
     const double a = rng.normal(), b = rng.normal();
-    double expected = std::atan2(b, a) * 180 / std::numbers::pi;
+    double expected = std::atan2(b, a) * kDegPerRad;
     if (expected < 0) expected += 360;
     EXPECT_NEAR(seed_field_angle_deg(a, b), expected, 1e-9);
   }
@@ -30,7 +30,7 @@ TEST(MagnetometerAngles, SeedsCasesAreAtan2InZeroTo360) {
 TEST(MagnetometerAngles, GammaFollowsARotationAboutZ) {
   const Vec3 field_n(1.33, 21.54, -43.28);
   const double d = 30.0;
-  const Vec3 b0 = field_n, b1 = Eigen::AngleAxisd(-d * std::numbers::pi / 180, Vec3::UnitZ()) * field_n;
+  const Vec3 b0 = field_n, b1 = Eigen::AngleAxisd(-d * kRadPerDeg, Vec3::UnitZ()) * field_n;
   const double change = std::remainder(seed_magnetometer_angles(b1).gamma_deg - seed_magnetometer_angles(b0).gamma_deg, 360.0);
   EXPECT_NEAR(change, -d, 1e-9);
 }

@@ -1,8 +1,11 @@
 #include "sensormodel/gnss_receiver.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
+
+#include "common/frames.h"
 
 namespace navbench::sensormodel {
 namespace {
@@ -80,7 +83,7 @@ TEST(GnssReceiver, ErrorStatisticsMatchTheModel) {
 TEST(GnssReceiver, HorizontalErrorTurnsWithTheBoardsStartingHeading) {
   const Truth east = resting(60);
   Truth north = east;
-  const Quat turn(Eigen::AngleAxisd(M_PI / 2.0, Vec3::UnitZ()));
+  const Quat turn(Eigen::AngleAxisd(std::numbers::pi / 2.0, Vec3::UnitZ()));
   for (auto& s : north.samples) s.q_nb = turn;
   const auto a = simulate_gnss(receiver_scenario(), east, 7), b = simulate_gnss(receiver_scenario(), north, 7);
   ASSERT_EQ(a.error_n.size(), b.error_n.size());
@@ -111,7 +114,7 @@ TEST(GnssReceiver, VelocityErrorIsWhiteWithTheStatedSigmaAndMovesNoPosition) {
     for (std::size_t i = 0; i < rec.fixes.size(); ++i) {
       const auto& f = rec.fixes[i];
       ASSERT_TRUE(f.has_velocity);
-      const double course = f.course_deg * M_PI / 180.0;
+      const double course = f.course_deg * kRadPerDeg;
       const Vec3 error(f.speed_mps * std::sin(course) - 1.2, f.speed_mps * std::cos(course) + 0.5, 0.0);
       sum_sq += error.squaredNorm() / 2;
       if (i > 0) sum_lag += error.dot(previous) / 2;

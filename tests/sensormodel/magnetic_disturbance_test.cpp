@@ -1,6 +1,7 @@
 #include "sensormodel/magnetic_disturbance.h"
 
 #include <cmath>
+#include <numbers>
 
 #include <gtest/gtest.h>
 
@@ -79,7 +80,7 @@ TEST(MagneticDisturbance, MagnetOnTheBoardTurnsWithIt) {
   sensormodel::MagneticSpec spec;
   spec.board_magnets = {{Vec3(0.03, 0, 0), Vec3(0.05, 0, 0), 10.0, 20.0}};
   const Quat level = Quat::Identity();
-  const Quat turned(Eigen::AngleAxisd(M_PI / 2, Vec3::UnitZ()));
+  const Quat turned(Eigen::AngleAxisd(std::numbers::pi / 2, Vec3::UnitZ()));
   const Vec3 b0 = disturbance_field_uT(spec, Vec3::Zero(), 15.0, level);
   const Vec3 b1 = disturbance_field_uT(spec, Vec3(5, 5, 0), 15.0, turned);
   EXPECT_NEAR(b0.x(), 0.1 * 2 * 0.05 / std::pow(0.03, 3), 1e-9);  // on its axis: mu0/4pi 2 m / r^3

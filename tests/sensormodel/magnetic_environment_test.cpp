@@ -1,6 +1,7 @@
 #include "sensormodel/magnetic_environment.h"
 
 #include <cmath>
+#include <numbers>
 #include <vector>
 
 #include <gtest/gtest.h>
@@ -83,7 +84,7 @@ TEST(MagneticEnvironment, FollowsThePathAndScalesWithTheHorizontalField) {
   spec.kind = EnvironmentKind::kIndoor;
   const EnvironmentParams p = spec.resolved();
   const Vec3 start(3, -2, 1);
-  MagneticEnvironment east(p, start, 0.0, 20.0, 9), north(p, start, M_PI / 2, 20.0, 9), weak(p, start, 0.0, 10.0, 9);
+  MagneticEnvironment east(p, start, 0.0, 20.0, 9), north(p, start, std::numbers::pi / 2, 20.0, 9), weak(p, start, 0.0, 10.0, 9);
   for (double s : {0.0, 1.3, 7.7, 20.0}) {
     const Vec3 along_east = start + Vec3(s, 0.4, 0.2), along_north = start + Vec3(-0.4, s, 0.2);
     EXPECT_LT((east.field_uT(along_east) - north.field_uT(along_north)).norm(), 1e-9) << s;

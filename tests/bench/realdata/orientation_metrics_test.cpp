@@ -3,23 +3,22 @@
 // too little is refused.
 #include <gtest/gtest.h>
 
-#include <numbers>
 
 #include "bench/realdata/orientation_metrics.h"
 #include "common/error.h"
+#include "common/frames.h"
 
 namespace navbench::realdata {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 
 TEST(OrientationError, SplitsHeadingFromInclination) {
   const Quat q_true(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
-  const OrientationError h = orientation_error(Quat(Eigen::AngleAxisd(10 * kDeg, Vec3::UnitZ())) * q_true, q_true);
+  const OrientationError h = orientation_error(Quat(Eigen::AngleAxisd(10 * kRadPerDeg, Vec3::UnitZ())) * q_true, q_true);
   EXPECT_NEAR(h.total_deg, 10.0, 1e-9);
   EXPECT_NEAR(h.heading_deg, 10.0, 1e-9);
   EXPECT_NEAR(h.inclination_deg, 0.0, 1e-6);
-  const OrientationError t = orientation_error(Quat(Eigen::AngleAxisd(7 * kDeg, Vec3::UnitX())) * q_true, q_true);
+  const OrientationError t = orientation_error(Quat(Eigen::AngleAxisd(7 * kRadPerDeg, Vec3::UnitX())) * q_true, q_true);
   EXPECT_NEAR(t.total_deg, 7.0, 1e-9);
   EXPECT_NEAR(t.heading_deg, 0.0, 1e-9);
   EXPECT_NEAR(t.inclination_deg, 7.0, 1e-6);
@@ -37,7 +36,7 @@ TEST(BroadScores, RmseOverScoredSamplesWithTruthOnly) {
     if (k == 50) s.q_nb.reset();  // markers hidden
     truth.samples.push_back(s);
     const double err_deg = k < 20 ? 90.0 : (k % 2 ? 3.0 : 4.0);  // unscored samples are way off
-    track.samples.push_back({t, Vec3::Zero(), Quat(Eigen::AngleAxisd(err_deg * kDeg, Vec3::UnitZ()))});
+    track.samples.push_back({t, Vec3::Zero(), Quat(Eigen::AngleAxisd(err_deg * kRadPerDeg, Vec3::UnitZ()))});
   }
   const BroadScores s = broad_scores(track, truth);
   EXPECT_EQ(s.scored_samples, 79);

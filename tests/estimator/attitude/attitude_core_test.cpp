@@ -3,20 +3,19 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "common/frames.h"
 #include "estimator/attitude/attitude_core.h"
 #include "estimator/attitude/butterworth_lowpass.h"
 
 namespace navbench::estimator {
 namespace {
 
-constexpr double kDeg = std::numbers::pi / 180.0;
 constexpr double kStep_s = 0.01;
 
 double heading_deg(const Quat& q) {
   const Vec3 x = q * Vec3::UnitX();
-  return std::atan2(x.y(), x.x()) / kDeg;
+  return std::atan2(x.y(), x.x()) / kRadPerDeg;
 }
 
 TEST(ButterworthLowpass, PassesAConstantAndSettlesOnAStep) {
@@ -31,10 +30,10 @@ TEST(ButterworthLowpass, PassesAConstantAndSettlesOnAStep) {
 
 TEST(AttitudeCore, AStillSensorFindsItsGyroBiasAndDoesNotDrift) {
   AttitudeCore core({}, kStep_s);
-  const Vec3 bias_b(0.4 * kDeg, -0.3 * kDeg, 0.5 * kDeg);
+  const Vec3 bias_b(0.4 * kRadPerDeg, -0.3 * kRadPerDeg, 0.5 * kRadPerDeg);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);  // level, facing north (field along +y)
   for (int i = 0; i < 3000; ++i) core.update(bias_b, f_b, &b_b, kStep_s);
-  EXPECT_LT((core.gyro_bias_b_rads() - bias_b).norm() / kDeg, 0.01);
+  EXPECT_LT((core.gyro_bias_b_rads() - bias_b).norm() / kRadPerDeg, 0.01);
   EXPECT_TRUE(core.at_rest());
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 0.5);
   EXPECT_LT((core.q_nb() * Vec3::UnitZ() - Vec3::UnitZ()).norm(), 1e-3);
@@ -44,7 +43,7 @@ TEST(AttitudeCore, SixDFollowsASteadyTurnWithTheGyroAlone) {
   AttitudeCoreOptions options;
   options.use_magnetometer = false;
   AttitudeCore core(options, kStep_s);
-  const double rate = 20.0 * kDeg;  // about up, 10 s: 200 deg
+  const double rate = 20.0 * kRadPerDeg;  // about up, 10 s: 200 deg
   Quat q_true = Quat::Identity();
   const Vec3 field_n(0, 20, -40);
   for (int i = 0; i < 1000; ++i) {
@@ -60,7 +59,7 @@ TEST(AttitudeCore, TheMagnetometerTurnsAWrongHeadingBack) {
   AttitudeCore core({}, kStep_s);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);
   for (int i = 0; i < 100; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);
-  for (int i = 0; i < 100; ++i) core.update(Vec3(0, 0, 30.0 * kDeg), f_b, &b_b, kStep_s);  // 1 s at 30 deg/s
+  for (int i = 0; i < 100; ++i) core.update(Vec3(0, 0, 30.0 * kRadPerDeg), f_b, &b_b, kStep_s);  // 1 s at 30 deg/s
   const double off = std::abs(heading_deg(core.q_nb()));
   EXPECT_GT(off, 20.0);
   for (int i = 0; i < 6000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);  // 60 s, tau 9 s
@@ -73,7 +72,7 @@ TEST(AttitudeCore, AStrongDisturbanceDoesNotTurnTheHeading) {
   AttitudeCore core({}, kStep_s);
   const Vec3 f_b(0, 0, 9.81), b_b(0, 20, -40);
   for (int i = 0; i < 1000; ++i) core.update(Vec3::Zero(), f_b, &b_b, kStep_s);
-  const Vec3 disturbed = 1.5 * (Quat(Eigen::AngleAxisd(40 * kDeg, Vec3::UnitZ())) * b_b);
+  const Vec3 disturbed = 1.5 * (Quat(Eigen::AngleAxisd(40 * kRadPerDeg, Vec3::UnitZ())) * b_b);
   for (int i = 0; i < 2000; ++i) core.update(Vec3::Zero(), f_b, &disturbed, kStep_s);
   EXPECT_TRUE(core.field_disturbed());
   EXPECT_LT(std::abs(heading_deg(core.q_nb())), 1.0);

@@ -4,8 +4,8 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <numbers>
 
+#include "common/frames.h"
 #include "estimator/attitude/madgwick_reference.h"
 
 namespace navbench::estimator {
@@ -20,7 +20,7 @@ TEST(MadgwickReference, AStillSensorSettlesLevelWithTheFieldNorth) {
     f.initialise(f_b, b_b);
     for (int i = 0; i < 6000; ++i) f.update(Vec3::Zero(), f_b, b_b);
     const Vec3 field_n = f.q_nb_enu() * b_b, up_n = f.q_nb_enu() * f_b.normalized();
-    EXPECT_LT(std::abs(std::atan2(field_n.x(), field_n.y())) * 180.0 / std::numbers::pi, 0.5) << "corrected " << corrected;
+    EXPECT_LT(std::abs(std::atan2(field_n.x(), field_n.y())) * kDegPerRad, 0.5) << "corrected " << corrected;
     EXPECT_LT((up_n - Vec3::UnitZ()).norm(), 5e-3) << "corrected " << corrected;  // 0.3 deg: the objectives compete
   }
 }

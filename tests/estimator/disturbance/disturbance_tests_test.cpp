@@ -10,6 +10,7 @@
 #include <fmt/format.h>
 #include <gtest/gtest.h>
 
+#include "common/frames.h"
 #include "estimator/attitude/attitude_core.h"
 #include "estimator/disturbance/disturbance_tests.h"
 #include "estimator/disturbance/hard_iron_tracker.h"
@@ -33,7 +34,7 @@ Stream spin(double rate_dps, double duration_s, double step_s, const Vec3& step_
   std::normal_distribution<double> unit(0.0, 1.0);
   auto noise = [&](double sigma) { return Vec3(sigma * unit(rng), sigma * unit(rng), sigma * unit(rng)); };
   const Vec3 axis_b = Vec3(std::sin(std::numbers::pi / 6), 0.0, std::cos(std::numbers::pi / 6));
-  const Vec3 omega_b = axis_b * rate_dps * std::numbers::pi / 180.0;
+  const Vec3 omega_b = axis_b * rate_dps * kRadPerDeg;
   Stream s;
   Quat q = Quat::Identity();
   for (double t = 0; t < duration_s; t += kDt_s) {
@@ -42,7 +43,7 @@ Stream spin(double rate_dps, double duration_s, double step_s, const Vec3& step_
     q = (q * Quat(Eigen::AngleAxisd(w.norm() * kDt_s, w.norm() > 0 ? w.normalized() : Vec3::UnitZ()))).normalized();
     const Vec3 field_n = kEarth_n_uT + (t >= step_s && t < step_end_s ? step_n_uT : Vec3::Zero());
     const Mat3 R_bn = q.toRotationMatrix().transpose();
-    s.samples.push_back({w + noise(0.05 * std::numbers::pi / 180.0), R_bn * kUp_mps2 + noise(0.02), R_bn * field_n + noise(0.05), kDt_s});
+    s.samples.push_back({w + noise(0.05 * kRadPerDeg), R_bn * kUp_mps2 + noise(0.02), R_bn * field_n + noise(0.05), kDt_s});
     s.q_nb.push_back(q);
   }
   return s;
@@ -159,7 +160,7 @@ TEST(DisturbanceTests, GatingTheHeadingCorrectionKeepsTheHeadingThroughAStep) {
       // the core's north is the field's: the Earth field's declination here is atan(0.4 / 21.5)
       const Quat q_err = core.q_nb() * s.q_nb[k].conjugate();
       const Vec3 x = q_err * Vec3::UnitY();
-      worst = std::max(worst, std::abs(std::atan2(x.x(), x.y()) * 180.0 / std::numbers::pi + std::atan2(0.4, 21.5) * 180.0 / std::numbers::pi));
+      worst = std::max(worst, std::abs(std::atan2(x.x(), x.y()) * kDegPerRad + std::atan2(0.4, 21.5) * kDegPerRad));
     }
     return worst;
   };

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "common/board_datasheet.h"
+#include "common/frames.h"
 #include "estimator/ins/eskf_start.h"
 #include "estimator/start_frame.h"
 
@@ -70,7 +71,7 @@ TEST(EskfStart, StartHeadingHardIronAndSensitivityPriorsAreCorrelatedThroughTheG
     return m;
   }();
   const double conditioned = block(0, 0) - block.block<1, n - 1>(0, 1) * block.block<n - 1, n - 1>(1, 1).inverse() * block.block<n - 1, 1>(1, 0);
-  EXPECT_NEAR(std::sqrt(conditioned), o.initial_heading_sigma_deg * std::numbers::pi / 180.0, 1e-9);
+  EXPECT_NEAR(std::sqrt(conditioned), o.initial_heading_sigma_deg * kRadPerDeg, 1e-9);
   // and the prior is a covariance
   EXPECT_GT(Eigen::SelfAdjointEigenSolver<ErrorCov>(P).eigenvalues().minCoeff(), 0.0);
 }

@@ -6,6 +6,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/frames.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
@@ -115,7 +116,7 @@ TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
   EXPECT_LT(tilt_measurement(x, f_rest, 9.806, 0.05).residual.norm(), 1e-12);
   EXPECT_LT(position_measurement(x, x.p_n + x.gnss_error_n, 1, 1, true).residual.norm(), 1e-12);
   const Eigen::Vector2d v_en = x.v_n.head<2>();
-  const double course_deg = std::atan2(v_en.x(), v_en.y()) * 180.0 / M_PI;
+  const double course_deg = std::atan2(v_en.x(), v_en.y()) * kDegPerRad;
   EXPECT_LT(gnss_velocity_measurement(x, velocity_over_ground_en(v_en.norm(), course_deg), 0.15).residual.norm(), 1e-12);
   x.v_n = x.q_nb * Vec3(1.2, 0, 0);  // straight along the board's x
   EXPECT_LT(nonholonomic_measurement(x, true, 0.3, 0.01).residual.norm(), 1e-12);

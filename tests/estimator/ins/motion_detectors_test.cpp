@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "common/frames.h"
 #include "estimator/ins/motion_detectors.h"
 
 namespace navbench::estimator::ins {
@@ -57,7 +58,7 @@ TEST(StillDetector, QuietRollingIsNotTakenForRest) {
 TEST(StillDetector, TurningOnTheSpotIsNotRest) {
   const std::size_t n = 400;
   std::vector<Vec3> f(n, Vec3(0.0, 0.0, kG)), w(n, Vec3::Zero());
-  for (std::size_t k = n / 2; k < n; ++k) w[k].z() = 2.0 * std::numbers::pi / 180.0;  // 2 deg/s, over the 1 deg/s limit
+  for (std::size_t k = n / 2; k < n; ++k) w[k].z() = 2.0 * kRadPerDeg;  // 2 deg/s, over the 1 deg/s limit
   const auto turning = detect_still(f, w, kDt_s, kG, 0.05, {});
   EXPECT_EQ(fraction_still(turning, 0, n / 2 - 50), 1.0);
   EXPECT_EQ(fraction_still(turning, n / 2 + 50, n), 0.0);
