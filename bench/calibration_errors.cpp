@@ -1,6 +1,5 @@
 #include "bench/calibration_errors.h"
 
-
 #include "common/board_datasheet.h"
 #include "common/frames.h"
 

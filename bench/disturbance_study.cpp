@@ -167,9 +167,10 @@ HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, co
 }
 
 // The aided INS with its magnetometer gated by `gate` (EskfOptions::mag_gate, with the test's
-// options from the study's file; the oracle: the labelled samples as its verdicts): its causal heading RMSE after the static start, over the
-// walk and its disturbed part, and the largest position error of each track. The tracks meet
-// the truth at the board's sample nearest their times.
+// options from the study's file; the oracle: the labelled samples as its verdicts): its
+// causal heading RMSE after the static start, over the walk and its disturbed part, and the
+// largest position error of each track. The tracks meet the truth at the board's sample
+// nearest their times.
 StudyJobResult::Aided gated_aided_ins(const std::filesystem::path& recording, const GateInputs& in, const std::string& gate,
                                       const estimator::DisturbanceTestOptions& tests) {
   const bool oracle = gate == kOracleGate;

@@ -16,7 +16,6 @@
 namespace navbench::estimator {
 namespace {
 
-
 // The seed's attitude: the change of the eq 4.14-4.17 angles since the start, into eq 2.4.
 std::vector<Quat> seed_angle_attitudes(const BoardReadings& readings, const CountRows& rows) {
   const SeedAngles start = seed_magnetometer_angles(readings.b_b(rows.front()));

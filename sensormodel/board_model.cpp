@@ -16,7 +16,6 @@
 namespace navbench::sensormodel {
 namespace {
 
-
 // Noise streams of one recording, one per source (the triads hold their own).
 struct Streams {
   explicit Streams(std::uint64_t seed)

@@ -1,6 +1,5 @@
 #include "sim/car.h"
 
-
 #include "common/board_datasheet.h"
 #include "common/frames.h"
 

@@ -7,7 +7,6 @@
 namespace navbench::estimator {
 namespace {
 
-
 // Measurement weight that makes the variance settle at p when every step adds `process`.
 double steady_weight(double p, double process) { return p * p / process + p; }
 

@@ -3,14 +3,12 @@
 // too little is refused.
 #include <gtest/gtest.h>
 
-
 #include "bench/realdata/orientation_metrics.h"
 #include "common/error.h"
 #include "common/frames.h"
 
 namespace navbench::realdata {
 namespace {
-
 
 TEST(OrientationError, SplitsHeadingFromInclination) {
   const Quat q_true(Eigen::AngleAxisd(0.7, Vec3(1, 2, 3).normalized()));
