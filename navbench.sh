@@ -2,7 +2,8 @@
 # navbench.sh: one-step set-up, build and run on a fresh Debian machine.
 #   ./navbench.sh suite [navbench run options]   build (Release) and run the standard suite
 #                                                (10 seeds, gated on bench/baseline.json), then
-#                                                the real-data suites (../shared/data);
+#                                                the real-data suites (../shared/data) and the
+#                                                magnetic-disturbance study;
 #                                                options given replace those defaults
 #   ./navbench.sh test                           build (Release) and run the tests, then the tests
 #                                                again under ASan+UBSan and the fuzzers (Clang,
@@ -48,7 +49,9 @@ case "$cmd" in
       # the real recordings (BROAD, x-io) run after the synthetic suite when they are there
       real=()
       [[ -d "$here/../shared/data/broad" ]] && real=(--real-data "$here/../shared/data")
-      "$build/bench/navbench" run --suite standard --seeds 10 --check --out "$here/results" "${real[@]}"
+      # then the magnetic-disturbance study (issue 17) on its suite, into results/disturbance-study
+      "$build/bench/navbench" run --suite standard --seeds 10 --check --out "$here/results" "${real[@]}" \
+        --disturbance-study disturbance
     fi
     ;;
   test)

@@ -13,6 +13,7 @@ add_library(navbench_bench
   suite_runner.cpp
   progress_bar.cpp
   disturbance_study.cpp
+  disturbance_study_report.cpp
   run_marker.cpp
   results_io.cpp
   interrupt.cpp

@@ -13,6 +13,7 @@
 #include <tbb/global_control.h>
 
 #include "bench/detection_metrics.h"
+#include "bench/disturbance_study_report.h"
 #include "bench/pipeline.h"
 #include "bench/progress_bar.h"
 #include "bench/realdata/broad_import.h"
@@ -506,6 +507,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
                      {"false_alarms_per_min_max", number(winner->worst.false_alarms_per_min_max)},
                      {"event_detection_rate", number(winner->worst.event_rate)},
                      {"within_false_alarm_limit", within_limit},
+                     {"false_alarms_per_min_limit", options.max_false_alarms_per_min},
                      {"meets_targets", within_limit && winner->worst.f1 >= 0.9 && winner->worst.latency_s <= 0.5}};
 
   // what gating buys: the attitude core's heading RMSE, median over the disturbed walks
@@ -575,8 +577,12 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
     }
   }
   if (!options.real_data.empty()) study["broad_disturbed"] = broad_disturbed(options, settings);
+  const std::string svg = svg_plot(plot);
   write_file_atomic(options.out / "study.json", study.dump(2) + "\n");
-  write_file_atomic(options.out / "study.svg", svg_plot(plot));
+  write_file_atomic(options.out / "study.svg", svg);
+  write_file_atomic(options.out / "study.md", disturbance_study_markdown(study));
+  write_file_atomic(options.out / "report.html", "<!DOCTYPE html>\n<html lang=\"en\"><head><meta charset=\"utf-8\"><title>navbench study disturbance</title></head>\n<body>\n" +
+                                                     disturbance_study_html(study, svg) + "</body></html>\n");
   return study;
 }
 

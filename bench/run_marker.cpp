@@ -22,6 +22,7 @@ void begin_run(const std::filesystem::path& out, const RunMarker& m) {
       {"update_baseline", m.update_baseline},
       {"baseline", m.baseline},
       {"real_data", m.real_data},
+      {"disturbance_study", m.disturbance_study},
   };
   if (m.external) j["external"] = {{"name", m.external->name}, {"command", m.external->command}, {"timeout_s", m.external->timeout_s}};
   std::filesystem::create_directories(out);
@@ -54,6 +55,7 @@ RunMarker read_run_marker(const std::filesystem::path& out) {
     m.update_baseline = at("update_baseline").get<bool>();
     m.baseline = at("baseline").get<std::string>();
     m.real_data = at("real_data").get<std::string>();
+    if (j.contains("disturbance_study")) m.disturbance_study = at("disturbance_study").get<std::string>();
     if (j.contains("external")) {
       const auto& e = at("external");
       m.external = ExternalEstimator{e.at("name").get<std::string>(), e.at("command").get<std::string>(), e.at("timeout_s").get<double>()};

@@ -21,6 +21,7 @@ struct RunMarker {
   bool check = false, update_baseline = false;
   std::string baseline;   // as given; empty: the default baseline
   std::string real_data;  // as given; empty: no real-data suites after the synthetic one
+  std::string disturbance_study;  // a suite: the disturbance study runs after, into OUT/disturbance-study; empty: none
   std::filesystem::path cwd;  // relative scenario files and paths are read from here
 };
 

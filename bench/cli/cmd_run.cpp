@@ -2,6 +2,8 @@
 #include <iostream>
 #include <cmath>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <memory>
 #include <optional>
 #include <utility>
@@ -11,6 +13,8 @@
 #include "bench/cli/commands.h"
 #include "common/data_paths.h"
 #include "common/error.h"
+#include "bench/disturbance_study.h"
+#include "bench/disturbance_study_report.h"
 #include "bench/gate.h"
 #include "bench/interrupt.h"
 #include "bench/results_io.h"
@@ -77,8 +81,28 @@ int run_real_data_suite(const Options& opt, const std::string& suite) {
   return opt.check && !result.problems.empty() ? 1 : 0;
 }
 
+constexpr const char* kStudyFolder = "disturbance-study";
+
+// The disturbance study after a run (--disturbance-study SUITE): the run's seeds, threads and
+// real data (BROAD's disturbed trials), into OUT/disturbance-study.
+nlohmann::ordered_json run_disturbance_study_into(const bench::RunMarker& run, const bench::SuiteOptions& so) {
+  bench::DisturbanceStudyOptions o;
+  o.suite = run.disturbance_study;
+  o.seeds = run.plan.seeds;
+  o.real_data = run.real_data;
+  o.out = so.out / kStudyFolder;
+  o.threads = so.threads;
+  o.quiet = so.quiet;
+  return bench::run_disturbance_study(o);
+}
+
+std::string read_text_file(const std::filesystem::path& path) {
+  std::ifstream in(path);
+  return {std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+}
+
 // Runs the plan into out (marked incomplete until its last output is in place), then the
-// real-data suites when asked; SIGINT/SIGTERM stop it with the finished jobs kept.
+// real-data suites and the disturbance study when asked; SIGINT/SIGTERM stop it with the finished jobs kept.
 template <class Options>
 int execute_run(const bench::RunMarker& run, const std::filesystem::path& out, const Options& opt, bool resuming) {
   bench::SuiteOptions so;
@@ -105,12 +129,21 @@ int execute_run(const bench::RunMarker& run, const std::filesystem::path& out, c
     bench::throw_if_interrupted();
     bench::OutputOptions oo{so.out, run.check, run.update_baseline, run.baseline, opt.timing, so.threads, true, {}};
     for (const auto& r : real) oo.extra_sections.push_back(realdata::real_report_page(r));
+    std::optional<nlohmann::ordered_json> study;
+    if (!run.disturbance_study.empty()) {
+      bench::throw_if_interrupted();
+      study = run_disturbance_study_into(run, so);
+      oo.extra_sections.push_back(bench::disturbance_study_html(*study, read_text_file(so.out / kStudyFolder / "study.svg")));
+    }
     int code = bench::write_outputs(result, oo);
     bench::finish_run(out);
     for (const auto& r : real) {
       std::cout << realdata::real_suite_table(r, true);
       if (run.check && !r.problems.empty()) code = 1;
     }
+    if (study)
+      std::cout << fmt::format("\ndisturbance study: {}\ntables: {}, report: {}\n", bench::disturbance_study_winner_line(*study),
+                               (so.out / kStudyFolder / "study.md").string(), (so.out / kStudyFolder / "report.html").string());
     return code;
   } catch (const bench::Interrupted& e) {
     std::cerr << fmt::format("\nnavbench: interrupted ({}): {}.\nThe run is incomplete ({}); complete it with:\n  navbench run --resume {}\n",
@@ -140,7 +173,7 @@ void add_run(CLI::App& app, Action& action) {
     std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
     double turn_deg = 0.0;
-    std::string move_to, real_data, resume;
+    std::string move_to, real_data, resume, disturbance_study;
     double estimator_timeout_s = 300;
     bool quiet = false, check = false, update_baseline = false, timing = false, seeds_mismatch_ok = false;
   };
@@ -176,6 +209,9 @@ void add_run(CLI::App& app, Action& action) {
                   "score as it does unturned")
       ->check(CLI::Range(-360.0, 360.0));
   sub->add_option("--move-to", opt->move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
+  sub->add_option("--disturbance-study", opt->disturbance_study,
+                  "after the run, the magnetic-disturbance study on this suite (e.g. disturbance) with the run's seeds and real "
+                  "data, into OUT/disturbance-study; its tables and plot join the report");
   auto* resume = sub->add_option("--resume", opt->resume,
                                  "complete the interrupted run in this folder (its plan and options come from the folder's "
                                  "run-incomplete.json; finished jobs are kept)")
@@ -183,7 +219,7 @@ void add_run(CLI::App& app, Action& action) {
                      ->excludes(scenarios);
   for (const char* plan_option : {"--estimators", "--estimator-cmd", "--estimator-name", "--estimator-timeout", "--seeds", "--shard",
                                   "--out", "--check", "--update-baseline", "--baseline", "--turn-deg", "--move-to", "--real-data",
-                                  "--seeds-mismatch-ok"})
+                                  "--seeds-mismatch-ok", "--disturbance-study"})
     resume->excludes(sub->get_option(plan_option));
   sub->callback([opt, &action, scenarios, seeds, resume] {
     if (resume->count() > 0) {
@@ -233,6 +269,8 @@ void add_run(CLI::App& app, Action& action) {
       run.update_baseline = opt->update_baseline;
       run.baseline = opt->baseline;
       run.real_data = opt->real_data;
+      run.disturbance_study = opt->disturbance_study;
+      if (!run.disturbance_study.empty()) bench::load_suite(run.disturbance_study);  // a bad suite fails before any work
       run.cwd = std::filesystem::current_path();
       return execute_run(run, opt->out, *opt, false);
     };

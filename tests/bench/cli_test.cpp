@@ -1,3 +1,8 @@
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <string>
+
 #include <gtest/gtest.h>
 
 #include "tests/bench/test_util.h"
@@ -81,6 +86,32 @@ TEST(Cli, BadInputIsAClearErrorNotACrash) {
                                 "--ref 10,0,0 --ref-time 16 --smooth 1");
   EXPECT_EQ(vec.exit_code, 2) << vec.output;
   EXPECT_NE(vec.output.find("--v0"), std::string::npos) << vec.output;
+}
+
+// The main job's study: after the run, the disturbance study on the given suite with the
+// run's seeds, its tables and plot in the run's report and in the study's own folder; a suite
+// that does not exist is refused before any work.
+TEST(Cli, ARunWithTheDisturbanceStudyPutsItsTablesInTheReport) {
+  const auto dir = testing::fresh_dir("cli_run_study");
+  {
+    std::ofstream(dir / "walks.yaml") << "description: the magnet walk and its control\n"
+                                         "scenarios: [disturbance/magnet_attached, disturbance/street_control]\n";
+  }
+  const auto r = run_navbench("run --scenarios thesis_out_and_back --estimators eskf --seeds 1 --quiet --disturbance-study " +
+                              (dir / "walks.yaml").string() + " --out " + (dir / "out").string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  EXPECT_NE(r.output.find("disturbance study: Winner: "), std::string::npos) << r.output;
+  for (const char* file : {"study.json", "study.svg", "study.md", "report.html"})
+    EXPECT_TRUE(std::filesystem::exists(dir / "out" / "disturbance-study" / file)) << file;
+  std::ifstream in(dir / "out" / "report.html");
+  const std::string report{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(report.find("<h2>Magnetic-disturbance study</h2>"), std::string::npos);
+  EXPECT_NE(report.find("oracle"), std::string::npos);
+  EXPECT_NE(report.find("precision"), std::string::npos);
+  const auto bad = run_navbench("run --scenarios thesis_out_and_back --estimators eskf --quiet --disturbance-study no_such_suite --out " +
+                                (dir / "bad").string());
+  EXPECT_EQ(bad.exit_code, 1) << bad.output;
+  EXPECT_FALSE(std::filesystem::exists(dir / "bad" / "results.json"));
 }
 
 }  // namespace

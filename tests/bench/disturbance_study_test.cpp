@@ -2,6 +2,7 @@
 // board, its control walk), and the answer key's labels against the interval the scenario
 // injects. The full study's numbers are in docs/disturbance.md (navbench study disturbance).
 #include <fstream>
+#include <iterator>
 #include <set>
 
 #include <fmt/format.h>
@@ -54,6 +55,13 @@ TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
   const auto study = run_disturbance_study(options);
   ASSERT_TRUE(std::filesystem::exists(out / "study" / "study.json"));
   ASSERT_TRUE(std::filesystem::exists(out / "study" / "study.svg"));
+  // the tables for people, from the same numbers: the winner named in both
+  for (const char* file : {"study.md", "report.html"}) {
+    std::ifstream in(out / "study" / file);
+    const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+    EXPECT_NE(text.find("Winner: dip-angle"), std::string::npos) << file;
+    EXPECT_NE(text.find("oracle"), std::string::npos) << file;
+  }
   EXPECT_FALSE(std::filesystem::exists(out / "study" / "runs"));  // recordings removed
   ASSERT_EQ(study.at("detectors").size(), 2u);
   for (const auto& d : study.at("detectors")) {
