@@ -77,6 +77,7 @@ navbench_test(test_bench
   bench/scenario_test.cpp
   bench/calibration_errors_test.cpp
   bench/compare_test.cpp
+  bench/run_marker_test.cpp
   bench/install_test.cpp
   bench/realdata/orientation_metrics_test.cpp
   bench/realdata/real_data_test.cpp
