@@ -14,19 +14,7 @@ std::string num(const Json& j, const char* key, int decimals) {
   return fmt::format("{:.{}f}", j.at(key).get<double>(), decimals);
 }
 
-// A detector's threshold with the best worst-board F1 among those within the false-alarm
-// limit, and its own gate (threshold 1); null where there is none.
-const Json* best_within_limit(const Json& detector, double limit_per_min) {
-  const Json* best = nullptr;
-  for (const auto& t : detector.at("thresholds")) {
-    const auto& w = t.at("worst_board");
-    if (!w.at("f1").is_number() || !w.at("false_alarms_per_min_max").is_number()) continue;
-    if (w.at("false_alarms_per_min_max").get<double>() > limit_per_min) continue;
-    if (!best || w.at("f1").get<double>() > best->at("worst_board").at("f1").get<double>()) best = &t;
-  }
-  return best;
-}
-
+// A detector's own gate (threshold 1); null where the sweep has none.
 const Json* at_own_gate(const Json& detector) {
   for (const auto& t : detector.at("thresholds"))
     if (t.at("threshold").get<double>() == 1.0) return &t;
@@ -49,7 +37,7 @@ StudyTable detector_table(const Json& study) {
                {}};
   for (const auto& d : study.at("detectors")) {
     const std::string name = d.at("detector").get<std::string>();
-    t.rows.push_back(detector_row(name, fmt::format("best within {:g}/min", limit), best_within_limit(d, limit)));
+    t.rows.push_back(detector_row(name, fmt::format("best within {:g}/min", limit), best_threshold_within_limit(d, limit)));
     t.rows.push_back(detector_row(name, "own gate", at_own_gate(d)));
   }
   return t;
@@ -95,6 +83,17 @@ StudyTable broad_table(const Json& study) {
 }
 
 }  // namespace
+
+const Json* best_threshold_within_limit(const Json& detector, double limit_per_min) {
+  const Json* best = nullptr;
+  for (const auto& t : detector.at("thresholds")) {
+    const auto& w = t.at("worst_board");
+    if (!w.at("f1").is_number() || !w.at("false_alarms_per_min_max").is_number()) continue;
+    if (w.at("false_alarms_per_min_max").get<double>() > limit_per_min) continue;
+    if (!best || w.at("f1").get<double>() > best->at("worst_board").at("f1").get<double>()) best = &t;
+  }
+  return best;
+}
 
 std::vector<StudyTable> disturbance_study_tables(const Json& study) {
   std::vector<StudyTable> tables{detector_table(study)};

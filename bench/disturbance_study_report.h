@@ -17,6 +17,10 @@ struct StudyTable {
   std::vector<std::vector<std::string>> rows;
 };
 
+// A detector's threshold (an entry of study.json's "thresholds") with the best worst-board F1
+// among those within the false-alarm limit (1/min); null where none is.
+const nlohmann::ordered_json* best_threshold_within_limit(const nlohmann::ordered_json& detector, double limit_per_min);
+
 // The tables, in the order the report shows them.
 std::vector<StudyTable> disturbance_study_tables(const nlohmann::ordered_json& study);
 // One line naming the winner and whether it meets the targets.

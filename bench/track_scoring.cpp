@@ -1,12 +1,11 @@
 #include "bench/track_scoring.h"
 
-#include <optional>
-
 #include <algorithm>
 #include <cmath>
 #include <deque>
 #include <functional>
 #include <limits>
+#include <optional>
 
 #include <Eigen/Dense>
 #include <Eigen/Geometry>

@@ -6,6 +6,7 @@
 
 #include "bench/cli/commands.h"
 #include "bench/disturbance_study.h"
+#include "bench/disturbance_study_report.h"
 
 namespace navbench::cli {
 namespace {
@@ -18,14 +19,7 @@ void print_summary(const nlohmann::ordered_json& study) {
   std::cout << fmt::format("{:<22} {:>9} {:>9} {:>9} {:>9} {:>10} {:>12}\n", "detector", "threshold", "precision", "recall", "F1",
                            "latency s", "FA/min max");
   for (const auto& d : study.at("detectors")) {
-    // the threshold with the best worst-board F1 among those within 1 false alarm a minute
-    const nlohmann::ordered_json* best = nullptr;
-    for (const auto& t : d.at("thresholds")) {
-      const auto& w = t.at("worst_board");
-      if (!w.at("f1").is_number() || !w.at("false_alarms_per_min_max").is_number()) continue;
-      if (w.at("false_alarms_per_min_max").get<double>() > 1.0) continue;
-      if (!best || w.at("f1").get<double>() > best->at("worst_board").at("f1").get<double>()) best = &t;
-    }
+    const nlohmann::ordered_json* best = bench::best_threshold_within_limit(d, 1.0);
     if (!best) {
       std::cout << fmt::format("{:<22} (no threshold within 1 false alarm per minute)\n", d.at("detector").get<std::string>());
       continue;
