@@ -28,19 +28,24 @@ bool ForwardFilter::fuse(const Measurement& m, double gate_nis) {
 void ForwardFilter::corrected(const UpdateResult& u) {
   if (!u.accepted) return;
   correction_ += u.correction;
-  motion_.correct(u.correction.segment<3>(kV));
+  motion_.correct(u.correction.segment<3>(kV), u.correction.segment<3>(kTh));
 }
 
 void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
   // along the board's x: a walker holding it along the way it walks does not move sideways
-  // beyond the gait's sway. Fused as a stride mean, this one lost the heading the sway's
-  // instants carry (docs/ins.md): it stays instant by instant
-  if (carrier_ == Carrier::kPedestrian) fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
+  // beyond the gait's sway: instant by instant, or as the mean of now and one step ago, in
+  // which the sway cancels (walker_sideways; docs/ins.md, "The walker's sway")
+  const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : o_.walker_stride_s;
+  const std::size_t stride_n = std::min(static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s_))), motion_.capacity());
+  if (carrier_ == Carrier::kPedestrian) {
+    if (o_.walker_sideways == SidewaysModel::kStepPair && motion_.size() > stride_n / 2)
+      fuse(step_pair_sideways_measurement(motion_, stride_n / 2, o_.walker_sideways_sigma_mps), 0.0);
+    else
+      fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
+  }
   if (o_.walker_vertical_sigma_mps > 0) {
     if (o_.walker_vertical_over_stride) {
-      const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : o_.walker_stride_s;
-      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s_)));
-      fuse(stride_vertical_measurement(motion_, std::min(n, motion_.capacity()), o_.walker_vertical_sigma_mps), 0.0);
+      fuse(stride_vertical_measurement(motion_, stride_n, o_.walker_vertical_sigma_mps), 0.0);
     } else {
       fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     }
@@ -48,8 +53,15 @@ void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
   // the speed says nothing of the direction: only once the filter's own velocity has one
   // (twice its uncertainty) is a step taken, and one that disagrees too much is not
   const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
-  if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma)
-    fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+  if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma) {
+    if (o_.step_speed_over_step) {
+      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / (step->cadence_hz * dt_s_))));
+      fuse(step_mean_speed_measurement(motion_, std::min(n, motion_.capacity()), x_.step_length_m, step->cadence_hz, o_.step_speed_sigma_mps),
+           chi_square_quantile(1, o_.gate_probability));
+    } else {
+      fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+    }
+  }
 }
 
 void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz) {
@@ -146,7 +158,7 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       add_process_noise(in_.q, dt_s_, Q);
       propagate_nominal(x_, r_.imu[k - 1], r_.imu[k], dt_s_, g_n_);
     }
-    if (motion_capacity_ > 1) motion_.push(x_.v_n);  // only where the stride window is used
+    if (motion_capacity_ > 1) motion_.push(x_.v_n, x_.q_nb * Vec3::UnitY());  // only where the stride window is used
     while (c.next_step < in_.steps.size() && in_.steps[c.next_step].sample <= k) pending_step = &in_.steps[c.next_step++];
     const bool fix_due = c.next_fix < in_.fixes.size() && in_.fixes[c.next_fix].sample <= k;
     if (!(k == 0 || fix_due || k - c.last_epoch >= epoch_samples_ || k + 1 == n)) continue;

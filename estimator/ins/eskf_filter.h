@@ -127,7 +127,7 @@ class ForwardFilter {
   static constexpr double kLongestStride_s = 2.5;
   // samples the stride window holds: none kept (one slot) for a carrier that does not use it
   static std::size_t stride_window_capacity(const EskfOptions& o, Carrier carrier, double dt_s) {
-    const bool used = is_pedestrian(carrier) && o.walker_vertical_over_stride && o.walker_vertical_sigma_mps > 0;
+    const bool used = is_pedestrian(carrier) && ((o.walker_vertical_over_stride && o.walker_vertical_sigma_mps > 0) || o.walker_sideways != SidewaysModel::kInstant || o.step_speed_over_step);
     return used ? static_cast<std::size_t>(std::ceil(kLongestStride_s / dt_s)) + 1 : 1;
   }
   std::size_t motion_capacity_;

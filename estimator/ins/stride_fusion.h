@@ -17,25 +17,57 @@
 
 namespace navbench::estimator::ins {
 
-// The last samples' nominal velocities (ENU, m/s), newest last.
+// The board's sideways speed, as the mean of two samples one step apart. A walker sways from
+// foot to foot once a stride (2 cm: 0.13 m/s sideways at 1 Hz in the simulated walks), so
+// the instant "no sideways speed" reads the sway as a heading and velocity error and turns
+// the heading back and forth a little behind it. That heading, a lagging copy of the sway,
+// turns the sway's own acceleration into the walking direction: a steady drag, 1-2 % of the
+// speed, that the step length learns from the velocity it slows (docs/ins.md, "The walker's
+// sway"). One step (half a stride) apart, the sway is opposite and cancels; so do its odd
+// harmonics. The surge's share (once a step) is the same at both and stays: a heading error
+// turns the surge's forward speed into a sideways one that changes within each step, which
+// only the heading explains (a mean over the whole stride would average that away too).
+// h = (y_0 . v_0 + y_a . v_a) / 2, y_k the board's y axis in ENU at sample k, the velocity
+// and attitude errors taken as the same at both: dh/d(dv) = mean y_k, dh/d(dtheta) = mean y_k x v_k.
+struct SidewaysMean {
+  double speed_mps = 0;        // mean_k y_k . v_k (m/s)
+  Vec3 axis_n = Vec3::Zero();  // mean_k y_k (1)
+  Vec3 turn_n = Vec3::Zero();  // mean_k y_k x v_k (m/s)
+};
+
+// The last samples' nominal velocities (ENU, m/s) and the board's y axis in ENU, newest last.
 class RecentMotion {
  public:
-  explicit RecentMotion(std::size_t capacity = 1) : ring_(std::max<std::size_t>(capacity, 1), Vec3::Zero()) {}
-  void push(const Vec3& v_n);
-  // an update's velocity correction (m/s): the error it removes was in the recent past too
-  void correct(const Vec3& dv_n);
+  explicit RecentMotion(std::size_t capacity = 1)
+      : ring_(std::max<std::size_t>(capacity, 1), Vec3::Zero()), side_(ring_.size(), Vec3::Zero()), turn_at_push_(ring_.size(), Vec3::Zero()) {}
+  void push(const Vec3& v_n, const Vec3& y_n = Vec3::Zero());
+  // an update's velocity (m/s) and attitude (rad, q_nb = Exp(dtheta) q^_nb) corrections: the
+  // error they remove was in the recent past too. The held board axes must turn with the
+  // attitude's, or every heading correction would be pulled back by the stride's old axes.
+  void correct(const Vec3& dv_n, const Vec3& dtheta_n = Vec3::Zero());
   std::size_t size() const { return size_; }
   std::size_t capacity() const { return ring_.size(); }
   // the mean over the newest n samples (at most size(); zero when none is held)
   Vec3 mean_of_newest(std::size_t n) const;
+  // the board's sideways speed over two samples: the newest and the one `age` samples before
+  // it (at most the oldest held; zero when none is held)
+  SidewaysMean sideways_of_pair(std::size_t age) const;
 
  private:
+  std::size_t index_of_newest(std::size_t i) const { return (head_ + ring_.size() - 1 - i) % ring_.size(); }
+  void add_sideways(std::size_t age, SidewaysMean& sum) const;
   std::vector<Vec3> ring_;
+  std::vector<Vec3> side_;  // the board's y axis in ENU at each held sample, as it was then
+  std::vector<Vec3> turn_at_push_;  // turns_ when each sample was held
   Vec3 corrections_ = Vec3::Zero();  // the sum of every correction so far (m/s)
+  Vec3 turns_ = Vec3::Zero();        // the sum of every attitude correction so far (rad; small angles)
   std::size_t head_ = 0, size_ = 0;
 };
 
 // h = mean of the newest n samples' up velocity; sigma: that mean's 1-sigma (m/s).
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps);
+// h = the mean of the board's sideways speed now and `step_age` samples (one step) ago;
+// sigma: that mean's 1-sigma (m/s).
+Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, double sigma_mps);
 
 }  // namespace navbench::estimator::ins

@@ -1,10 +1,12 @@
-// The walker's stride-mean vertical speed: a bob over a whole stride leaves no residual, the
-// filter's corrections reach the samples already held, and the window holds the newest.
+// The walker's stride-mean vertical and sideways speeds: a bob or a sway over a whole stride
+// leaves no residual, the filter's corrections reach the samples already held, the window
+// holds the newest, and the Jacobians are those of an error shared by the stride's samples.
 #include <cmath>
 #include <numbers>
 
 #include <gtest/gtest.h>
 
+#include "estimator/ins/nonholonomic_fusion.h"
 #include "estimator/ins/stride_fusion.h"
 #include "estimator/ins/zero_motion_fusion.h"
 
@@ -68,6 +70,83 @@ TEST(StrideFusion, JacobianIsTheSharedVelocityError) {
     EXPECT_NEAR(m.H(0, kV + axis), numeric, 1e-6) << axis;
   }
   EXPECT_EQ(m.H.leftCols(kV).norm() + m.H.rightCols(kStates - kV - 3).norm(), 0.0);  // nothing but the velocity
+}
+
+// a walker heading 30 deg north of east at 1.3 m/s, the board along the way, swaying 0.13 m/s
+// sideways once a stride (0.9 strides a second) and turning at 0.2 rad/s
+constexpr double kStrideHz = 0.9, kTurn_rads = 0.2;
+double heading_rad(double t_s) { return 30.0 * kRadPerDeg + kTurn_rads * t_s; }
+Vec3 board_y_n(double t_s) { return {-std::sin(heading_rad(t_s)), std::cos(heading_rad(t_s)), 0.0}; }
+Vec3 along_n(double t_s) { return {std::cos(heading_rad(t_s)), std::sin(heading_rad(t_s)), 0.0}; }
+Vec3 swaying_velocity(double t_s) { return along_n(t_s) * 1.3 + board_y_n(t_s) * (0.13 * std::sin(2.0 * std::numbers::pi * kStrideHz * t_s)); }
+
+TEST(StrideFusion, TheSwayCancelsOverAStepPair) {
+  const auto step_age = static_cast<std::size_t>(std::round(0.5 / kStrideHz / kSample_s));
+  RecentMotion motion(300);
+  double worst_instant = 0.0, worst_pair = 0.0;
+  for (int k = 0; k < 1000; ++k) {
+    const double t_s = k * kSample_s;
+    motion.push(swaying_velocity(t_s), board_y_n(t_s));
+    if (motion.size() <= step_age) continue;
+    NominalState x;
+    x.v_n = swaying_velocity(t_s);
+    x.q_nb = Quat(Eigen::AngleAxisd(heading_rad(t_s), Vec3::UnitZ()));
+    worst_instant = std::max(worst_instant, std::abs(nonholonomic_measurement(x, false, 0.25, 0.0).residual[0]));
+    worst_pair = std::max(worst_pair, std::abs(step_pair_sideways_measurement(motion, step_age, 0.25).residual[0]));
+  }
+  EXPECT_GT(worst_instant, 0.12);  // the instant sees the whole sway
+  EXPECT_LT(worst_pair, 0.002);    // the pair none of it (the step a whole number of samples to 0.6 %), turning and all
+}
+
+// What the pair keeps: a heading error turns the surge's forward speed (once a step) into a
+// sideways one. The board held 2 deg to the left of the walk, surging 0.15 m/s: the pair
+// reads the heading's share of the speed at that instant, sin(2 deg) times the speed, where
+// a mean over the stride would read only that of the mean speed.
+TEST(StrideFusion, AStepPairKeepsTheSurgesSidewaysShare) {
+  const double step_s = 0.5 / kStrideHz, offset = 2.0 * kRadPerDeg;
+  const auto step_age = static_cast<std::size_t>(std::round(step_s / kSample_s));
+  auto velocity = [&](double t_s) {  // the surge once a step, the walk straight east
+    return Vec3(1.3 + 0.15 * std::sin(2.0 * std::numbers::pi * t_s / step_s), 0.0, 0.0);
+  };
+  const Vec3 y_n(-std::sin(offset), std::cos(offset), 0.0);
+  RecentMotion motion(300);
+  for (int k = 0; k < 200; ++k) motion.push(velocity(k * kSample_s), y_n);
+  const double now_s = 199 * kSample_s;
+  const double expected = -std::sin(offset) * 0.5 * (velocity(now_s).x() + velocity(now_s - step_age * kSample_s).x());
+  EXPECT_NEAR(-step_pair_sideways_measurement(motion, step_age, 0.25).residual[0], expected, 1e-12);
+  EXPECT_GT(std::abs(expected + std::sin(offset) * 1.3), 0.002);  // not the mean speed's share
+}
+
+// The pair's Jacobian: a velocity error shared by the held samples (a correction), and an
+// attitude error shared by them (every held board axis turned by the same small rotation, or
+// one correction of the attitude), each moving the residual by minus H times itself.
+TEST(StrideFusion, StepPairJacobianIsTheSharedVelocityAndAttitudeError) {
+  const std::size_t step_age = 56;
+  auto filled = [&](const Vec3& dtheta) {
+    RecentMotion motion(200);
+    const Mat3 turn = Eigen::AngleAxisd(dtheta.norm(), dtheta.norm() > 0 ? dtheta.normalized() : Vec3::UnitZ()).toRotationMatrix();
+    for (int k = 0; k < 150; ++k) motion.push(swaying_velocity(k * kSample_s), turn * board_y_n(k * kSample_s));
+    return motion;
+  };
+  const RecentMotion motion = filled(Vec3::Zero());
+  const Measurement m = step_pair_sideways_measurement(motion, step_age, 0.25);
+  auto residual = [&](const RecentMotion& r) { return step_pair_sideways_measurement(r, step_age, 0.25).residual[0]; };
+  const double eps = 1e-6;
+  for (int axis = 0; axis < 3; ++axis) {
+    Vec3 d = Vec3::Zero();
+    d[axis] = eps;
+    RecentMotion plus = motion, minus = motion, turned_plus = motion, turned_minus = motion;
+    plus.correct(d);
+    minus.correct(-d);
+    EXPECT_NEAR(m.H(0, kV + axis), -(residual(plus) - residual(minus)) / (2 * eps), 1e-7) << "velocity " << axis;
+    EXPECT_NEAR(m.H(0, kTh + axis), -(residual(filled(d)) - residual(filled(-d))) / (2 * eps), 1e-6) << "attitude " << axis;
+    // an attitude correction after the samples were held turns their axes the same way
+    turned_plus.correct(Vec3::Zero(), d);
+    turned_minus.correct(Vec3::Zero(), -d);
+    EXPECT_NEAR(m.H(0, kTh + axis), -(residual(turned_plus) - residual(turned_minus)) / (2 * eps), 1e-6) << "correction " << axis;
+  }
+  EXPECT_EQ(m.H.leftCols(kV).norm() + m.H.rightCols(kStates - kTh - 3).norm(), 0.0);  // velocity and attitude only
+  EXPECT_DOUBLE_EQ(m.R(0, 0), 0.25 * 0.25);
 }
 
 }  // namespace
