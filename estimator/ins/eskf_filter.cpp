@@ -39,7 +39,7 @@ void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
   const std::size_t stride_n = std::min(static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s_))), motion_.capacity());
   if (carrier_ == Carrier::kPedestrian) {
     if (o_.walker_sideways == SidewaysModel::kStepPair && motion_.size() > stride_n / 2)
-      fuse(step_pair_sideways_measurement(motion_, stride_n / 2, o_.walker_sideways_sigma_mps), 0.0);
+      fuse(step_pair_sideways_measurement(motion_, stride_n / 2, x_, dt_s_, g_n_, o_.walker_sideways_sigma_mps), 0.0);
     else
       fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
   }

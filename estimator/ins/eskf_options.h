@@ -102,10 +102,9 @@ struct EskfOptions {
   double walker_sideways_sigma_mps = 0.25;  // sideways speed of a walker (m/s)
   // The instant one reads the walker's sway (0.13 m/s once a stride) as heading, and the
   // heading, turned back and forth a little behind the sway, turns the sway's acceleration
-  // into a drag along the walk that the step length learns: 1-2 % too slow in outages.
-  // step-pair has none of it and serves the modern board; the seed's board keeps the instant
-  // one, whose walks lose heading without it (docs/ins.md, "The walker's sway").
-  SidewaysModel walker_sideways = SidewaysModel::kInstant;
+  // into a drag along the walk that the step length learns: 1.0-1.4 % too slow. The step
+  // pair has none of it (docs/ins.md, "The walker's sway"); the default since 2026-12-21.
+  SidewaysModel walker_sideways = SidewaysModel::kStepPair;
   double step_speed_sigma_mps = 0.15;    // step length times cadence against speed (m/s)
   // the step speed as its mean over the last step (step_fusion.h), whose step length is the
   // walker's own (0.636 m against the truth's 0.646, at the epoch after the step 0.70 m: the

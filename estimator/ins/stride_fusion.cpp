@@ -27,24 +27,11 @@ Vec3 RecentMotion::mean_of_newest(std::size_t n) const {
   return sum / static_cast<double>(count) + corrections_;
 }
 
-void RecentMotion::add_sideways(std::size_t age, SidewaysMean& sum) const {
-  const std::size_t j = index_of_newest(age);
-  const Vec3 v_n = ring_[j] + corrections_;
-  const Vec3 y_n = side_[j] + (turns_ - turn_at_push_[j]).cross(side_[j]);
-  sum.speed_mps += y_n.dot(v_n);
-  sum.axis_n += y_n;
-  sum.turn_n += y_n.cross(v_n);
-}
+Vec3 RecentMotion::velocity(std::size_t age) const { return ring_[index_of_newest(std::min(age, size_ - 1))] + corrections_; }
 
-SidewaysMean RecentMotion::sideways_of_pair(std::size_t age) const {
-  SidewaysMean sum;
-  if (size_ == 0) return sum;
-  add_sideways(0, sum);
-  add_sideways(std::min(age, size_ - 1), sum);
-  sum.speed_mps *= 0.5;
-  sum.axis_n *= 0.5;
-  sum.turn_n *= 0.5;
-  return sum;
+Vec3 RecentMotion::side_axis(std::size_t age) const {
+  const std::size_t j = index_of_newest(std::min(age, size_ - 1));
+  return side_[j] + (turns_ - turn_at_push_[j]).cross(side_[j]);
 }
 
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps) {
@@ -55,12 +42,17 @@ Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t 
   return m;
 }
 
-Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, double sigma_mps) {
+Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, const NominalState& x, double dt_s,
+                                           const Vec3& g_n, double sigma_mps) {
   Measurement m("step_pair_sideways", 1);
-  const SidewaysMean mean = motion.sideways_of_pair(step_age);
-  m.residual[0] = -mean.speed_mps;
-  m.H.block<1, 3>(0, kV) = mean.axis_n.transpose();
-  m.H.block<1, 3>(0, kTh) = mean.turn_n.transpose();
+  const Vec3 v0 = motion.velocity(0), y0 = motion.side_axis(0);
+  const Vec3 va = motion.velocity(step_age), ya = motion.side_axis(step_age);
+  const double tau_s = static_cast<double>(std::min(step_age, motion.size() - 1)) * dt_s;
+  const Vec3 W = (v0 - va) - g_n * tau_s;  // the specific force in ENU over tau (m/s)
+  m.residual[0] = -0.5 * (y0.dot(v0) + ya.dot(va));
+  m.H.block<1, 3>(0, kV) = 0.5 * (y0 + ya).transpose();
+  m.H.block<1, 3>(0, kTh) = 0.5 * (y0.cross(v0) + ya.cross(va) + ya.cross(W)).transpose();
+  m.H.block<1, 3>(0, kBa) = 0.5 * tau_s * (x.q_nb.conjugate() * ya).transpose();
   m.R(0, 0) = sigma_mps * sigma_mps;
   return m;
 }

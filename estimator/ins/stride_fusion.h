@@ -27,13 +27,13 @@ namespace navbench::estimator::ins {
 // harmonics. The surge's share (once a step) is the same at both and stays: a heading error
 // turns the surge's forward speed into a sideways one that changes within each step, which
 // only the heading explains (a mean over the whole stride would average that away too).
-// h = (y_0 . v_0 + y_a . v_a) / 2, y_k the board's y axis in ENU at sample k, the velocity
-// and attitude errors taken as the same at both: dh/d(dv) = mean y_k, dh/d(dtheta) = mean y_k x v_k.
-struct SidewaysMean {
-  double speed_mps = 0;        // mean_k y_k . v_k (m/s)
-  Vec3 axis_n = Vec3::Zero();  // mean_k y_k (1)
-  Vec3 turn_n = Vec3::Zero();  // mean_k y_k x v_k (m/s)
-};
+// h = (y_0 . v_0 + y_a . v_a) / 2, y_k the board's y axis in ENU at sample k. The older
+// sample's error is the newest one carried back through the strapdown's own error dynamics
+// (dv' = -[R f] x dtheta - R dba, strapdown.h): dv_a = dv_0 + W x dtheta + R tau dba, with W
+// the specific force in ENU integrated over the tau between them (the velocity change less
+// gravity's). Taking the errors as the same at both, as a first version did, left the tilt
+// out: g tau per radian of tilt, 0.09 m/s per degree over a half-second step, read as
+// sideways speed, and the heading paid for it (docs/ins.md, "The walker's sway").
 
 // The last samples' nominal velocities (ENU, m/s) and the board's y axis in ENU, newest last.
 class RecentMotion {
@@ -49,13 +49,13 @@ class RecentMotion {
   std::size_t capacity() const { return ring_.size(); }
   // the mean over the newest n samples (at most size(); zero when none is held)
   Vec3 mean_of_newest(std::size_t n) const;
-  // the board's sideways speed over two samples: the newest and the one `age` samples before
-  // it (at most the oldest held; zero when none is held)
-  SidewaysMean sideways_of_pair(std::size_t age) const;
+  // the held sample `age` samples before the newest (0: the newest; at most the oldest held),
+  // with every correction since: its velocity (ENU, m/s) and the board's y axis in ENU then
+  Vec3 velocity(std::size_t age) const;
+  Vec3 side_axis(std::size_t age) const;
 
  private:
   std::size_t index_of_newest(std::size_t i) const { return (head_ + ring_.size() - 1 - i) % ring_.size(); }
-  void add_sideways(std::size_t age, SidewaysMean& sum) const;
   std::vector<Vec3> ring_;
   std::vector<Vec3> side_;  // the board's y axis in ENU at each held sample, as it was then
   std::vector<Vec3> turn_at_push_;  // turns_ when each sample was held
@@ -66,8 +66,10 @@ class RecentMotion {
 
 // h = mean of the newest n samples' up velocity; sigma: that mean's 1-sigma (m/s).
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps);
-// h = the mean of the board's sideways speed now and `step_age` samples (one step) ago;
-// sigma: that mean's 1-sigma (m/s).
-Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, double sigma_mps);
+// h = the mean of the board's sideways speed now and `step_age` samples (one step) ago.
+// x: the filter's state at the newest sample; dt_s: the sample period (s); g_n: gravity in
+// ENU (m/s^2); sigma: that mean's 1-sigma (m/s). Needs at least step_age + 1 samples held.
+Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, const NominalState& x, double dt_s,
+                                           const Vec3& g_n, double sigma_mps);
 
 }  // namespace navbench::estimator::ins

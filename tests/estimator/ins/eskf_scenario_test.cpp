@@ -342,10 +342,10 @@ TEST(EskfScenario, WalkersZSensitivityIsLearnedNearTheTruth) {
 }
 
 // The instant "no sideways speed" reads the walker's sway as heading and drags the speed
-// (stride_fusion.h); the step pair leaves the sway out. On the modern board, whose gyro holds
-// the heading without the instant's help, the outage walk with the pair is closer on every
-// seed: seeds 1-10 (causal outage drift median 3.61 -> 3.06 %, smoothed ATE 1.43 -> 1.12 m,
-// each of the ten better on both) and 131-133 here, which chose nothing.
+// (stride_fusion.h); the step pair, the default, leaves the sway out. On the modern board the
+// outage walk with the pair is closer: seeds 1-10 (causal outage drift median 3.61 -> 3.07 %,
+// lower on each of the ten; smoothed ATE 1.43 -> 1.12 m, lower on nine, the tenth equal) and
+// 131-133 (lower on both, each), of which this takes two; they chose nothing.
 TEST(EskfScenario, WalkersSwayLeftOutOfTheSidewaysSpeedKeepsTheOutageWalkCloser) {
   bench::Scenario scenario = bench::load_scenario("walk_rectangle_outages");
   scenario.board.preset = "modern-mems";
