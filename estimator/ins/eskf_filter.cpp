@@ -36,7 +36,7 @@ void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
   // beyond the gait's sway: instant by instant, or as the mean of now and one step ago, in
   // which the sway cancels (walker_sideways; docs/ins.md, "The walker's sway")
   const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : o_.walker_stride_s;
-  const std::size_t stride_n = std::min(static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s_))), motion_.capacity());
+  const std::size_t stride_n = window_samples(stride_s);
   if (carrier_ == Carrier::kPedestrian) {
     if (o_.walker_sideways == SidewaysModel::kStepPair && motion_.size() > stride_n / 2)
       fuse(step_pair_sideways_measurement(motion_, stride_n / 2, x_, dt_s_, g_n_, o_.walker_sideways_sigma_mps), 0.0);
@@ -55,8 +55,8 @@ void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
   const double speed = x_.v_n.head<2>().norm(), speed_sigma = std::sqrt(P_.block<2, 2>(kV, kV).trace());
   if (step && step->cadence_hz > 0 && speed > 2.0 * speed_sigma) {
     if (o_.step_speed_over_step) {
-      const auto n = static_cast<std::size_t>(std::max(1.0, std::round(1.0 / (step->cadence_hz * dt_s_))));
-      fuse(step_mean_speed_measurement(motion_, std::min(n, motion_.capacity()), x_.step_length_m, step->cadence_hz, o_.step_speed_sigma_mps),
+      fuse(step_mean_speed_measurement(motion_, window_samples(1.0 / step->cadence_hz), x_.step_length_m, step->cadence_hz,
+                                       o_.step_speed_sigma_mps),
            chi_square_quantile(1, o_.gate_probability));
     } else {
       fuse(step_speed_measurement(x_, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));

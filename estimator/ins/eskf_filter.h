@@ -130,6 +130,10 @@ class ForwardFilter {
     const bool used = is_pedestrian(carrier) && ((o.walker_vertical_over_stride && o.walker_vertical_sigma_mps > 0) || o.walker_sideways != SidewaysModel::kInstant || o.step_speed_over_step);
     return used ? static_cast<std::size_t>(std::ceil(kLongestStride_s / dt_s)) + 1 : 1;
   }
+  // the held samples that span `duration_s` (at least one, at most the window's)
+  std::size_t window_samples(double duration_s) const {
+    return std::min(static_cast<std::size_t>(std::max(1.0, std::round(duration_s / dt_s_))), motion_.capacity());
+  }
   std::size_t motion_capacity_;
   RecentMotion motion_;
 };

@@ -17,24 +17,6 @@
 
 namespace navbench::estimator::ins {
 
-// The board's sideways speed, as the mean of two samples one step apart. A walker sways from
-// foot to foot once a stride (2 cm: 0.13 m/s sideways at 1 Hz in the simulated walks), so
-// the instant "no sideways speed" reads the sway as a heading and velocity error and turns
-// the heading back and forth a little behind it. That heading, a lagging copy of the sway,
-// turns the sway's own acceleration into the walking direction: a steady drag, 1-2 % of the
-// speed, that the step length learns from the velocity it slows (docs/ins.md, "The walker's
-// sway"). One step (half a stride) apart, the sway is opposite and cancels; so do its odd
-// harmonics. The surge's share (once a step) is the same at both and stays: a heading error
-// turns the surge's forward speed into a sideways one that changes within each step, which
-// only the heading explains (a mean over the whole stride would average that away too).
-// h = (y_0 . v_0 + y_a . v_a) / 2, y_k the board's y axis in ENU at sample k. The older
-// sample's error is the newest one carried back through the strapdown's own error dynamics
-// (dv' = -[R f] x dtheta - R dba, strapdown.h): dv_a = dv_0 + W x dtheta + R tau dba, with W
-// the specific force in ENU integrated over the tau between them (the velocity change less
-// gravity's). Taking the errors as the same at both, as a first version did, left the tilt
-// out: g tau per radian of tilt, 0.09 m/s per degree over a half-second step, read as
-// sideways speed, and the heading paid for it (docs/ins.md, "The walker's sway").
-
 // The last samples' nominal velocities (ENU, m/s) and the board's y axis in ENU, newest last.
 class RecentMotion {
  public:
@@ -66,9 +48,27 @@ class RecentMotion {
 
 // h = mean of the newest n samples' up velocity; sigma: that mean's 1-sigma (m/s).
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps);
-// h = the mean of the board's sideways speed now and `step_age` samples (one step) ago.
-// x: the filter's state at the newest sample; dt_s: the sample period (s); g_n: gravity in
-// ENU (m/s^2); sigma: that mean's 1-sigma (m/s). Needs at least step_age + 1 samples held.
+// The board's sideways speed, as the mean of two samples one step apart. A walker sways from
+// foot to foot once a stride (2 cm: 0.13 m/s sideways at 1 Hz in the simulated walks), so
+// the instant "no sideways speed" reads the sway as a heading and velocity error and turns
+// the heading back and forth a little behind it. That heading, a lagging copy of the sway,
+// turns the sway's own acceleration into the walking direction: a steady drag, 1-2 % of the
+// speed, that the step length learns from the velocity it slows (docs/ins.md, "The walker's
+// sway"). One step (half a stride) apart, the sway is opposite and cancels; so do its odd
+// harmonics. The surge's share (once a step) is the same at both and stays: a heading error
+// turns the surge's forward speed into a sideways one that changes within each step, which
+// only the heading explains (a mean over the whole stride would average that away too).
+// h = (y_0 . v_0 + y_a . v_a) / 2, y_k the board's y axis in ENU at sample k. The older
+// sample's error is the newest one carried back through the strapdown's own error dynamics
+// (dv' = -[R f] x dtheta - R dba, strapdown.h): dv_a = dv_0 + W x dtheta + R tau dba, with W
+// the specific force in ENU integrated over the tau between them (the velocity change less
+// gravity's). Taking the errors as the same at both, as a first version did, left the tilt
+// out: g tau per radian of tilt, 0.09 m/s per degree over a half-second step, read as
+// sideways speed, and the heading paid for it (docs/ins.md, "The walker's sway").
+//
+// step_age: the samples between the two (one step); x: the filter's state at the newest
+// sample; dt_s: the sample period (s); g_n: gravity in ENU (m/s^2); sigma: that mean's
+// 1-sigma (m/s). Needs at least step_age + 1 samples held.
 Measurement step_pair_sideways_measurement(const RecentMotion& motion, std::size_t step_age, const NominalState& x, double dt_s,
                                            const Vec3& g_n, double sigma_mps);
 
