@@ -34,6 +34,7 @@ add_library(navbench_estimator
   zupt/stance_detector.cpp
   zupt/zupt_ins.cpp
   ins/checkpointed_smoother.cpp
+  ins/climb_fusion.cpp
   ins/eskf.cpp
   ins/eskf_filter.cpp
   ins/eskf_start.cpp

@@ -49,6 +49,7 @@ navbench_test(test_estimator
   estimator/attitude/attitude_core_test.cpp
   estimator/attitude/madgwick_reference_test.cpp
   estimator/ins/fusion_jacobian_test.cpp
+  estimator/ins/climb_fusion_test.cpp
   estimator/ins/step_fusion_test.cpp
   estimator/ins/stride_fusion_test.cpp
   estimator/ins/motion_detectors_test.cpp

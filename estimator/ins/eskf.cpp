@@ -12,6 +12,7 @@
 #include "estimator/disturbance/disturbance_detector.h"
 #include "estimator/disturbance/disturbance_monitor.h"
 #include "estimator/ins/checkpointed_smoother.h"
+#include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/eskf_filter.h"
 #include "estimator/ins/eskf_output.h"
 #include "estimator/ins/eskf_start.h"
@@ -73,6 +74,15 @@ std::vector<bool> mag_gate_verdicts(const EskfOptions& o, const std::vector<Vec3
   std::vector<bool> out(b.size());
   for (std::size_t k = 0; k < b.size(); ++k) out[k] = monitor.update(w[k], f[k], b[k], dt_s).score > 1.0;
   return out;
+}
+
+ClimbModel climb_model(const EskfOptions& o) {
+  ClimbModel m;
+  m.rise_m = o.stair_rise_m;
+  m.tolerance = o.stair_tolerance;
+  m.min_flight_s = o.stair_min_flight_s;
+  m.default_stride_s = o.walker_stride_s;
+  return m;
 }
 
 }  // namespace
@@ -149,12 +159,34 @@ Estimate Eskf::finish() {
   const std::vector<bool> mag_disturbed = verdicts_override_                         ? *verdicts_override_
                                           : is_disturbance_test(options_.mag_gate) ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_)
                                                                                    : std::vector<bool>{};
-  const FilterInputs inputs{q, still, steps, fixes, mag_disturbed};
+  const ClimbProfile no_climbs;
+  const FilterInputs inputs{q, still, steps, fixes, mag_disturbed, no_climbs};
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);
-  FilteredRun run = filter_and_smooth(filter, ForwardFilter::start(x0, P0), !options_.dead_reckoning,
-                                      segment_epochs_within(options_.smoother_memory_mb), clock, frame_covariance_rad2(sheet_));
+  const auto filter_run = [&](ForwardFilter& pass) {
+    return filter_and_smooth(pass, ForwardFilter::start(x0, P0), !options_.dead_reckoning, segment_epochs_within(options_.smoother_memory_mb),
+                             clock, frame_covariance_rad2(sheet_));
+  };
+  FilteredRun run = filter_run(filter);
   Estimate estimate;
   estimate.causal = std::move(run.causal);
+  // A walker's flights of stairs, found in a pass's smoothed height: the next pass climbs them
+  // at the rise they were climbed at, and each pass reads both better (climb_fusion.h). These
+  // passes knew the future, so the causal track stays the first pass's.
+  const bool climbs_stairs = is_pedestrian(session_.carrier) && options_.stair_rise_m > 0 && options_.walker_vertical_over_stride &&
+                             options_.walker_vertical_sigma_mps > 0;
+  if (climbs_stairs && run.smoothed) {
+    ClimbModel model = climb_model(options_);
+    for (int pass = 0; pass < options_.stair_passes; ++pass) {
+      const ClimbProfile climb = classify_climbs(*run.smoothed, clock, steps, filter.stride_capacity(), model);
+      if (!climb.any_flight()) break;
+      model.rise_m = climb.rise_m;
+      const FilterInputs told{q, still, steps, fixes, mag_disturbed, climb};
+      ForwardFilter climbing(options_, readings, dt, gravity, field, session_.carrier, static_n, told);
+      FilteredRun climbed = filter_run(climbing);
+      run.smoothed = std::move(climbed.smoothed);
+      run.last = climbed.last;
+    }
+  }
   estimate.smoothed = std::move(run.smoothed);
   estimate = with_calibration(std::move(estimate), run.last, sheet_);
   estimate.carried = carried_out(run.last, sheet_.name, carried_ ? carried_->recordings + 1 : 1, is_pedestrian(session_.carrier));

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/frames.h"
+#include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
@@ -31,19 +32,24 @@ void ForwardFilter::corrected(const UpdateResult& u) {
   motion_.correct(u.correction.segment<3>(kV), u.correction.segment<3>(kTh));
 }
 
-void ForwardFilter::fuse_walker(const Step* step, double cadence_hz) {
+void ForwardFilter::fuse_walker(std::size_t k, const Step* step, double cadence_hz) {
   // along the board's x: a walker holding it along the way it walks does not move sideways
   // beyond the gait's sway: instant by instant, or as the mean of now and one step ago, in
   // which the sway cancels (walker_sideways; docs/ins.md, "The walker's sway")
-  const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : o_.walker_stride_s;
-  const std::size_t stride_n = window_samples(stride_s);
+  const std::size_t stride_n = stride_window(cadence_hz, o_.walker_stride_s, dt_s_, motion_.capacity());
   if (carrier_ == Carrier::kPedestrian) {
     if (o_.walker_sideways == SidewaysModel::kStepPair && motion_.size() > stride_n / 2)
       fuse(step_pair_sideways_measurement(motion_, stride_n / 2, x_, dt_s_, g_n_, o_.walker_sideways_sigma_mps), 0.0);
     else
       fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
   }
-  if (o_.walker_vertical_sigma_mps > 0) {
+  if (!in_.climb.climbs.empty()) {
+    // a second pass, told where the flights of stairs were (climb_fusion.h)
+    if (in_.climb.climbs[k] != Climb::kUnknown)
+      fuse(stride_climb_measurement(motion_, stride_n, in_.climb.climbs[k], in_.climb.rise_m, cadence_hz, o_.walker_vertical_sigma_mps,
+                                    o_.stair_climb_sigma_mps),
+           0.0);
+  } else if (o_.walker_vertical_sigma_mps > 0) {
     if (o_.walker_vertical_over_stride) {
       fuse(stride_vertical_measurement(motion_, stride_n, o_.walker_vertical_sigma_mps), 0.0);
     } else {
@@ -89,7 +95,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
       fuse(level_motion_measurement(x_, speed_scaled_sigma_mps(x_, o_.wheeled_grade_sigma, o_.wheeled_suspension_sigma_mps)), 0.0);
   } else if (is_pedestrian(carrier_)) {
     // a walker moves along the board's x and, on level ground, not up, at its steps' speed
-    fuse_walker(step, cadence_hz);
+    fuse_walker(k, step, cadence_hz);
   }
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "estimator/estimator.h"
+#include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/eskf_options.h"
 #include "estimator/ins/eskf_start.h"
 #include "estimator/ins/kalman_update.h"
@@ -45,6 +46,9 @@ struct FilterInputs {
   // per sample, when options.mag_gate names a disturbance test: its verdict that the field is
   // disturbed (empty: the builtin norm-and-dip test, or no gate)
   const std::vector<bool>& mag_disturbed;
+  // on a walker's climbing pass: the flights of stairs the pass before found, per sample, and
+  // their rise (climb_fusion.h; no samples: the first pass, or no climb model)
+  const ClimbProfile& climb;
 };
 
 // Everything the forward pass carries from one epoch to the next: a run resumed from a cursor
@@ -69,6 +73,8 @@ class ForwardFilter {
         motion_capacity_(stride_window_capacity(o, carrier, dt_s)) {}
 
   static FilterCursor start(const NominalState& x, const ErrorCov& P);
+  // the samples the stride window holds (one where the carrier does not use it)
+  std::size_t stride_capacity() const { return motion_capacity_; }
   bool done(const FilterCursor& c) const { return c.k >= r_.imu.size(); }
   // At most this many epochs in the whole recording: one every epoch_s, one at every fix, the last.
   std::size_t max_epochs() const { return r_.imu.size() / epoch_samples_ + in_.fixes.size() + 2; }
@@ -92,7 +98,7 @@ class ForwardFilter {
   // detector's own, which the zero-rate update needs (a hand that stands still still turns)
   // cadence_hz: the last step's (0 before the first)
   void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz);
-  void fuse_walker(const Step* step, double cadence_hz);
+  void fuse_walker(std::size_t k, const Step* step, double cadence_hz);
   bool fuse(const Measurement& m, double gate_nis);
   // whether the magnetometer's sample k (its earth field b_earth, hard iron removed) may be fused
   bool field_trusted(std::size_t k, const Vec3& b_earth) const;

@@ -118,6 +118,20 @@ struct EskfOptions {
   // gait's bob taught the filter a z scale 35 % off
   bool walker_vertical_over_stride = true;
   double walker_stride_s = 1.1;  // the stride's duration until the first step gives a cadence (s)
+  // On stairs a walker climbs one rise per step. Where a pass's smoothed height shows a
+  // flight, the next pass holds the stride's vertical speed to the rise times the cadence
+  // (climb_fusion.h; the smoothed track only: the causal one stays the first pass's). This
+  // rise only sorts the strides into level and flights, within stair_tolerance; the rise
+  // held to is the one the flights were climbed at. Building codes put it at 0.15-0.19 m;
+  // the thesis's building's stairs are not stated. 0 turns the climb model off.
+  double stair_rise_m = 0.17;            // (m)
+  // each climbing pass re-reads the flights and their rise from the pass before: from the
+  // first pass the rise comes out 4-8 % short (its flights were held level), from the next
+  // 2-5 % (docs/ins.md, "Stairs: the climb model")
+  int stair_passes = 2;
+  double stair_climb_sigma_mps = 0.05;   // the stride's mean vertical speed on a flight about the rise times the cadence (m/s)
+  double stair_tolerance = 0.25;         // within this fraction of a rise per step a stride is level or on a flight (1)
+  double stair_min_flight_s = 2.0;       // a climb shorter than this is not a flight (s)
   // what a calibration carried from an earlier recording (--calibration-in) loses on the way,
   // added to its variance: a new power-up moves the zeros by the datasheet's spread (times
   // this), while scales, the board's own hard iron and the user's step length barely change
@@ -185,6 +199,11 @@ struct EskfOptions {
     v("walker_vertical_over_stride", walker_vertical_over_stride, "fuse a walker's vertical speed as its mean over the last stride (true) or instant by instant (false)");
     v("walker_stride_s", walker_stride_s, "the stride's duration until the first step gives a cadence (s)", 0.2, 2.5);
     v("walker_vertical_sigma_mps", walker_vertical_sigma_mps, "1-sigma of a walker's vertical speed about zero, its mean over a stride with walker_vertical_over_stride (m/s); 0: not used", 0.0, 10.0);
+    v("stair_rise_m", stair_rise_m, "a staircase's nominal rise per step (m), which sorts a pass's strides into level and flights; the next pass climbs the flights at the rise they show; 0: no climb model", 0.0, 0.5);
+    v("stair_passes", stair_passes, "passes after the first that climb the flights of stairs the pass before found, each re-reading them and their rise", 1, 5);
+    v("stair_climb_sigma_mps", stair_climb_sigma_mps, "1-sigma of a stride's mean vertical speed on a flight about the rise times the cadence (m/s)", 1e-4, 10.0);
+    v("stair_tolerance", stair_tolerance, "a stride within this fraction of a rise per step of level or of one rise per step is that; between, no vertical constraint (1)", 0.01, 0.5);
+    v("stair_min_flight_s", stair_min_flight_s, "a climb shorter than this is not a flight of stairs (s)", 0.0, 60.0);
     v("step_speed_over_step", step_speed_over_step, "fuse a walker's step speed as its mean over the last step (true) or at the epoch after the step (false)");
     v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);
     v("carry_bias_forgetting", carry_bias_forgetting, "a carried accelerometer zero's variance grows by this times the datasheet's zero 1-sigma, squared (1)", 0.0, 100.0);

@@ -369,6 +369,45 @@ TEST(EskfScenario, WalkersSwayLeftOutOfTheSidewaysSpeedKeepsTheOutageWalkCloser)
   }
 }
 
+// Unseen seeds of the stairs: the climb passes find the floor better and the height closer on
+// every seed, and the causal track, which must not know the future, is the first pass's.
+TEST(EskfScenario, ClimbingTheFlightsKeepsTheHeightAndLeavesTheCausalTrack) {
+  const bench::Scenario scenario = bench::load_scenario("stairs_3_floors");
+  const auto dir = testing::fresh_dir("eskf_climb");
+  std::ofstream(dir / "flat.yaml") << "stair_rise_m: 0\n";
+  std::vector<double> floor_climbed, floor_flat;
+  for (std::uint64_t seed = 131; seed <= 133; ++seed) {
+    const auto sim = dir / std::to_string(seed);
+    bench::simulate_to_dir(scenario, seed, sim);
+    const bench::SimulationDirs dirs = bench::simulation_dirs(sim);
+    bench::estimate_dir("eskf", dirs.recording, sim / "climbed");
+    bench::estimate_dir("eskf", dirs.recording, sim / "flat", dir / "flat.yaml");
+    const auto climbed = bench::score_estimate(dirs.answer, sim / "climbed"), flat = bench::score_estimate(dirs.answer, sim / "flat");
+    EXPECT_LT(metric(climbed, TrackKind::kSmoothed, "vertical_rmse_m"), metric(flat, TrackKind::kSmoothed, "vertical_rmse_m")) << seed;
+    EXPECT_GE(metric(climbed, TrackKind::kSmoothed, "floor_correct_pct"), metric(flat, TrackKind::kSmoothed, "floor_correct_pct")) << seed;
+    floor_climbed.push_back(metric(climbed, TrackKind::kSmoothed, "floor_correct_pct"));
+    floor_flat.push_back(metric(flat, TrackKind::kSmoothed, "floor_correct_pct"));
+    const Track causal_climbed = read_track(sim / "climbed" / "estimate_causal.csv");
+    const Track causal_flat = read_track(sim / "flat" / "estimate_causal.csv");
+    ASSERT_EQ(causal_climbed.samples.size(), causal_flat.samples.size());
+    for (std::size_t i = 0; i < causal_climbed.samples.size(); ++i)
+      ASSERT_EQ(causal_climbed.samples[i].p_n, causal_flat.samples[i].p_n) << seed << " sample " << i;
+  }
+  EXPECT_GT(median(floor_climbed), median(floor_flat) + 0.5);
+}
+
+// A walk on level ground has no flight, and the climb model leaves its estimate as it was.
+TEST(EskfScenario, ClimbModelLeavesALevelWalkAlone) {
+  const auto dir = testing::fresh_dir("eskf_climb_level");
+  std::ofstream(dir / "flat.yaml") << "stair_rise_m: 0\n";
+  bench::simulate_to_dir(bench::load_scenario("walk_straight_100m"), 132, dir / "rec");
+  const bench::SimulationDirs dirs = bench::simulation_dirs(dir / "rec");
+  bench::estimate_dir("eskf", dirs.recording, dir / "climbed");
+  bench::estimate_dir("eskf", dirs.recording, dir / "flat", dir / "flat.yaml");
+  const Track climbed = read_track(dir / "climbed" / "estimate.csv"), flat = read_track(dir / "flat" / "estimate.csv");
+  ASSERT_EQ(climbed.samples.size(), flat.samples.size());
+  for (std::size_t i = 0; i < climbed.samples.size(); ++i) ASSERT_EQ(climbed.samples[i].p_n, flat.samples[i].p_n) << i;
+}
+
 }  // namespace
 }  // namespace navbench::estimator
-
