@@ -32,7 +32,8 @@ void drop_short_flights(std::vector<Climb>& climbs, std::size_t min_samples) {
     const Climb c = climbs[i];
     std::size_t j = i;
     while (j < climbs.size() && climbs[j] == c) ++j;
-    if ((c == Climb::kUp || c == Climb::kDown) && j - i < min_samples) std::fill(climbs.begin() + static_cast<std::ptrdiff_t>(i), climbs.begin() + static_cast<std::ptrdiff_t>(j), Climb::kUnknown);
+    if (on_a_flight(c) && j - i < min_samples)
+      std::fill(climbs.begin() + static_cast<std::ptrdiff_t>(i), climbs.begin() + static_cast<std::ptrdiff_t>(j), Climb::kUnknown);
     i = j;
   }
 }
@@ -41,7 +42,7 @@ void drop_short_flights(std::vector<Climb>& climbs, std::size_t min_samples) {
 double median_on_flights(const std::vector<Climb>& climbs, const std::vector<double>& values, double none) {
   std::vector<double> on_flights;
   for (std::size_t k = 0; k < climbs.size(); ++k)
-    if (climbs[k] == Climb::kUp || climbs[k] == Climb::kDown) on_flights.push_back(values[k]);
+    if (on_a_flight(climbs[k])) on_flights.push_back(values[k]);
   if (on_flights.empty()) return none;
   const auto mid = on_flights.begin() + static_cast<std::ptrdiff_t>(on_flights.size() / 2);
   std::nth_element(on_flights.begin(), mid, on_flights.end());
@@ -85,7 +86,7 @@ ClimbProfile classify_climbs(const Track& first_pass, const SampleClock& clock, 
 }
 
 bool ClimbProfile::any_flight() const {
-  return std::any_of(climbs.begin(), climbs.end(), [](Climb c) { return c == Climb::kUp || c == Climb::kDown; });
+  return std::any_of(climbs.begin(), climbs.end(), on_a_flight);
 }
 
 Measurement stride_climb_measurement(const RecentMotion& motion, std::size_t n, Climb climb, double rise_m, double cadence_hz,

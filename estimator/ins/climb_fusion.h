@@ -29,6 +29,7 @@ namespace navbench::estimator::ins {
 
 // Down or up one rise per step, level, or neither clearly (no vertical constraint).
 enum class Climb : std::int8_t { kDown = -1, kLevel = 0, kUp = 1, kUnknown = 2 };
+inline bool on_a_flight(Climb c) { return c == Climb::kUp || c == Climb::kDown; }
 
 struct ClimbModel {
   double rise_m = 0.17;         // the staircase's rise per step (m)
