@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include "estimator/ins/step_fusion.h"
+
 namespace navbench::estimator::ins {
 namespace {
 
@@ -49,6 +51,19 @@ double median_on_flights(const std::vector<Climb>& climbs, const std::vector<dou
   return *mid;
 }
 
+// A run of unknown strides next to a flight is its start or end: the steps there are on
+// the stairs too.
+void mark_flight_ends(std::vector<Climb>& climbs) {
+  for (std::size_t i = 0; i < climbs.size();) {
+    std::size_t j = i;
+    while (j < climbs.size() && climbs[j] == climbs[i]) ++j;
+    const bool borders_flight = (i > 0 && on_a_flight(climbs[i - 1])) || (j < climbs.size() && on_a_flight(climbs[j]));
+    if (climbs[i] == Climb::kUnknown && borders_flight)
+      std::fill(climbs.begin() + static_cast<std::ptrdiff_t>(i), climbs.begin() + static_cast<std::ptrdiff_t>(j), Climb::kFlightEnd);
+    i = j;
+  }
+}
+
 }  // namespace
 
 std::size_t stride_window(double cadence_hz, double default_stride_s, double dt_s, std::size_t capacity) {
@@ -81,6 +96,7 @@ ClimbProfile classify_climbs(const Track& first_pass, const SampleClock& clock, 
     climbs[k] = std::abs(rises_per_step - nearest) <= model.tolerance ? static_cast<Climb>(static_cast<int>(nearest)) : Climb::kUnknown;
   }
   drop_short_flights(climbs, static_cast<std::size_t>(std::ceil(model.min_flight_s / dt_s)));
+  mark_flight_ends(climbs);
   profile.rise_m = median_on_flights(climbs, rise_m, model.rise_m);
   return profile;
 }
@@ -95,6 +111,15 @@ Measurement stride_climb_measurement(const RecentMotion& motion, std::size_t n, 
   Measurement m = stride_vertical_measurement(motion, n, climb_sigma_mps);
   m.name = "stride_climb";
   m.residual[0] += static_cast<double>(static_cast<int>(climb)) * rise_m * cadence_hz;
+  return m;
+}
+
+Measurement flight_step_speed_measurement(const NominalState& x, double tread_m, double cadence_hz, double sigma_mps) {
+  NominalState on_flight = x;
+  on_flight.step_length_m = tread_m;
+  Measurement m = step_speed_measurement(on_flight, cadence_hz, sigma_mps);
+  m.name = "flight_step_speed";
+  m.H(0, kStep) = 0.0;
   return m;
 }
 

@@ -23,12 +23,14 @@
 #include "common/track.h"
 #include "estimator/ins/measurement.h"
 #include "estimator/ins/motion_detectors.h"
+#include "estimator/ins/nav_state.h"
 #include "estimator/ins/stride_fusion.h"
 
 namespace navbench::estimator::ins {
 
-// Down or up one rise per step, level, or neither clearly (no vertical constraint).
-enum class Climb : std::int8_t { kDown = -1, kLevel = 0, kUp = 1, kUnknown = 2 };
+// Down or up one rise per step, level, or neither clearly (no vertical constraint): at a
+// flight's start or end, where the stride holds both, or elsewhere.
+enum class Climb : std::int8_t { kDown = -1, kLevel = 0, kUp = 1, kUnknown = 2, kFlightEnd = 3 };
 inline bool on_a_flight(Climb c) { return c == Climb::kUp || c == Climb::kDown; }
 
 struct ClimbModel {
@@ -60,8 +62,18 @@ ClimbProfile classify_climbs(const Track& first_pass, const SampleClock& clock, 
                              const ClimbModel& model);
 
 // The stride's mean vertical speed against the climb: zero when level (level_sigma, m/s),
-// the rise times the cadence up or down on a flight (climb_sigma, m/s). Not for kUnknown.
+// the rise times the cadence up or down on a flight (climb_sigma, m/s). Not for kUnknown or
+// kFlightEnd.
 Measurement stride_climb_measurement(const RecentMotion& motion, std::size_t n, Climb climb, double rise_m, double cadence_hz,
                                      double level_sigma_mps, double climb_sigma_mps);
+
+// A step on a flight goes one tread along, not a step of level ground: the walker's step
+// length (0.65 m on the simulated walks) over a 0.28 m tread read the flights 2.3 times too
+// long and turned the heading to make up for it. The tread comes from Blondel's step formula,
+// twice the rise plus the tread is a stride's comfortable length, which building codes
+// hold to 0.59-0.65 m (DIN 18065; 0.63 m nominal): tread = formula - 2 rise. The step length
+// state is left out: a tread says nothing of the walker's steps on level ground.
+// h = |v_h|, z = tread x cadence; sigma_mps: 1-sigma (m/s).
+Measurement flight_step_speed_measurement(const NominalState& x, double tread_m, double cadence_hz, double sigma_mps);
 
 }  // namespace navbench::estimator::ins

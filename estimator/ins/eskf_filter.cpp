@@ -45,7 +45,7 @@ void ForwardFilter::fuse_walker(std::size_t k, const Step* step, double cadence_
   }
   if (!in_.climb.climbs.empty()) {
     // a second pass, told where the flights of stairs were (climb_fusion.h)
-    if (in_.climb.climbs[k] != Climb::kUnknown)
+    if (in_.climb.climbs[k] != Climb::kUnknown && in_.climb.climbs[k] != Climb::kFlightEnd)
       fuse(stride_climb_measurement(motion_, stride_n, in_.climb.climbs[k], in_.climb.rise_m, cadence_hz, o_.walker_vertical_sigma_mps,
                                     o_.stair_climb_sigma_mps),
            0.0);
@@ -55,6 +55,16 @@ void ForwardFilter::fuse_walker(std::size_t k, const Step* step, double cadence_
     } else {
       fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     }
+  }
+  // on a flight of stairs, and at its ends where the stride is not clearly level, a step goes
+  // one tread along (climb_fusion.h). It is taken whatever the filter's speed: the test below
+  // turned most of them away on the slow flights and left them to drift (docs/ins.md, "Stairs:
+  // the tread")
+  const double tread_m = o_.stair_step_formula_m - 2.0 * in_.climb.rise_m;
+  const bool on_stairs = !in_.climb.climbs.empty() && (on_a_flight(in_.climb.climbs[k]) || in_.climb.climbs[k] == Climb::kFlightEnd);
+  if (step && step->cadence_hz > 0 && on_stairs && o_.stair_step_formula_m > 0 && tread_m > 0) {
+    fuse(flight_step_speed_measurement(x_, tread_m, step->cadence_hz, o_.step_speed_sigma_mps), chi_square_quantile(1, o_.gate_probability));
+    return;
   }
   // the speed says nothing of the direction: only once the filter's own velocity has one
   // (twice its uncertainty) is a step taken, and one that disagrees too much is not

@@ -132,6 +132,12 @@ struct EskfOptions {
   double stair_climb_sigma_mps = 0.05;   // the stride's mean vertical speed on a flight about the rise times the cadence (m/s)
   double stair_tolerance = 0.25;         // within this fraction of a rise per step a stride is level or on a flight (1)
   double stair_min_flight_s = 2.0;       // a climb shorter than this is not a flight (s)
+  // on a flight a step goes one tread along: Blondel's step formula, twice the rise plus the
+  // tread (building codes: 0.59-0.65 m; DIN 18065's nominal 0.63), gives it from the rise.
+  // 0 (the default): the walker's level step length on flights too. 0.63 takes the seed's
+  // board's stairs from 10.2 to 2.9 m smoothed max error, but one modern-board seed from
+  // 15 to 48 m, not yet understood (docs/ins.md, "Stairs: the tread").
+  double stair_step_formula_m = 0.0;     // (m)
   // what a calibration carried from an earlier recording (--calibration-in) loses on the way,
   // added to its variance: a new power-up moves the zeros by the datasheet's spread (times
   // this), while scales, the board's own hard iron and the user's step length barely change
@@ -203,6 +209,7 @@ struct EskfOptions {
     v("stair_passes", stair_passes, "passes after the first that climb the flights of stairs the pass before found, each re-reading them and their rise", 1, 5);
     v("stair_climb_sigma_mps", stair_climb_sigma_mps, "1-sigma of a stride's mean vertical speed on a flight about the rise times the cadence (m/s)", 1e-4, 10.0);
     v("stair_tolerance", stair_tolerance, "a stride within this fraction of a rise per step of level or of one rise per step is that; between, no vertical constraint (1)", 0.01, 0.5);
+    v("stair_step_formula_m", stair_step_formula_m, "twice a staircase's rise plus its tread (Blondel's step formula, m): a step on a flight goes one tread along; 0: the walker's level step length", 0.0, 2.0);
     v("stair_min_flight_s", stair_min_flight_s, "a climb shorter than this is not a flight of stairs (s)", 0.0, 60.0);
     v("step_speed_over_step", step_speed_over_step, "fuse a walker's step speed as its mean over the last step (true) or at the epoch after the step (false)");
     v("step_speed_sigma_mps", step_speed_sigma_mps, "1-sigma of step length times cadence against the speed (m/s)", 1e-4, 10.0);

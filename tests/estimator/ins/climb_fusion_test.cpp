@@ -75,7 +75,7 @@ TEST(ClimbFusion, ReadsFlightsAndLandingsAndTheRiseTheyWereClimbedAt) {
       if (!one_segment) continue;
       ++whole;
       const Climb truth = w.climb_mps[k] > 0 ? Climb::kUp : w.climb_mps[k] < 0 ? Climb::kDown : Climb::kLevel;
-      if (p.climbs[k] == Climb::kUnknown) ++unknown;
+      if (p.climbs[k] == Climb::kUnknown || p.climbs[k] == Climb::kFlightEnd) ++unknown;
       else if (p.climbs[k] != truth) ++wrong;
     }
     EXPECT_EQ(wrong, 0) << nominal_m;
@@ -120,6 +120,29 @@ TEST(ClimbFusion, TheStridesMeanClimbIsHeldToTheRiseTimesTheCadence) {
   const Measurement level = stride_climb_measurement(motion, n, Climb::kLevel, 0.17, 1.6, 0.3, 0.05);
   EXPECT_NEAR(level.residual[0], -0.3, 1e-12);
   EXPECT_DOUBLE_EQ(level.R(0, 0), 0.3 * 0.3);
+}
+
+TEST(ClimbFusion, AStepOnAFlightGoesOneTreadAlong) {
+  NominalState x;
+  x.v_n = Vec3(0.3, 0.4, 0.2);  // 0.5 m/s over the ground
+  x.step_length_m = 0.7;        // the walker's level step, which a flight does not use
+  const Measurement m = flight_step_speed_measurement(x, 0.29, 1.6, 0.15);
+  EXPECT_NEAR(m.residual[0], 0.29 * 1.6 - 0.5, 1e-12);
+  EXPECT_NEAR(m.H(0, kV), 0.6, 1e-12);
+  EXPECT_NEAR(m.H(0, kV + 1), 0.8, 1e-12);
+  EXPECT_DOUBLE_EQ(m.H(0, kStep), 0.0);
+}
+
+// The steps just before and after a flight, where the stride holds both, are the flight's.
+TEST(ClimbFusion, TheUnknownStridesBesideAFlightAreItsEnds) {
+  ClimbModel model;
+  model.rise_m = 0.16;
+  const Walk w = walk({{10, 0}, {12, 0.16 * kCadence_hz}, {10, 0}});
+  const ClimbProfile p = classify_climbs(w.track, w.clock, w.steps, 300, model);
+  int ends = 0, unknown = 0;
+  for (const Climb c : p.climbs) ends += c == Climb::kFlightEnd, unknown += c == Climb::kUnknown;
+  EXPECT_GT(ends, 0);
+  EXPECT_EQ(unknown, 0);
 }
 
 }  // namespace

@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "common/frames.h"
+#include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
 #include "estimator/ins/mag_heading_fusion.h"
@@ -87,6 +88,8 @@ TEST(FusionJacobian, MagnetometerHeadingAndField) {
 }
 TEST(FusionJacobian, StepSpeed) {
   expect_jacobian_matches([](const NominalState& x) { return step_speed_measurement(x, 1.8, 0.15); });
+  // on a flight of stairs the tread is fixed: the step length state plays no part
+  expect_jacobian_matches([](const NominalState& x) { return flight_step_speed_measurement(x, 0.29, 1.8, 0.15); });
 }
 
 // A wheeled board: sideways it swings through turns, along its z only the body's pitch times
