@@ -43,8 +43,13 @@ void ForwardFilter::fuse_walker(std::size_t k, const Step* step, double cadence_
     else
       fuse(nonholonomic_measurement(x_, false, o_.walker_sideways_sigma_mps, 0.0), 0.0);
   }
+  fuse_walker_vertical(k, stride_n, cadence_hz);
+  fuse_walker_step(k, step);
+}
+
+void ForwardFilter::fuse_walker_vertical(std::size_t k, std::size_t stride_n, double cadence_hz) {
   if (!in_.climb.climbs.empty()) {
-    // a second pass, told where the flights of stairs were (climb_fusion.h)
+    // a climbing pass, told where the flights of stairs were (climb_fusion.h)
     if (in_.climb.climbs[k] != Climb::kUnknown && in_.climb.climbs[k] != Climb::kFlightEnd)
       fuse(stride_climb_measurement(motion_, stride_n, in_.climb.climbs[k], in_.climb.rise_m, cadence_hz, o_.walker_vertical_sigma_mps,
                                     o_.stair_climb_sigma_mps),
@@ -56,6 +61,9 @@ void ForwardFilter::fuse_walker(std::size_t k, const Step* step, double cadence_
       fuse(level_motion_measurement(x_, o_.walker_vertical_sigma_mps), 0.0);
     }
   }
+}
+
+void ForwardFilter::fuse_walker_step(std::size_t k, const Step* step) {
   // on a flight of stairs, and at its ends where the stride is not clearly level, a step goes
   // one tread along (climb_fusion.h). It is taken whatever the filter's speed: the test below
   // turned most of them away on the slow flights and left them to drift (docs/ins.md, "Stairs:

@@ -99,6 +99,10 @@ class ForwardFilter {
   // cadence_hz: the last step's (0 before the first)
   void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz);
   void fuse_walker(std::size_t k, const Step* step, double cadence_hz);
+  // the walker's vertical speed over the stride: level, or on a climbing pass the flights'
+  void fuse_walker_vertical(std::size_t k, std::size_t stride_n, double cadence_hz);
+  // the step's speed: step length (or on a flight the tread) times the cadence
+  void fuse_walker_step(std::size_t k, const Step* step);
   bool fuse(const Measurement& m, double gate_nis);
   // whether the magnetometer's sample k (its earth field b_earth, hard iron removed) may be fused
   bool field_trusted(std::size_t k, const Vec3& b_earth) const;
