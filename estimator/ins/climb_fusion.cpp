@@ -66,11 +66,6 @@ void mark_flight_ends(std::vector<Climb>& climbs) {
 
 }  // namespace
 
-std::size_t stride_window(double cadence_hz, double default_stride_s, double dt_s, std::size_t capacity) {
-  const double stride_s = cadence_hz > 0 ? 2.0 / cadence_hz : default_stride_s;
-  return std::min(static_cast<std::size_t>(std::max(1.0, std::round(stride_s / dt_s))), std::max<std::size_t>(capacity, 1));
-}
-
 ClimbProfile classify_climbs(const Track& first_pass, const SampleClock& clock, const std::vector<Step>& steps, std::size_t capacity,
                              const ClimbModel& model) {
   const std::vector<double> h = heights_at_samples(first_pass, clock);

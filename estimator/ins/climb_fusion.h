@@ -40,11 +40,6 @@ struct ClimbModel {
   double default_stride_s = 1.1;  // the stride before the first step gives a cadence (s)
 };
 
-// The samples the stride window spans at a cadence (steps per second; 0: none yet), at
-// least one and at most `capacity`: what the filter's stride mean and the climb's
-// classification both average over.
-std::size_t stride_window(double cadence_hz, double default_stride_s, double dt_s, std::size_t capacity);
-
 // The flights of stairs in a recording: per board sample, whether the stride that ends at
 // the sample went up or down one rise per step, stayed level, or neither (empty: not
 // classified), and the staircase's rise those strides climbed.

@@ -142,7 +142,7 @@ class ForwardFilter {
   }
   // the held samples that span `duration_s` (at least one, at most the window's)
   std::size_t window_samples(double duration_s) const {
-    return std::min(static_cast<std::size_t>(std::max(1.0, std::round(duration_s / dt_s_))), motion_.capacity());
+    return samples_spanning(duration_s, dt_s_, motion_.capacity());
   }
   std::size_t motion_capacity_;
   RecentMotion motion_;

@@ -1,6 +1,7 @@
 #include "estimator/ins/stride_fusion.h"
 
 #include <algorithm>
+#include <cmath>
 
 namespace navbench::estimator::ins {
 
@@ -32,6 +33,14 @@ Vec3 RecentMotion::velocity(std::size_t age) const { return ring_[index_of_newes
 Vec3 RecentMotion::side_axis(std::size_t age) const {
   const std::size_t j = index_of_newest(std::min(age, size_ - 1));
   return side_[j] + (turns_ - turn_at_push_[j]).cross(side_[j]);
+}
+
+std::size_t samples_spanning(double duration_s, double dt_s, std::size_t capacity) {
+  return std::min(static_cast<std::size_t>(std::max(1.0, std::round(duration_s / dt_s))), std::max<std::size_t>(capacity, 1));
+}
+
+std::size_t stride_window(double cadence_hz, double default_stride_s, double dt_s, std::size_t capacity) {
+  return samples_spanning(cadence_hz > 0 ? 2.0 / cadence_hz : default_stride_s, dt_s, capacity);
 }
 
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps) {

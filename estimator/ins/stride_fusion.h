@@ -46,6 +46,14 @@ class RecentMotion {
   std::size_t head_ = 0, size_ = 0;
 };
 
+// The samples of period dt_s that span duration_s, at least one and at most `capacity`
+// (the window's).
+std::size_t samples_spanning(double duration_s, double dt_s, std::size_t capacity);
+// The samples the stride window spans at a cadence (steps per second; 0: none yet, the
+// default stride): what the filter's stride mean and the climb's classification
+// (climb_fusion.h) both average over.
+std::size_t stride_window(double cadence_hz, double default_stride_s, double dt_s, std::size_t capacity);
+
 // h = mean of the newest n samples' up velocity; sigma: that mean's 1-sigma (m/s).
 Measurement stride_vertical_measurement(const RecentMotion& motion, std::size_t n, double sigma_mps);
 // The board's sideways speed, as the mean of two samples one step apart. A walker sways from

@@ -49,13 +49,6 @@ Walk walk(const std::vector<std::pair<double, double>>& segments) {
   return w;
 }
 
-TEST(ClimbFusion, StrideWindowSpansTwoStepsAtTheCadence) {
-  EXPECT_EQ(stride_window(2.0, 1.1, 0.01, 300), 100u);
-  EXPECT_EQ(stride_window(0.0, 1.1, 0.01, 300), 110u);  // before the first step
-  EXPECT_EQ(stride_window(0.5, 1.1, 0.01, 300), 300u);  // at most what the window holds
-  EXPECT_EQ(stride_window(2.0, 1.1, 0.01, 0), 1u);
-}
-
 TEST(ClimbFusion, ReadsFlightsAndLandingsAndTheRiseTheyWereClimbedAt) {
   const double rise_m = 0.16, climb_mps = rise_m * kCadence_hz;
   const Walk w = walk({{10, 0}, {12, climb_mps}, {5, 0}, {12, -climb_mps}, {10, 0}});

@@ -1,4 +1,4 @@
-// The walker's stride-mean vertical and sideways speeds: a bob or a sway over a whole stride
+// The walker's stride window (two steps at the cadence) and its stride-mean vertical and sideways speeds: a bob or a sway over a whole stride
 // leaves no residual, the filter's corrections reach the samples already held, the window
 // holds the newest, and the Jacobians are those of an error shared by the stride's samples.
 #include <cmath>
@@ -18,6 +18,13 @@ constexpr double kSample_s = 0.01;
 
 // a walker on level ground at 1.3 m/s, bobbing 0.2 m/s at 1.8 steps per second
 Vec3 bobbing_velocity(double t_s) { return {1.3, 0.0, 0.2 * std::sin(2.0 * std::numbers::pi * 1.8 * t_s)}; }
+
+TEST(StrideFusion, StrideWindowSpansTwoStepsAtTheCadence) {
+  EXPECT_EQ(stride_window(2.0, 1.1, 0.01, 300), 100u);
+  EXPECT_EQ(stride_window(0.0, 1.1, 0.01, 300), 110u);  // before the first step
+  EXPECT_EQ(stride_window(0.5, 1.1, 0.01, 300), 300u);  // at most what the window holds
+  EXPECT_EQ(stride_window(2.0, 1.1, 0.01, 0), 1u);
+}
 
 TEST(StrideFusion, ABobOverAWholeStrideLeavesNoResidual) {
   const double stride_s = 2.0 / 1.8;
