@@ -147,7 +147,13 @@ Estimate Eskf::finish() {
   // hand at a stop can tremble more than it did during the static start
   StillDetectorOptions still_options = options_.still;
   if (session_.carrier != Carrier::kWheeled) still_options.spread_over_rest = 0.0;
-  std::vector<bool> still = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
+  const std::vector<bool> not_turning = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
+  std::vector<bool> still = not_turning;
+  if (is_pedestrian(session_.carrier) && options_.walker_standing_rate_dps > 0) {
+    StillDetectorOptions standing_options = still_options;
+    standing_options.rate_dps = std::max(still_options.rate_dps, options_.walker_standing_rate_dps);
+    still = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, standing_options);
+  }
   const std::vector<Step> steps = is_pedestrian(session_.carrier) ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);
@@ -160,7 +166,7 @@ Estimate Eskf::finish() {
                                           : is_disturbance_test(options_.mag_gate) ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_)
                                                                                    : std::vector<bool>{};
   const ClimbProfile no_climbs;
-  const FilterInputs inputs{q, still, steps, fixes, mag_disturbed, no_climbs};
+  const FilterInputs inputs{q, still, not_turning, steps, fixes, mag_disturbed, no_climbs};
   ForwardFilter filter(options_, readings, dt, gravity, field, session_.carrier, static_n, inputs);
   const auto filter_run = [&](ForwardFilter& pass) {
     return filter_and_smooth(pass, ForwardFilter::start(x0, P0), !options_.dead_reckoning, segment_epochs_within(options_.smoother_memory_mb),
@@ -180,7 +186,7 @@ Estimate Eskf::finish() {
       const ClimbProfile climb = classify_climbs(*run.smoothed, clock, steps, filter.stride_capacity(), model);
       if (!climb.any_flight()) break;
       model.rise_m = climb.rise_m;
-      const FilterInputs told{q, still, steps, fixes, mag_disturbed, climb};
+      const FilterInputs told{q, still, not_turning, steps, fixes, mag_disturbed, climb};
       ForwardFilter climbing(options_, readings, dt, gravity, field, session_.carrier, static_n, told);
       FilteredRun climbed = filter_run(climbing);
       run.smoothed = std::move(climbed.smoothed);

@@ -88,7 +88,7 @@ void ForwardFilter::fuse_walker_step(std::size_t k, const Step* step) {
   }
 }
 
-void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz) {
+void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz) {
   const double t_s = static_cast<double>(k) * dt_s_;
   if (o_.dead_reckoning && t_s > o_.static_start_s) return;
   const std::size_t half = static_cast<std::size_t>(std::max(1.0, 0.25 / dt_s_));
@@ -98,13 +98,16 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
     const std::size_t lo = k > half ? k - half : 0, hi = std::min(r_.imu.size(), k + half + 1);
     for (std::size_t i = lo; i < hi; ++i) w += r_.imu[i].omega_b_rads, f += r_.imu[i].f_b_mps2;
     w /= static_cast<double>(hi - lo), f /= static_cast<double>(hi - lo);
-    // a board starting to move slowly (a walker's first step, a car pulling away) looks still
-    // to the detector, but its force is no longer gravity where the filter expects it
-    still = tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2).residual.norm() < o_.still_force_tolerance_mps2;
+    // a board starting to move smoothly (a car pulling away) looks still to the
+    // detector, but its force is no longer gravity where the filter expects it. A walker's
+    // first step shakes the board beyond the detector's spread; there the test would only
+    // refuse the stops where the tilt has drifted, the ones that most need them (docs/ins.md)
+    if (!is_pedestrian(carrier_))
+      still = tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2).residual.norm() < o_.still_force_tolerance_mps2;
   }
   if (still) {
     fuse(zero_velocity_measurement(x_, o_.zero_velocity_sigma_mps), 0.0);
-    if (detector_still) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
+    if (not_turning) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
     fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
   } else if (carrier_ == Carrier::kWheeled) {
     const double vertical_sigma_mps = speed_scaled_sigma_mps(x_, o_.wheeled_pitch_sigma_rad, o_.wheeled_suspension_sigma_mps);
@@ -118,8 +121,10 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool detector_still, 
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the
   // room's field, the soft iron at this heading) does not average out, and fusing it again and
-  // again would make the heading overconfident
-  const bool same_place = still && t_s > o_.static_start_s && !o_.mag_while_still;
+  // again would make the heading overconfident. A walker standing is not at rest for the
+  // heading: nothing holds the rate there, and without the magnetometer the heading would
+  // drift at the gyro's bias (walk_straight_100m, smoothed heading RMSE: 0.72 -> 0.88 deg)
+  const bool same_place = still && not_turning && t_s > o_.static_start_s && !o_.mag_while_still;
   if (o_.use_magnetometer && mag_due && !same_place) {
     const Vec3 b_earth = earth_field_b(x_, r_.b_b[k]);
     if (field_trusted(k, b_earth)) {
@@ -200,7 +205,7 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       if (e.has_velocity) fuse(gnss_velocity_measurement(x_, e.v_en_mps, e.velocity_sigma_mps), test ? gate2_ : 0.0);
     }
     const double cadence_hz = c.next_step > 0 ? in_.steps[c.next_step - 1].cadence_hz : 0.0;
-    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.still[k], pending_step, cadence_hz);
+    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz);
     Epoch epoch;
     epoch.sample = k;
     epoch.x = x_;

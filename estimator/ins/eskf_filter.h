@@ -40,7 +40,11 @@ std::vector<PositionEvent> position_events(const std::vector<ReferencePoint>& re
 // What the forward pass reads besides the board: all fixed before it starts.
 struct FilterInputs {
   const ProcessNoise& q;
-  const std::vector<bool>& still;        // per sample
+  // per sample: at rest, for the zero velocity and the tilt (the rest detector's verdict, or a
+  // walker standing: eskf.cpp)
+  const std::vector<bool>& still;
+  // per sample: at rest and not turning either, for the zero rate too (the rest detector's own)
+  const std::vector<bool>& not_turning;
   const std::vector<Step>& steps;        // in sample order
   const std::vector<PositionEvent>& fixes;  // in sample order
   // per sample, when options.mag_gate names a disturbance test: its verdict that the field is
@@ -94,10 +98,10 @@ class ForwardFilter {
   void checkpoint(FilterCursor& c) const;
   // From the cursor's sample to the next epoch, which it returns; the cursor's bookkeeping moves past it.
   Epoch next_epoch(FilterCursor& c);
-  // still: at rest (the detector's verdict, or the user's static start); detector_still: the
-  // detector's own, which the zero-rate update needs (a hand that stands still still turns)
-  // cadence_hz: the last step's (0 before the first)
-  void fuse_pseudo(std::size_t k, bool still, bool detector_still, const Step* step, double cadence_hz);
+  // still: at rest (the detectors' verdict, or the user's static start); not_turning: the rest
+  // detector's own, which the zero rate needs (a walker standing still turns the board in the
+  // hand); cadence_hz: the last step's (0 before the first)
+  void fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz);
   void fuse_walker(std::size_t k, const Step* step, double cadence_hz);
   // the walker's vertical speed over the stride: level, or on a climbing pass the flights'
   void fuse_walker_vertical(std::size_t k, std::size_t stride_n, double cadence_hz);

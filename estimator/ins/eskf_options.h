@@ -87,7 +87,12 @@ struct EskfOptions {
   double zero_velocity_sigma_mps = 0.01; // at rest (m/s)
   double zero_rate_sigma_dps = 0.05;     // at rest, the window mean's (deg/s)
   double tilt_sigma_mps2 = 0.05;         // gravity at rest (m/s^2)
-  double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2)
+  double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2; any carrier but a walker)
+  // A walker who stops holds the board in a hand that turns it at 0.4-1.6 deg/s, above the rest
+  // detector's rate limit (the static start: 0.1-0.2 deg/s), so no stop after the start was
+  // seen. Standing is the rest detector's test with this rate limit: it gives the zero
+  // velocity and the tilt, not the zero rate. 0 turns it off.
+  double walker_standing_rate_dps = 6.0;  // (deg/s)
   double wheeled_sideways_sigma_mps = 0.3;  // sideways speed of a wheeled board (m/s): off the axle it swings through turns
   // a wheeled board moves along its own z only as the body pitches on its suspension (the
   // speed times the pitch: the simulated car 0.10 m/s RMS at 15 m/s, the trolley 4 mm/s at
@@ -134,10 +139,11 @@ struct EskfOptions {
   double stair_min_flight_s = 2.0;       // a climb shorter than this is not a flight (s)
   // on a flight a step goes one tread along: Blondel's step formula, twice the rise plus the
   // tread (building codes: 0.59-0.65 m; DIN 18065's nominal 0.63), gives it from the rise.
-  // 0 (the default): the walker's level step length on flights too. 0.63 takes the seed's
-  // board's stairs from 10.2 to 2.9 m smoothed max error, but one modern-board seed from
-  // 15 to 48 m, not yet understood (docs/ins.md, "Stairs: the tread").
-  double stair_step_formula_m = 0.0;     // (m)
+  // 0: the walker's level step length on flights too. The default since a walker's stops
+  // are taken (2026-12-22): the stairs' smoothed max error 2.27 -> 1.07 m (seed's board) and
+  // 1.46 -> 1.34 m (modern); before, one modern seed had gone 15 -> 48 m (docs/ins.md,
+  // "Stairs: the tread").
+  double stair_step_formula_m = 0.63;    // (m)
   // what a calibration carried from an earlier recording (--calibration-in) loses on the way,
   // added to its variance: a new power-up moves the zeros by the datasheet's spread (times
   // this), while scales, the board's own hard iron and the user's step length barely change
@@ -195,7 +201,8 @@ struct EskfOptions {
     v("zero_velocity_sigma_mps", zero_velocity_sigma_mps, "1-sigma of zero velocity at rest (m/s)", 1e-6, 10.0);
     v("zero_rate_sigma_dps", zero_rate_sigma_dps, "1-sigma of zero rate at rest, the window mean's (deg/s)", 1e-6, 100.0);
     v("tilt_sigma_mps2", tilt_sigma_mps2, "1-sigma of gravity at rest (m/s^2)", 1e-6, 10.0);
-    v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest the force is gravity where the filter expects it, within this (m/s^2)", 0.0, 100.0);
+    v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest (any carrier but a walker) the force is gravity where the filter expects it, within this (m/s^2)", 0.0, 100.0);
+    v("walker_standing_rate_dps", walker_standing_rate_dps, "a walker stands where the rest detector's test passes with this rate limit: zero velocity and tilt, no zero rate (deg/s); 0: not used", 0.0, 1000.0);
     v("wheeled_sideways_sigma_mps", wheeled_sideways_sigma_mps, "1-sigma of a wheeled board's sideways speed (m/s)", 1e-4, 10.0);
     v("wheeled_pitch_sigma_rad", wheeled_pitch_sigma_rad, "1-sigma of a wheeled body's pitch against its path (rad)", 0.0, 1.0);
     v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);
