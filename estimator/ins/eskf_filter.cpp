@@ -98,13 +98,16 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
     const std::size_t lo = k > half ? k - half : 0, hi = std::min(r_.imu.size(), k + half + 1);
     for (std::size_t i = lo; i < hi; ++i) w += r_.imu[i].omega_b_rads, f += r_.imu[i].f_b_mps2;
     w /= static_cast<double>(hi - lo), f /= static_cast<double>(hi - lo);
-    // a board starting to move smoothly (a car pulling away) looks still to the
-    // detector, but its force is no longer gravity where the filter expects it. A walker's
-    // first step shakes the board beyond the detector's spread; there the test would only
-    // refuse the stops where the tilt has drifted, the ones that most need them (docs/ins.md)
-    if (!is_pedestrian(carrier_))
+    // a board starting to move smoothly (a car pulling away, a walker's first slow steps)
+    // looks still to the detector, but its force is no longer gravity where the filter
+    // expects it. A walker's stop is taken untested where it begins: the tilt drifts while
+    // walking (the stairs: 2-4 deg), and the test refused exactly the stops that put it right
+    // (docs/ins.md, "A walker's stops"); once taken, the tilt is right and the test ends it
+    const bool begins = !was_still_ && k >= static_n_;
+    if (!(is_pedestrian(carrier_) && begins))
       still = tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2).residual.norm() < o_.still_force_tolerance_mps2;
   }
+  was_still_ = still;
   if (still) {
     fuse(zero_velocity_measurement(x_, o_.zero_velocity_sigma_mps), 0.0);
     if (not_turning) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
@@ -164,6 +167,7 @@ void ForwardFilter::resume(const FilterCursor& c) {
   P_ = c.P;
   last_mag_ = c.last_mag;
   mag_started_ = c.mag_started;
+  was_still_ = c.was_still;
   motion_ = c.motion.capacity() == motion_capacity_ ? c.motion : RecentMotion(motion_capacity_);
 }
 
@@ -172,6 +176,7 @@ void ForwardFilter::checkpoint(FilterCursor& c) const {
   c.P = P_;
   c.last_mag = last_mag_;
   c.mag_started = mag_started_;
+  c.was_still = was_still_;
   c.motion = motion_;
 }
 

@@ -64,6 +64,7 @@ struct FilterCursor {
   std::size_t next_fix = 0, next_step = 0, last_epoch = 0, last_mag = 0;
   int rejected_fixes = 0;
   bool mag_started = false;
+  bool was_still = false;  // the last epoch took a stop
   RecentMotion motion;  // the last stride's velocities (stride_fusion.h)
 };
 
@@ -137,6 +138,7 @@ class ForwardFilter {
   ErrorVec correction_ = ErrorVec::Zero();
   std::size_t last_mag_ = 0;
   bool mag_started_ = false;
+  bool was_still_ = false;
   // the slowest stride the window holds (s): two steps at 0.8 steps per second
   static constexpr double kLongestStride_s = 2.5;
   // samples the stride window holds: none kept (one slot) for a carrier that does not use it
