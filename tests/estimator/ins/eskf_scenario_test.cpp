@@ -64,6 +64,8 @@ std::vector<double> eskf_medians(const bench::Scenario& scenario, std::uint64_t 
 }
 
 // The scenario simulated with this seed into dir/SEED: that folder, and its recording and answer.
+// (Callers name the members rather than bind them: clang before 16 lets no lambda capture a
+// structured binding.)
 struct SimulatedSeed {
   std::filesystem::path dir;
   bench::SimulationDirs dirs;
@@ -79,7 +81,9 @@ SimulatedSeed simulate_seed(const bench::Scenario& scenario, std::uint64_t seed,
 std::pair<double, double> smoothed_metric_with_and_without(const bench::Scenario& scenario, std::uint64_t seed,
                                                             const std::filesystem::path& dir, const std::filesystem::path& options,
                                                             const std::string& name) {
-  const auto [sim, dirs] = simulate_seed(scenario, seed, dir);
+  const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
+  const auto& sim = simulated.dir;
+  const auto& dirs = simulated.dirs;
   auto score = [&](const std::filesystem::path& file, const char* out) {
     bench::estimate_dir("eskf", dirs.recording, sim / out, file);
     return metric(bench::score_estimate(dirs.answer, sim / out), TrackKind::kSmoothed, name);
@@ -368,7 +372,9 @@ TEST(EskfScenario, WalkersSwayLeftOutOfTheSidewaysSpeedKeepsTheOutageWalkCloser)
   // comes out even (0.7204 against 0.7199 m), seed 131 still clearly apart
   double ate_pair = 0, ate_instant = 0;
   for (std::uint64_t seed = 131; seed <= 132; ++seed) {
-    const auto [sim, dirs] = simulate_seed(scenario, seed, dir);
+    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
+    const auto& sim = simulated.dir;
+    const auto& dirs = simulated.dirs;
     auto scores = [&](const char* model) {
       bench::estimate_dir("eskf", dirs.recording, sim / model, dir / (std::string(model) + ".yaml"));
       return bench::score_estimate(dirs.answer, sim / model);
@@ -390,7 +396,9 @@ TEST(EskfScenario, ClimbingTheFlightsKeepsTheHeightAndLeavesTheCausalTrack) {
   std::ofstream(dir / "flat.yaml") << "stair_rise_m: 0\n";
   std::vector<double> floor_climbed, floor_flat;
   for (std::uint64_t seed = 131; seed <= 133; ++seed) {
-    const auto [sim, dirs] = simulate_seed(scenario, seed, dir);
+    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
+    const auto& sim = simulated.dir;
+    const auto& dirs = simulated.dirs;
     bench::estimate_dir("eskf", dirs.recording, sim / "climbed");
     bench::estimate_dir("eskf", dirs.recording, sim / "flat", dir / "flat.yaml");
     const auto climbed = bench::score_estimate(dirs.answer, sim / "climbed"), flat = bench::score_estimate(dirs.answer, sim / "flat");
@@ -441,7 +449,9 @@ TEST(EskfScenario, AWalkerStandingHoldsTheTrackStill) {
   std::ofstream(dir / "no_standing.yaml") << "walker_standing_rate_dps: 0\n";
   double standing_sum = 0, moving_sum = 0;
   for (std::uint64_t seed = 131; seed <= 134; ++seed) {
-    const auto [sim, dirs] = simulate_seed(scenario, seed, dir);
+    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
+    const auto& sim = simulated.dir;
+    const auto& dirs = simulated.dirs;
     bench::estimate_dir("eskf", dirs.recording, sim / "standing");
     bench::estimate_dir("eskf", dirs.recording, sim / "moving", dir / "no_standing.yaml");
     const Truth truth = read_truth_csv(dirs.answer / "truth.csv");
@@ -462,7 +472,9 @@ TEST(EskfScenario, AWalkerStopsOnTheLandingsWhereTheTiltHasDrifted) {
   const bench::Scenario scenario = bench::load_scenario("stairs_3_floors");
   const auto dir = testing::fresh_dir("eskf_landings");
   for (std::uint64_t seed = 131; seed <= 132; ++seed) {
-    const auto [sim, dirs] = simulate_seed(scenario, seed, dir);
+    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
+    const auto& sim = simulated.dir;
+    const auto& dirs = simulated.dirs;
     bench::estimate_dir("eskf", dirs.recording, sim / "est");
     const std::vector<double> travels =
         travel_over_the_stops(read_truth_csv(dirs.answer / "truth.csv"), read_track(sim / "est" / "estimate_causal.csv"));
