@@ -64,8 +64,7 @@ std::vector<double> eskf_medians(const bench::Scenario& scenario, std::uint64_t 
 }
 
 // The scenario simulated with this seed into dir/SEED: that folder, and its recording and answer.
-// (Callers name the members rather than bind them: clang before 16 lets no lambda capture a
-// structured binding.)
+// (A struct, not a pair to bind: clang before 16 lets no lambda capture a structured binding.)
 struct SimulatedSeed {
   std::filesystem::path dir;
   bench::SimulationDirs dirs;
@@ -81,12 +80,10 @@ SimulatedSeed simulate_seed(const bench::Scenario& scenario, std::uint64_t seed,
 std::pair<double, double> smoothed_metric_with_and_without(const bench::Scenario& scenario, std::uint64_t seed,
                                                             const std::filesystem::path& dir, const std::filesystem::path& options,
                                                             const std::string& name) {
-  const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
-  const auto& sim = simulated.dir;
-  const auto& dirs = simulated.dirs;
+  const SimulatedSeed sim = simulate_seed(scenario, seed, dir);
   auto score = [&](const std::filesystem::path& file, const char* out) {
-    bench::estimate_dir("eskf", dirs.recording, sim / out, file);
-    return metric(bench::score_estimate(dirs.answer, sim / out), TrackKind::kSmoothed, name);
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / out, file);
+    return metric(bench::score_estimate(sim.dirs.answer, sim.dir / out), TrackKind::kSmoothed, name);
   };
   return {score({}, "defaults"), score(options, "options")};
 }
@@ -372,12 +369,10 @@ TEST(EskfScenario, WalkersSwayLeftOutOfTheSidewaysSpeedKeepsTheOutageWalkCloser)
   // comes out even (0.7204 against 0.7199 m), seed 131 still clearly apart
   double ate_pair = 0, ate_instant = 0;
   for (std::uint64_t seed = 131; seed <= 132; ++seed) {
-    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
-    const auto& sim = simulated.dir;
-    const auto& dirs = simulated.dirs;
+    const SimulatedSeed sim = simulate_seed(scenario, seed, dir);
     auto scores = [&](const char* model) {
-      bench::estimate_dir("eskf", dirs.recording, sim / model, dir / (std::string(model) + ".yaml"));
-      return bench::score_estimate(dirs.answer, sim / model);
+      bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / model, dir / (std::string(model) + ".yaml"));
+      return bench::score_estimate(sim.dirs.answer, sim.dir / model);
     };
     const auto instant = scores("instant"), pair = scores("pair");
     EXPECT_LT(metric(pair, TrackKind::kCausal, "outage_drift_pct"), metric(instant, TrackKind::kCausal, "outage_drift_pct")) << seed;
@@ -396,18 +391,17 @@ TEST(EskfScenario, ClimbingTheFlightsKeepsTheHeightAndLeavesTheCausalTrack) {
   std::ofstream(dir / "flat.yaml") << "stair_rise_m: 0\n";
   std::vector<double> floor_climbed, floor_flat;
   for (std::uint64_t seed = 131; seed <= 133; ++seed) {
-    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
-    const auto& sim = simulated.dir;
-    const auto& dirs = simulated.dirs;
-    bench::estimate_dir("eskf", dirs.recording, sim / "climbed");
-    bench::estimate_dir("eskf", dirs.recording, sim / "flat", dir / "flat.yaml");
-    const auto climbed = bench::score_estimate(dirs.answer, sim / "climbed"), flat = bench::score_estimate(dirs.answer, sim / "flat");
+    const SimulatedSeed sim = simulate_seed(scenario, seed, dir);
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / "climbed");
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / "flat", dir / "flat.yaml");
+    const auto climbed = bench::score_estimate(sim.dirs.answer, sim.dir / "climbed");
+    const auto flat = bench::score_estimate(sim.dirs.answer, sim.dir / "flat");
     EXPECT_LT(metric(climbed, TrackKind::kSmoothed, "vertical_rmse_m"), metric(flat, TrackKind::kSmoothed, "vertical_rmse_m")) << seed;
     EXPECT_GE(metric(climbed, TrackKind::kSmoothed, "floor_correct_pct"), metric(flat, TrackKind::kSmoothed, "floor_correct_pct")) << seed;
     floor_climbed.push_back(metric(climbed, TrackKind::kSmoothed, "floor_correct_pct"));
     floor_flat.push_back(metric(flat, TrackKind::kSmoothed, "floor_correct_pct"));
-    const Track causal_climbed = read_track(sim / "climbed" / "estimate_causal.csv");
-    const Track causal_flat = read_track(sim / "flat" / "estimate_causal.csv");
+    const Track causal_climbed = read_track(sim.dir / "climbed" / "estimate_causal.csv");
+    const Track causal_flat = read_track(sim.dir / "flat" / "estimate_causal.csv");
     ASSERT_EQ(causal_climbed.samples.size(), causal_flat.samples.size());
     for (std::size_t i = 0; i < causal_climbed.samples.size(); ++i)
       ASSERT_EQ(causal_climbed.samples[i].p_n, causal_flat.samples[i].p_n) << seed << " sample " << i;
@@ -449,14 +443,12 @@ TEST(EskfScenario, AWalkerStandingHoldsTheTrackStill) {
   std::ofstream(dir / "no_standing.yaml") << "walker_standing_rate_dps: 0\n";
   double standing_sum = 0, moving_sum = 0;
   for (std::uint64_t seed = 131; seed <= 134; ++seed) {
-    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
-    const auto& sim = simulated.dir;
-    const auto& dirs = simulated.dirs;
-    bench::estimate_dir("eskf", dirs.recording, sim / "standing");
-    bench::estimate_dir("eskf", dirs.recording, sim / "moving", dir / "no_standing.yaml");
-    const Truth truth = read_truth_csv(dirs.answer / "truth.csv");
-    const double standing = travel_over_the_stops(truth, read_track(sim / "standing" / "estimate_causal.csv")).front();
-    const double moving = travel_over_the_stops(truth, read_track(sim / "moving" / "estimate_causal.csv")).front();
+    const SimulatedSeed sim = simulate_seed(scenario, seed, dir);
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / "standing");
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / "moving", dir / "no_standing.yaml");
+    const Truth truth = read_truth_csv(sim.dirs.answer / "truth.csv");
+    const double standing = travel_over_the_stops(truth, read_track(sim.dir / "standing" / "estimate_causal.csv")).front();
+    const double moving = travel_over_the_stops(truth, read_track(sim.dir / "moving" / "estimate_causal.csv")).front();
     EXPECT_LT(standing, 0.01) << seed;
     standing_sum += standing;
     moving_sum += moving;
@@ -472,12 +464,10 @@ TEST(EskfScenario, AWalkerStopsOnTheLandingsWhereTheTiltHasDrifted) {
   const bench::Scenario scenario = bench::load_scenario("stairs_3_floors");
   const auto dir = testing::fresh_dir("eskf_landings");
   for (std::uint64_t seed = 131; seed <= 132; ++seed) {
-    const SimulatedSeed simulated = simulate_seed(scenario, seed, dir);
-    const auto& sim = simulated.dir;
-    const auto& dirs = simulated.dirs;
-    bench::estimate_dir("eskf", dirs.recording, sim / "est");
+    const SimulatedSeed sim = simulate_seed(scenario, seed, dir);
+    bench::estimate_dir("eskf", sim.dirs.recording, sim.dir / "est");
     const std::vector<double> travels =
-        travel_over_the_stops(read_truth_csv(dirs.answer / "truth.csv"), read_track(sim / "est" / "estimate_causal.csv"));
+        travel_over_the_stops(read_truth_csv(sim.dirs.answer / "truth.csv"), read_track(sim.dir / "est" / "estimate_causal.csv"));
     EXPECT_GE(travels.size(), 4u) << seed;
     EXPECT_LT(median(travels), 0.15) << seed;
   }
