@@ -87,7 +87,7 @@ struct EskfOptions {
   double zero_velocity_sigma_mps = 0.01; // at rest (m/s)
   double zero_rate_sigma_dps = 0.05;     // at rest, the window mean's (deg/s)
   double tilt_sigma_mps2 = 0.05;         // gravity at rest (m/s^2)
-  double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2; any carrier but a walker)
+  double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2; a walker's stop is taken untested at its first epoch, docs/ins.md)
   // A walker who stops holds the board in a hand that turns it at 0.4-1.6 deg/s, above the rest
   // detector's rate limit (the static start: 0.1-0.2 deg/s), so no stop after the start was
   // seen. Standing is the rest detector's test with this rate limit: it gives the zero
@@ -201,7 +201,7 @@ struct EskfOptions {
     v("zero_velocity_sigma_mps", zero_velocity_sigma_mps, "1-sigma of zero velocity at rest (m/s)", 1e-6, 10.0);
     v("zero_rate_sigma_dps", zero_rate_sigma_dps, "1-sigma of zero rate at rest, the window mean's (deg/s)", 1e-6, 100.0);
     v("tilt_sigma_mps2", tilt_sigma_mps2, "1-sigma of gravity at rest (m/s^2)", 1e-6, 10.0);
-    v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest (any carrier but a walker) the force is gravity where the filter expects it, within this (m/s^2)", 0.0, 100.0);
+    v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest the force is gravity where the filter expects it, within this (m/s^2); a walker's stop is taken untested at its first epoch", 0.0, 100.0);
     v("walker_standing_rate_dps", walker_standing_rate_dps, "a walker stands where the rest detector's test passes with this rate limit: zero velocity and tilt, no zero rate (deg/s); 0: not used", 0.0, 1000.0);
     v("wheeled_sideways_sigma_mps", wheeled_sideways_sigma_mps, "1-sigma of a wheeled board's sideways speed (m/s)", 1e-4, 10.0);
     v("wheeled_pitch_sigma_rad", wheeled_pitch_sigma_rad, "1-sigma of a wheeled body's pitch against its path (rad)", 0.0, 1.0);
