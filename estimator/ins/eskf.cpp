@@ -147,13 +147,11 @@ Estimate Eskf::finish() {
   // hand at a stop can tremble more than it did during the static start
   StillDetectorOptions still_options = options_.still;
   if (session_.carrier != Carrier::kWheeled) still_options.spread_over_rest = 0.0;
-  const std::vector<bool> not_turning = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
-  std::vector<bool> still = not_turning;
-  if (is_pedestrian(session_.carrier) && options_.walker_standing_rate_dps > 0) {
-    StillDetectorOptions standing_options = still_options;
-    standing_options.rate_dps = std::max(still_options.rate_dps, options_.walker_standing_rate_dps);
-    still = detect_still(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, standing_options);
-  }
+  const RestWindows rest = rest_windows(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
+  const std::vector<bool> not_turning = rest.still_below(still_options.rate_dps);
+  // a walker standing: the same test with the rate the hand turns the board at
+  const bool standing = is_pedestrian(session_.carrier) && options_.walker_standing_rate_dps > 0;
+  const std::vector<bool> still = standing ? rest.still_below(std::max(still_options.rate_dps, options_.walker_standing_rate_dps)) : not_turning;
   const std::vector<Step> steps = is_pedestrian(session_.carrier) ? detect_steps(f, dt, at_rest.f_b.norm(), options_.steps) : std::vector<Step>{};
 
   ErrorCov P0 = initial_covariance(options_, at_rest, sheet_);

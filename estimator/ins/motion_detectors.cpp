@@ -8,8 +8,8 @@
 
 namespace navbench::estimator::ins {
 
-std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, double rest_norm_mps2,
-                               double rest_spread_mps2, const StillDetectorOptions& options) {
+RestWindows rest_windows(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, double rest_norm_mps2,
+                         double rest_spread_mps2, const StillDetectorOptions& options) {
   const std::size_t n = f_b.size();
   const auto half = static_cast<std::size_t>(std::max(1.0, std::round(0.5 * options.window_s / dt_s)));
   // running sums over the window [k - half, k + half]: prefix sums keep it O(n)
@@ -21,10 +21,9 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
     sf[k + 1] = sf[k] + f_b[k];
     sw[k + 1] = sw[k] + omega_b[k];
   }
-  const double rate_limit = options.rate_dps * kRadPerDeg;
   const double spread_limit =
       options.spread_over_rest > 0 ? std::min(options.accel_spread_mps2, options.spread_over_rest * rest_spread_mps2) : options.accel_spread_mps2;
-  std::vector<bool> still(n, false);
+  RestWindows windows{std::vector<bool>(n, false), std::vector<double>(n, 0.0)};
   for (std::size_t k = 0; k < n; ++k) {
     const std::size_t lo = k > half ? k - half : 0, hi = std::min(n, k + half + 1);
     const double count = static_cast<double>(hi - lo);
@@ -33,10 +32,22 @@ std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<V
     const Vec3 mean_f = (sf[hi] - sf[lo]) / count;
     const double spread = std::sqrt(std::max(0.0, (sq[hi] - sq[lo]) / count - mean_f.squaredNorm()));
     const double mean_norm = (sn[hi] - sn[lo]) / count;
-    const Vec3 mean_rate = (sw[hi] - sw[lo]) / count;
-    still[k] = spread < spread_limit && mean_rate.norm() < rate_limit && std::abs(mean_norm - rest_norm_mps2) < options.norm_tolerance_mps2;
+    windows.force_at_rest[k] = spread < spread_limit && std::abs(mean_norm - rest_norm_mps2) < options.norm_tolerance_mps2;
+    windows.mean_rate_rads[k] = ((sw[hi] - sw[lo]) / count).norm();
   }
+  return windows;
+}
+
+std::vector<bool> RestWindows::still_below(double rate_dps) const {
+  const double rate_limit = rate_dps * kRadPerDeg;
+  std::vector<bool> still(force_at_rest.size(), false);
+  for (std::size_t k = 0; k < still.size(); ++k) still[k] = force_at_rest[k] && mean_rate_rads[k] < rate_limit;
   return still;
+}
+
+std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, double rest_norm_mps2,
+                               double rest_spread_mps2, const StillDetectorOptions& options) {
+  return rest_windows(f_b, omega_b, dt_s, rest_norm_mps2, rest_spread_mps2, options).still_below(options.rate_dps);
 }
 
 std::vector<Step> detect_steps(const std::vector<Vec3>& f_b, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options) {

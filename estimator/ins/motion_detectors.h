@@ -57,6 +57,17 @@ struct Step {
 // the square root of its covariance's trace (m/s^2), which spread_over_rest multiplies.
 std::vector<bool> detect_still(const std::vector<Vec3>& f_b_mps2, const std::vector<Vec3>& omega_b_rads, double dt_s,
                                double rest_norm_mps2, double rest_spread_mps2, const StillDetectorOptions& options);
+// The rest test in two parts, for callers that try it at more than one rate limit (eskf: at
+// rest, and a walker standing): per sample, whether the window's force passes (spread and
+// norm, as above) and its mean rate's magnitude (rad/s). options.rate_dps is not used here.
+struct RestWindows {
+  std::vector<bool> force_at_rest;
+  std::vector<double> mean_rate_rads;
+  // still where the force passes and the mean rate is under rate_dps (deg/s)
+  std::vector<bool> still_below(double rate_dps) const;
+};
+RestWindows rest_windows(const std::vector<Vec3>& f_b_mps2, const std::vector<Vec3>& omega_b_rads, double dt_s, double rest_norm_mps2,
+                         double rest_spread_mps2, const StillDetectorOptions& options);
 // rest_norm_mps2: what |f| reads at rest on this board (the static start's mean), not g: the
 // datasheet's zeros and scales put it 0.3 m/s^2 off on the seed's board.
 std::vector<Step> detect_steps(const std::vector<Vec3>& f_b_mps2, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options);
