@@ -110,7 +110,8 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
   was_still_ = still;
   if (still) {
     fuse(zero_velocity_measurement(x_, o_.zero_velocity_sigma_mps), 0.0);
-    if (not_turning) fuse(zero_rate_measurement(x_, w, o_.zero_rate_sigma_dps * kRadPerDeg), 0.0);
+    const double rate_sigma_dps = is_pedestrian(carrier_) ? o_.walker_zero_rate_sigma_dps : o_.zero_rate_sigma_dps;
+    if (not_turning) fuse(zero_rate_measurement(x_, w, rate_sigma_dps * kRadPerDeg), 0.0);
     fuse(tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2), 0.0);
   } else if (carrier_ == Carrier::kWheeled) {
     const double vertical_sigma_mps = speed_scaled_sigma_mps(x_, o_.wheeled_pitch_sigma_rad, o_.wheeled_suspension_sigma_mps);

@@ -86,6 +86,11 @@ struct EskfOptions {
   DisturbanceTestOptions mag_gate_tests;  // the test's parameters when mag_gate names one
   double zero_velocity_sigma_mps = 0.01; // at rest (m/s)
   double zero_rate_sigma_dps = 0.05;     // at rest, the window mean's (deg/s)
+  // A hand-held board at rest is turned by the hand at up to the rest detector's rate limit
+  // (still.rate_dps, 1 deg/s; the seed's walk's static start: 0.5-1 deg/s), so for a walker the
+  // zero rate is that uncertain. At 0.05 deg/s it had taken the hand's turning for gyro bias,
+  // and the heading drifted by as much (docs/ins.md, "The hand at rest").
+  double walker_zero_rate_sigma_dps = 1.0;  // (deg/s)
   double tilt_sigma_mps2 = 0.05;         // gravity at rest (m/s^2)
   double still_force_tolerance_mps2 = 0.2;  // at rest the force is gravity where the filter expects it, within this (m/s^2; a walker's stop is taken untested at its first epoch, docs/ins.md)
   // A walker who stops holds the board in a hand that turns it at 0.4-1.6 deg/s, above the rest
@@ -200,6 +205,7 @@ struct EskfOptions {
     v("mag_gate_tests", mag_gate_tests, "the disturbance test's parameters when mag_gate names one");
     v("zero_velocity_sigma_mps", zero_velocity_sigma_mps, "1-sigma of zero velocity at rest (m/s)", 1e-6, 10.0);
     v("zero_rate_sigma_dps", zero_rate_sigma_dps, "1-sigma of zero rate at rest, the window mean's (deg/s)", 1e-6, 100.0);
+    v("walker_zero_rate_sigma_dps", walker_zero_rate_sigma_dps, "1-sigma of zero rate at rest for a walker, the hand turning the board (deg/s)", 1e-6, 100.0);
     v("tilt_sigma_mps2", tilt_sigma_mps2, "1-sigma of gravity at rest (m/s^2)", 1e-6, 10.0);
     v("still_force_tolerance_mps2", still_force_tolerance_mps2, "at rest the force is gravity where the filter expects it, within this (m/s^2); a walker's stop is taken untested at its first epoch", 0.0, 100.0);
     v("walker_standing_rate_dps", walker_standing_rate_dps, "a walker stands where the rest detector's test passes with this rate limit: zero velocity and tilt, no zero rate (deg/s); 0: not used", 0.0, 1000.0);

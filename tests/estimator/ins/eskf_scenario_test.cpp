@@ -456,6 +456,23 @@ TEST(EskfScenario, AWalkerStandingHoldsTheTrackStill) {
   EXPECT_LT(standing_sum, 0.5 * moving_sum);
 }
 
+// A hand-held board at rest turns with the hand, at up to the rest detector's 1 deg/s. A zero
+// rate believed to 0.05 deg/s took that turning for gyro bias (over the static start of the
+// seed's walk the hand turns it at 0.5-1 deg/s), and the heading drifted by as much until the
+// compass pulled it back. Believed to the hand's 1 deg/s it leaves the turning out.
+TEST(EskfScenario, AHandsTurningAtRestIsNotTakenForGyroBias) {
+  const bench::Scenario scenario = bench::load_scenario("thesis_out_and_back");
+  const auto dir = testing::fresh_dir("eskf_hand_at_rest");
+  std::ofstream(dir / "tight.yaml") << "walker_zero_rate_sigma_dps: 0.05\n";
+  double hand_sum = 0, tight_sum = 0;
+  for (std::uint64_t seed = 131; seed <= 134; ++seed) {
+    const auto [hand, tight] = smoothed_metric_with_and_without(scenario, seed, dir, dir / "tight.yaml", "heading_rmse_deg");
+    hand_sum += hand;
+    tight_sum += tight;
+  }
+  EXPECT_LT(hand_sum, 0.5 * tight_sum);
+}
+
 // On the stairs the tilt drifts on the flights (2-4 deg, the filter's own error), and a stop on a
 // landing is where it can be put right. The force test that keeps a car pulling away from
 // looking still refused these stops (the force is not gravity where a drifted tilt expects
