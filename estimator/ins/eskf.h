@@ -1,8 +1,9 @@
 #pragma once
 // Estimator "eskf": an aided inertial navigator on the board's counts. Strapdown
 // mechanisation (strapdown.h) of the datasheet-calibrated, temperature-corrected readings; a
-// 22-state error-state Kalman filter over position, velocity, attitude, accelerometer and
-// gyro bias and scale, and the walker's step length (nav_state.h); measurement models one
+// 31-state error-state Kalman filter over position, velocity, attitude, accelerometer and
+// gyro bias and scale, the walker's step length, the receiver's correlated error and the
+// magnetometer's hard iron and sensitivity (nav_state.h); measurement models one
 // per file (*_fusion.h); a Rauch-Tung-Striebel smoother over the whole recording
 // (rts_smoother.h). It reports both tracks: causal (the filter: what it knew at each moment,
 // up to the rest detector's quarter-second look-ahead) and smoothed.
@@ -11,10 +12,12 @@
 //  - the static start: levelling, the magnetometer's start heading against the World Magnetic
 //    Model, the gyro zero (the seed's Table 4.6) and the white noise of every channel;
 //  - reference points (always) and GNSS fixes (innovation-gated) as positions;
-//  - at rest: zero velocity, zero rate, gravity as tilt;
+//  - at rest: zero velocity, zero rate (for a walker only to the hand's 1 deg/s), gravity as
+//    tilt; a walker standing: zero velocity and tilt;
 //  - a wheeled carrier (recording.json "carrier"): no sideways or vertical speed; a
 //    pedestrian: no sideways speed, and at each step the speed is step length times cadence;
-//  - the magnetometer's heading, when the field's norm and dip agree with the model's.
+//  - the magnetometer's field (or its heading alone: mag_model), when the field's norm and
+//    dip agree with the model's or a disturbance test passes it (mag_gate).
 #include <optional>
 #include <string>
 #include <vector>
