@@ -88,6 +88,19 @@ std::pair<double, double> smoothed_metric_with_and_without(const bench::Scenario
   return {score({}, "defaults"), score(options, "options")};
 }
 
+// The same summed over seeds first..last: {defaults, with options}.
+std::pair<double, double> summed_smoothed_metric_with_and_without(const bench::Scenario& scenario, std::uint64_t first,
+                                                                  std::uint64_t last, const std::filesystem::path& dir,
+                                                                  const std::filesystem::path& options, const std::string& name) {
+  std::pair<double, double> sums{0.0, 0.0};
+  for (std::uint64_t seed = first; seed <= last; ++seed) {
+    const auto one = smoothed_metric_with_and_without(scenario, seed, dir, options, name);
+    sums.first += one.first;
+    sums.second += one.second;
+  }
+  return sums;
+}
+
 // Issue 14 asks 0.4 m (median) on the seed's walk facing east, 0.5 m facing north. Over
 // seeds 1-20 the smoothed track reaches 0.50 m (the seed's best method 0.95 m); held here:
 // the median under 0.7 m at either heading, and below the seed's method on the same seeds.
@@ -259,12 +272,7 @@ TEST(EskfScenario, MagnetometerAtRestIsNotFusedAgainAndAgain) {
   {
     std::ofstream(dir / "at_rest.yaml") << "mag_while_still: true\n";
   }
-  double moving_only = 0, at_rest_too = 0;
-  for (std::uint64_t seed = 141; seed <= 146; ++seed) {
-    const auto [moving, at_rest] = smoothed_metric_with_and_without(scenario, seed, dir, dir / "at_rest.yaml", "nees_attitude_mean");
-    moving_only += moving;
-    at_rest_too += at_rest;
-  }
+  const auto [moving_only, at_rest_too] = summed_smoothed_metric_with_and_without(scenario, 141, 146, dir, dir / "at_rest.yaml", "nees_attitude_mean");
   EXPECT_LT(moving_only, at_rest_too);
 }
 
@@ -464,12 +472,7 @@ TEST(EskfScenario, AHandsTurningAtRestIsNotTakenForGyroBias) {
   const bench::Scenario scenario = bench::load_scenario("thesis_out_and_back");
   const auto dir = testing::fresh_dir("eskf_hand_at_rest");
   std::ofstream(dir / "tight.yaml") << "walker_zero_rate_sigma_dps: 0.05\n";
-  double hand_sum = 0, tight_sum = 0;
-  for (std::uint64_t seed = 131; seed <= 134; ++seed) {
-    const auto [hand, tight] = smoothed_metric_with_and_without(scenario, seed, dir, dir / "tight.yaml", "heading_rmse_deg");
-    hand_sum += hand;
-    tight_sum += tight;
-  }
+  const auto [hand_sum, tight_sum] = summed_smoothed_metric_with_and_without(scenario, 131, 134, dir, dir / "tight.yaml", "heading_rmse_deg");
   EXPECT_LT(hand_sum, 0.5 * tight_sum);
 }
 
