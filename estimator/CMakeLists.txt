@@ -47,6 +47,7 @@ add_library(navbench_estimator
   ins/motion_detectors.cpp
   ins/nav_state.cpp
   ins/nonholonomic_fusion.cpp
+  ins/carrier_level_fusion.cpp
   ins/gnss_velocity_fusion.cpp
   ins/position_fusion.cpp
   ins/rts_smoother.cpp

@@ -23,8 +23,8 @@ std::vector<EstimatorInfo> list_estimators() {
           {"thesis-free-double-gnss", "the same, with every GNSS fix as a known position"},
           {"thesis-free-single", "the seed's free-moving single integration with direction (eq 2.29), Levenberg-Marquardt"},
           {"thesis-free-single-gnss", "the same, with every GNSS fix as a known position"},
-          {"eskf", "aided INS: 31-state error-state Kalman filter (position, velocity, attitude, accelerometer and gyro bias and scale, step length, "
-                   "the receiver's correlated error, the magnetometer's hard iron and sensitivity) with GNSS, reference points, rest, carrier "
+          {"eskf", "aided INS: 32-state error-state Kalman filter (position, velocity, attitude, accelerometer and gyro bias and scale, step length, "
+                   "the receiver's correlated error, the magnetometer's hard iron and sensitivity, a wheeled carrier's mount pitch) with GNSS, reference points, rest, carrier "
                    "constraints, steps and the magnetometer's field, and an RTS smoother"},
           {"dead-reckoning", "the same strapdown INS with no aiding after the static start (the baseline of what aiding buys)"},
           {"pdr", "pedestrian dead reckoning: every detected step a fixed 0.7 m along the board's heading from the orientation filter (a baseline)"},

@@ -11,6 +11,7 @@
 #include "estimator/board_readings.h"
 #include "estimator/disturbance/disturbance_detector.h"
 #include "estimator/disturbance/disturbance_monitor.h"
+#include "estimator/ins/carrier_level_fusion.h"
 #include "estimator/ins/checkpointed_smoother.h"
 #include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/eskf_filter.h"
@@ -127,6 +128,8 @@ Estimate Eskf::finish() {
   x0.v_n = session_.v0_n;
   x0.bg_b = at_rest.omega_b;  // the seed's static gyro calibration
   x0.step_length_m = options_.step_length_m;
+  // a wheeled carrier stands level at the start: its x axis is the board's turned level
+  if (session_.carrier == Carrier::kWheeled && options_.mount_pitch_sigma_deg > 0) x0.mount_pitch_rad = level_mount_pitch_rad(x0.q_nb);
   const FieldModel field = field_model(session_, at_rest, x0.q_nb);
 
   ProcessNoise q;

@@ -1,9 +1,9 @@
 #pragma once
 // Estimator "eskf": an aided inertial navigator on the board's counts. Strapdown
 // mechanisation (strapdown.h) of the datasheet-calibrated, temperature-corrected readings; a
-// 31-state error-state Kalman filter over position, velocity, attitude, accelerometer and
+// 32-state error-state Kalman filter over position, velocity, attitude, accelerometer and
 // gyro bias and scale, the walker's step length, the receiver's correlated error and the
-// magnetometer's hard iron and sensitivity (nav_state.h); measurement models one
+// magnetometer's hard iron and sensitivity, and a wheeled carrier's mount pitch (nav_state.h); measurement models one
 // per file (*_fusion.h); a Rauch-Tung-Striebel smoother over the whole recording
 // (rts_smoother.h). It reports both tracks: causal (the filter: what it knew at each moment,
 // up to the rest detector's quarter-second look-ahead) and smoothed.

@@ -5,6 +5,7 @@
 #include <stdexcept>
 
 #include "common/frames.h"
+#include "estimator/ins/carrier_level_fusion.h"
 #include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
@@ -210,6 +211,11 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
       // taken untested when the position had to be
       if (e.has_velocity) fuse(gnss_velocity_measurement(x_, e.v_en_mps, e.velocity_sigma_mps), test ? gate2_ : 0.0);
     }
+    // the static start's last epoch: a wheeled carrier stood level, which ties its mount to
+    // the tilt gravity gave (carrier_level_fusion.h); once, its ground's slope being one
+    if (carrier_ == Carrier::kWheeled && o_.mount_pitch_sigma_deg > 0 && o_.wheeled_grade_sigma > 0 && k + 1 >= static_n_ &&
+        c.last_epoch + 1 < static_n_)
+      fuse(carrier_level_measurement(x_, o_.wheeled_grade_sigma), 0.0);
     const double cadence_hz = c.next_step > 0 ? in_.steps[c.next_step - 1].cadence_hz : 0.0;
     fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz);
     Epoch epoch;

@@ -99,16 +99,25 @@ struct EskfOptions {
   // velocity and the tilt, not the zero rate. 0 turns it off.
   double walker_standing_rate_dps = 6.0;  // (deg/s)
   double wheeled_sideways_sigma_mps = 0.3;  // sideways speed of a wheeled board (m/s): off the axle it swings through turns
-  // a wheeled board moves along its own z only as the body pitches on its suspension (the
-  // speed times the pitch: the simulated car 0.10 m/s RMS at 15 m/s, the trolley 4 mm/s at
-  // 0.8 m/s) and as the suspension travels; with the ground's slope this holds the tilt while
-  // it rolls, which nothing else does: a tilt error leaks gravity into the speed (1 deg: 0.17 m/s^2)
-  double wheeled_pitch_sigma_rad = 0.01;        // the body's pitch against its path (rad)
+  // a wheeled carrier moves along its own z only as the body pitches on its suspension (the
+  // speed times the pitch: the simulated trolley's body 0.55 mrad RMS against its path, the
+  // car's 4 deg per g of braking) and as the suspension travels; with the ground's slope this
+  // holds the tilt while it rolls, which nothing else does: a tilt error leaks gravity into the
+  // speed (1 deg: 0.17 m/s^2). The defaults are a trolley's or a car's on level floors and
+  // flat roads; a car that brakes hard wants 0.01 (docs/ins.md, "The board's mount")
+  double wheeled_pitch_sigma_rad = 0.003;       // the body's pitch against its path (rad)
+  // The board's pitch on a wheeled carrier is a state (nav_state.h): the triad's misalignment
+  // alone turns the carrier's path 0.6 deg out of the board's x-y plane, and the constraint
+  // above, fused at every epoch, pulled the tilt to the board's axes, putting gravity into the
+  // speed (docs/ins.md, "The board's mount"). The carrier is taken as standing level at the
+  // static start (within wheeled_grade_sigma), which ties the mount to the start's tilt.
+  // 0 fixes the mount to the board's axes.
+  double mount_pitch_sigma_deg = 5.0;  // prior 1-sigma of the mount's pitch (deg)
   double wheeled_suspension_sigma_mps = 0.005;  // the suspension's vertical speed (m/s)
   // the ground under a wheeled carrier is level within this slope (an indoor floor; a road
   // through a flat town): its vertical speed in ENU is this times its horizontal speed, 1-sigma.
   // Hilly roads want more (a 6 % climb is 0.06); 0 turns it off.
-  double wheeled_grade_sigma = 0.01;  // (1)
+  double wheeled_grade_sigma = 0.003;  // (1)
   double walker_sideways_sigma_mps = 0.25;  // sideways speed of a walker (m/s)
   // The instant one reads the walker's sway (0.13 m/s once a stride) as heading, and the
   // heading, turned back and forth a little behind the sway, turns the sway's acceleration
@@ -211,6 +220,7 @@ struct EskfOptions {
     v("walker_standing_rate_dps", walker_standing_rate_dps, "a walker stands where the rest detector's test passes with this rate limit: zero velocity and tilt, no zero rate (deg/s); 0: not used", 0.0, 1000.0);
     v("wheeled_sideways_sigma_mps", wheeled_sideways_sigma_mps, "1-sigma of a wheeled board's sideways speed (m/s)", 1e-4, 10.0);
     v("wheeled_pitch_sigma_rad", wheeled_pitch_sigma_rad, "1-sigma of a wheeled body's pitch against its path (rad)", 0.0, 1.0);
+    v("mount_pitch_sigma_deg", mount_pitch_sigma_deg, "prior 1-sigma of the board's pitch on a wheeled carrier, a state taken level at the static start (deg); 0: the board's own axes", 0.0, 90.0);
     v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);
     v("wheeled_grade_sigma", wheeled_grade_sigma, "1-sigma of the slope of the ground under a wheeled carrier (1); 0: not used", 0.0, 1.0);
     v("walker_sideways_sigma_mps", walker_sideways_sigma_mps, "1-sigma of a walker's sideways speed (m/s)", 1e-4, 10.0);

@@ -126,6 +126,8 @@ ErrorCov initial_covariance(const EskfOptions& o, const StaticStart& s, const Bo
   set(kStep, 1, o.step_length_sigma_m);
   set(kGnss, 2, o.gnss_correlated_sigma_h_m);
   set(kGnss + 2, 1, o.gnss_correlated_sigma_v_m);
+  // fixed (to rounding) at the board's axes when not estimated: the smoother factorises P
+  set(kMount, 1, o.mount_pitch_sigma_deg > 0 ? o.mount_pitch_sigma_deg * kRadPerDeg : 1e-9);
   // the heading-only model estimates no hard iron: its heading prior is the heading sigma alone
   if (o.mag_model == MagModel::kVector) {
     set(kMag, 3, zero_sigma_si(sheet.mag, o.mag_hard_iron_sigma_uT));

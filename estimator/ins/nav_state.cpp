@@ -27,6 +27,7 @@ NominalState inject(const NominalState& x, const ErrorVec& dx) {
   out.gnss_error_n += dx.segment<3>(kGnss);
   out.hard_iron_b_uT += dx.segment<3>(kMag);
   out.mag_scale_b += dx.segment<3>(kMagScale);
+  out.mount_pitch_rad += dx[kMount];
   return out;
 }
 
@@ -44,6 +45,7 @@ ErrorVec difference(const NominalState& a, const NominalState& b) {
   d.segment<3>(kGnss) = a.gnss_error_n - b.gnss_error_n;
   d.segment<3>(kMag) = a.hard_iron_b_uT - b.hard_iron_b_uT;
   d.segment<3>(kMagScale) = a.mag_scale_b - b.mag_scale_b;
+  d[kMount] = a.mount_pitch_rad - b.mount_pitch_rad;
   return d;
 }
 

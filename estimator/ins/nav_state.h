@@ -12,15 +12,16 @@
 // Error convention (true = nominal (+) error): p = p^ + dp, v = v^ + dv,
 // q_nb = Exp(dtheta) * q^_nb (dtheta in n: a rotation of the navigation frame's estimate),
 // biases, scales, the step length, the GNSS receiver's slowly varying position error and the
-// magnetometer's hard iron and sensitivity errors add.
+// magnetometer's hard iron and sensitivity errors and a wheeled carrier's mount pitch add.
 #include <Eigen/Core>
 
 #include "common/frames.h"
 
 namespace navbench::estimator::ins {
 
-constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12, kKa = 15, kKg = 18, kStep = 21, kGnss = 22, kMag = 25, kMagScale = 28;
-constexpr int kStates = 31;
+constexpr int kP = 0, kV = 3, kTh = 6, kBa = 9, kBg = 12, kKa = 15, kKg = 18, kStep = 21, kGnss = 22, kMag = 25, kMagScale = 28,
+              kMount = 31;
+constexpr int kStates = 32;
 using ErrorVec = Eigen::Matrix<double, kStates, 1>;
 using ErrorCov = Eigen::Matrix<double, kStates, kStates>;
 
@@ -43,6 +44,12 @@ struct NominalState {
   // tolerance and its temperature coefficient; turning with the board, it reads as a hard iron
   // that changes with the heading (on the seed's board up to 8 %: 1.7 uT of the 21 uT field)
   Vec3 mag_scale_b = Vec3::Zero();
+  // how a wheeled carrier's axes sit in the board's (the accelerometer triad's, whose attitude
+  // the filter holds): turned about the board's y axis by this pitch (rad, positive turns the
+  // carrier's x towards the board's -z). The board's own tilt on its mount and the triad's
+  // misalignment (the thesis board: 1 % per axis) make it; the carrier's no-vertical-speed
+  // constraint holds in the carrier's axes, not the board's (nonholonomic_fusion.h)
+  double mount_pitch_rad = 0.0;
 };
 
 // The earth field the magnetometer saw: its reading less the hard iron, over its sensitivity.

@@ -1,12 +1,13 @@
 // Every measurement model's analytic Jacobian against a central-difference one taken through
 // the filter's own error injection (x (+) dx), at a state far from the identity: tilted,
-// turned, moving, with biases, scale errors, a GNSS error and a hard iron.
+// turned, moving, with biases, scale errors, a GNSS error, a hard iron and a mount pitch.
 #include <cmath>
 #include <functional>
 
 #include <gtest/gtest.h>
 
 #include "common/frames.h"
+#include "estimator/ins/carrier_level_fusion.h"
 #include "estimator/ins/climb_fusion.h"
 #include "estimator/ins/gnss_velocity_fusion.h"
 #include "estimator/ins/mag_field_fusion.h"
@@ -34,6 +35,7 @@ NominalState busy_state() {
   x.gnss_error_n = {0.8, -1.2, 2.0};
   x.hard_iron_b_uT = {3.0, -2.0, 1.0};
   x.mag_scale_b = {0.04, -0.03, 0.02};
+  x.mount_pitch_rad = 0.07;
   return x;
 }
 
@@ -81,6 +83,27 @@ TEST(FusionJacobian, NonholonomicWheeledAndWalker) {
   expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, true, 0.3, 0.01); });
   expect_jacobian_matches([](const NominalState& x) { return nonholonomic_measurement(x, false, 0.25, 0.0); });
 }
+TEST(FusionJacobian, CarrierLevel) {
+  expect_jacobian_matches([](const NominalState& x) { return carrier_level_measurement(x, 0.01); });
+}
+
+// The mount: a carrier standing level has its x axis horizontal at the mount pitch found for
+// the board's attitude, and rolling along that axis it has no velocity across it, while the
+// board's own z axis, pitched against it, sees the speed times the mount's sine.
+TEST(FusionModels, MountPitchLevelsTheCarrierAndCarriesItsPath) {
+  NominalState x = busy_state();
+  x.mount_pitch_rad = level_mount_pitch_rad(x.q_nb);
+  EXPECT_NEAR(carrier_forward_n(x).z(), 0.0, 1e-12);
+  EXPECT_LT(carrier_level_measurement(x, 0.01).residual.norm(), 1e-12);
+  // busy_state's board points its x 0.15 rad down (about y, after a roll of -0.2 rad about x):
+  // the carrier's x sits that far up in the board's axes, less the roll's share
+  EXPECT_NEAR(x.mount_pitch_rad, -std::atan(std::tan(0.15) / std::cos(0.2)), 1e-12);
+  x.v_n = 1.5 * carrier_forward_n(x);
+  EXPECT_LT(nonholonomic_measurement(x, true, 0.3, 0.01).residual.norm(), 1e-12);
+  const Vec3 v_b = x.q_nb.conjugate() * x.v_n;
+  EXPECT_NEAR(v_b.z(), -1.5 * std::sin(x.mount_pitch_rad), 1e-12);
+  EXPECT_NEAR(v_b.y(), 0.0, 1e-12);
+}
 TEST(FusionJacobian, MagnetometerHeadingAndField) {
   const Vec3 b_meas(18.0, -9.0, -40.0), field_n(1.3, 21.5, -43.3);
   expect_jacobian_matches([&](const NominalState& x) { return mag_heading_measurement(x, b_meas, 1.51, 0.05); });
@@ -121,7 +144,7 @@ TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {
   const Eigen::Vector2d v_en = x.v_n.head<2>();
   const double course_deg = std::atan2(v_en.x(), v_en.y()) * kDegPerRad;
   EXPECT_LT(gnss_velocity_measurement(x, velocity_over_ground_en(v_en.norm(), course_deg), 0.15).residual.norm(), 1e-12);
-  x.v_n = x.q_nb * Vec3(1.2, 0, 0);  // straight along the board's x
+  x.v_n = 1.2 * carrier_forward_n(x);  // straight along the carrier's x
   EXPECT_LT(nonholonomic_measurement(x, true, 0.3, 0.01).residual.norm(), 1e-12);
   EXPECT_NEAR(step_speed_measurement(x, x.v_n.head<2>().norm() / x.step_length_m, 0.1).residual[0], 0.0, 1e-12);
 }

@@ -118,7 +118,7 @@ TEST(RtsSmoother, SegmentBySegmentEqualsOnePassBitForBit) {
   }
 }
 
-// One step back over all 31 states, against the textbook formulas written out densely
+// One step back over all 32 states, against the textbook formulas written out densely
 // (Groves sec 14.2): the smoother's structured products and its one-triangle update must
 // give the same gain, error and covariance.
 TEST(RtsSmoother, OneStepMatchesTheDenseFormulas) {
