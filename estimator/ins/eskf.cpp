@@ -151,7 +151,11 @@ Estimate Eskf::finish() {
   StillDetectorOptions still_options = options_.still;
   if (session_.carrier != Carrier::kWheeled) still_options.spread_over_rest = 0.0;
   const RestWindows rest = rest_windows(f, w, dt, at_rest.f_b.norm(), at_rest.f_spread_mps2, still_options);
-  const std::vector<bool> not_turning = rest.still_below(still_options.rate_dps);
+  // a cart rolling quietly reads like rest for a moment (trolley_rectangle seed 9: runs of
+  // 0.1-0.4 s at 0.74 m/s, each a zero velocity that stopped the filter); a carrier that
+  // really stops stands for seconds, and to stop it must brake, which no such run shows
+  const std::size_t min_stop_n = session_.carrier == Carrier::kWheeled ? static_cast<std::size_t>(std::round(options_.wheeled_min_stop_s / dt)) : 1;
+  const std::vector<bool> not_turning = held_at_least(rest.still_below(still_options.rate_dps), min_stop_n);
   // a walker standing: the same test with the rate the hand turns the board at
   const bool standing = is_pedestrian(session_.carrier) && options_.walker_standing_rate_dps > 0;
   const std::vector<bool> still = standing ? rest.still_below(std::max(still_options.rate_dps, options_.walker_standing_rate_dps)) : not_turning;

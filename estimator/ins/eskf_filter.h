@@ -138,6 +138,7 @@ class ForwardFilter {
   ErrorVec correction_ = ErrorVec::Zero();
   std::size_t last_mag_ = 0;
   bool mag_started_ = false;
+  Vec3 epoch_force_b_ = Vec3::Zero();  // the board's mean force over the epoch being made (m/s^2)
   bool was_still_ = false;
   // the slowest stride the window holds (s): two steps at 0.8 steps per second
   static constexpr double kLongestStride_s = 2.5;

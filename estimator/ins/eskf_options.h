@@ -104,8 +104,13 @@ struct EskfOptions {
   // car's 4 deg per g of braking) and as the suspension travels; with the ground's slope this
   // holds the tilt while it rolls, which nothing else does: a tilt error leaks gravity into the
   // speed (1 deg: 0.17 m/s^2). The defaults are a trolley's or a car's on level floors and
-  // flat roads; a car that brakes hard wants 0.01 (docs/ins.md, "The board's mount")
+  // flat roads (docs/ins.md, "The board's mount")
   double wheeled_pitch_sigma_rad = 0.003;       // the body's pitch against its path (rad)
+  double wheeled_pitch_per_accel_rad_per_mps2 = 0.008;  // and more as it speeds up or brakes: its pitch per m/s^2 along the track (rad s^2/m)
+  double wheeled_suspension_sigma_mps = 0.005;  // the suspension's vertical speed (m/s)
+  // A wheeled carrier's stop is taken once the rest detector has held it this long: rolling
+  // quietly, a cart reads like rest for 0.1-0.4 s at a time (docs/ins.md, "The board's mount")
+  double wheeled_min_stop_s = 0.6;  // (s)
   // The board's pitch on a wheeled carrier is a state (nav_state.h): the triad's misalignment
   // alone turns the carrier's path 0.6 deg out of the board's x-y plane, and the constraint
   // above, fused at every epoch, pulled the tilt to the board's axes, putting gravity into the
@@ -113,7 +118,6 @@ struct EskfOptions {
   // static start (within wheeled_grade_sigma), which ties the mount to the start's tilt.
   // 0 fixes the mount to the board's axes.
   double mount_pitch_sigma_deg = 5.0;  // prior 1-sigma of the mount's pitch (deg)
-  double wheeled_suspension_sigma_mps = 0.005;  // the suspension's vertical speed (m/s)
   // the ground under a wheeled carrier is level within this slope (an indoor floor; a road
   // through a flat town): its vertical speed in ENU is this times its horizontal speed, 1-sigma.
   // Hilly roads want more (a 6 % climb is 0.06); 0 turns it off.
@@ -220,6 +224,8 @@ struct EskfOptions {
     v("walker_standing_rate_dps", walker_standing_rate_dps, "a walker stands where the rest detector's test passes with this rate limit: zero velocity and tilt, no zero rate (deg/s); 0: not used", 0.0, 1000.0);
     v("wheeled_sideways_sigma_mps", wheeled_sideways_sigma_mps, "1-sigma of a wheeled board's sideways speed (m/s)", 1e-4, 10.0);
     v("wheeled_pitch_sigma_rad", wheeled_pitch_sigma_rad, "1-sigma of a wheeled body's pitch against its path (rad)", 0.0, 1.0);
+    v("wheeled_pitch_per_accel_rad_per_mps2", wheeled_pitch_per_accel_rad_per_mps2, "a wheeled body's further pitch against its path per m/s^2 of acceleration along the track (rad s^2/m)", 0.0, 1.0);
+    v("wheeled_min_stop_s", wheeled_min_stop_s, "a wheeled carrier's stop is taken once the rest detector has held it this long (s)", 0.0, 60.0);
     v("mount_pitch_sigma_deg", mount_pitch_sigma_deg, "prior 1-sigma of the board's pitch on a wheeled carrier, a state taken level at the static start (deg); 0: the board's own axes", 0.0, 90.0);
     v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);
     v("wheeled_grade_sigma", wheeled_grade_sigma, "1-sigma of the slope of the ground under a wheeled carrier (1); 0: not used", 0.0, 1.0);

@@ -45,6 +45,16 @@ std::vector<bool> RestWindows::still_below(double rate_dps) const {
   return still;
 }
 
+std::vector<bool> held_at_least(const std::vector<bool>& still, std::size_t min_samples) {
+  std::vector<bool> held(still.size(), false);
+  std::size_t run = 0;
+  for (std::size_t k = 0; k < still.size(); ++k) {
+    run = still[k] ? run + 1 : 0;
+    held[k] = run >= std::max<std::size_t>(min_samples, 1);
+  }
+  return held;
+}
+
 std::vector<bool> detect_still(const std::vector<Vec3>& f_b, const std::vector<Vec3>& omega_b, double dt_s, double rest_norm_mps2,
                                double rest_spread_mps2, const StillDetectorOptions& options) {
   return rest_windows(f_b, omega_b, dt_s, rest_norm_mps2, rest_spread_mps2, options).still_below(options.rate_dps);

@@ -68,6 +68,8 @@ struct RestWindows {
 };
 RestWindows rest_windows(const std::vector<Vec3>& f_b_mps2, const std::vector<Vec3>& omega_b_rads, double dt_s, double rest_norm_mps2,
                          double rest_spread_mps2, const StillDetectorOptions& options);
+// Rest only once it has lasted min_samples in a row (causal: the samples before it only).
+std::vector<bool> held_at_least(const std::vector<bool>& still, std::size_t min_samples);
 // rest_norm_mps2: what |f| reads at rest on this board (the static start's mean), not g: the
 // datasheet's zeros and scales put it 0.3 m/s^2 off on the seed's board.
 std::vector<Step> detect_steps(const std::vector<Vec3>& f_b_mps2, double dt_s, double rest_norm_mps2, const StepDetectorOptions& options);

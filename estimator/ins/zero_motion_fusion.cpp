@@ -24,6 +24,13 @@ double speed_scaled_sigma_mps(const NominalState& x, double angle_sigma, double 
   return std::hypot(floor_sigma_mps, angle_sigma * x.v_n.head<2>().norm());
 }
 
+double along_track_acceleration_mps2(const NominalState& x, const Vec3& f_meas_b, const Vec3& g_n) {
+  const Eigen::Vector2d v_h = x.v_n.head<2>();
+  if (v_h.norm() < 0.1) return 0.0;
+  const Vec3 a_n = x.q_nb * true_force_b(x, f_meas_b) + g_n;
+  return a_n.head<2>().dot(v_h) / v_h.norm();
+}
+
 Measurement zero_rate_measurement(const NominalState& x, const Vec3& omega_meas_b, double sigma_rads) {
   // at rest omega_meas = (1 + kg) * 0 + bg: the prediction is the bias, whatever the scale
   Measurement m("zero_rate", 3);

@@ -14,6 +14,10 @@ Measurement level_motion_measurement(const NominalState& x, double sigma_mps);
 // A vertical speed that grows with the horizontal one: an angle's 1-sigma (rad, or a slope)
 // times the speed, and in quadrature a floor_sigma_mps (m/s) that does not (the suspension).
 double speed_scaled_sigma_mps(const NominalState& x, double angle_sigma, double floor_sigma_mps);
+// The acceleration along the horizontal track (m/s^2, positive speeding up) that the force
+// f_meas_b (m/s^2, as measured) makes at the state, gravity g_n (m/s^2, ENU) taken out; zero
+// below 0.1 m/s, where the track has no direction.
+double along_track_acceleration_mps2(const NominalState& x, const Vec3& f_meas_b, const Vec3& g_n);
 // omega_meas_b: the mean measured rate over the still window (rad/s); sigma its 1-sigma (rad/s).
 Measurement zero_rate_measurement(const NominalState& x, const Vec3& omega_meas_b, double sigma_rads);
 

@@ -252,12 +252,14 @@ TEST(EskfScenario, ReportedTiltUncertaintyCoversTheTriadsMisalignment) {
 // error of 1 deg leaks 0.17 m/s^2 of gravity into it. The ground's level (no vertical speed in
 // ENU, nor along the body's z beyond its pitch) is what holds the tilt while it rolls, and the
 // rest detector must not take a quietly rolling cart for a stop. Over seeds 111-117 the
-// smoothed max error's median went from 9.6 to 4.0 m and the causal one's from 44 to 12 m.
+// smoothed max error's median went from 9.6 to 4.0 m and the causal one's from 44 to 12 m;
+// since the board's mount is a state, with a body that hardly pitches and a stop held 0.6 s
+// (docs/ins.md, "The board's mount"), the medians over seeds 121-125 are 1.05 and 6.7 m.
 TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
   const auto m = eskf_medians(bench::load_scenario("trolley_rectangle"), 121, 125, "level",
                               {{TrackKind::kSmoothed, "max_error_m"}, {TrackKind::kCausal, "max_error_m"}});
-  EXPECT_LT(m[0], 6.0);
-  EXPECT_LT(m[1], 25.0);
+  EXPECT_LT(m[0], 2.0);
+  EXPECT_LT(m[1], 12.0);
 }
 
 // At a stop the magnetometer reads the same place's field again and again; its error there

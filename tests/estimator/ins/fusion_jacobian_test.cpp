@@ -128,6 +128,23 @@ TEST(FusionModels, WheeledNoiseGrowsWithTheSpeed) {
   EXPECT_DOUBLE_EQ(speed_scaled_sigma_mps(x, 0.01, 0.005), 0.005);  // at rest, the suspension only
 }
 
+// The acceleration along the track: a level board facing north-east, moving that way, reads
+// gravity on z and its speeding up on x; the bias and scale it has are taken out first.
+TEST(FusionModels, AlongTrackAccelerationIsTheForceLessGravityAlongTheTrack) {
+  NominalState x;
+  x.q_nb = Quat(Eigen::AngleAxisd(std::atan2(1.0, 1.0), Vec3::UnitZ()));
+  x.ba_b = {0.2, -0.1, 0.3};
+  x.ka_b = {0.02, 0.0, -0.01};
+  const Vec3 g_n(0, 0, -9.806), a_b(1.5, 0.0, 0.0);
+  const Vec3 f_meas_b = (Vec3::Ones() + x.ka_b).cwiseProduct(a_b + x.q_nb.conjugate() * -g_n) + x.ba_b;
+  x.v_n = x.q_nb * Vec3(3.0, 0, 0);
+  EXPECT_NEAR(along_track_acceleration_mps2(x, f_meas_b, g_n), 1.5, 1e-12);
+  x.v_n = -x.v_n;  // the same force rolling backwards slows it down
+  EXPECT_NEAR(along_track_acceleration_mps2(x, f_meas_b, g_n), -1.5, 1e-12);
+  x.v_n = x.q_nb * Vec3(0.05, 0, 0);  // too slow for the track to have a direction
+  EXPECT_EQ(along_track_acceleration_mps2(x, f_meas_b, g_n), 0.0);
+}
+
 // A measurement that agrees with the state leaves a zero residual: the models predict what
 // they should (the true field seen through the attitude, gravity at rest, the position).
 TEST(FusionModels, ResidualIsZeroWhenTheMeasurementAgrees) {

@@ -55,6 +55,27 @@ TEST(StillDetector, QuietRollingIsNotTakenForRest) {
   EXPECT_GT(fraction_still(fixed_only, n + 100, 2 * n), 0.9);
 }
 
+// What is left of rolling read as rest comes in moments, a rest lasts: held for 0.6 s, none of
+// the rolling is rest and the rest stays rest from 0.6 s after it began.
+TEST(StillDetector, QuietRollingsMomentsOfRestAreNotHeld) {
+  const std::size_t n = 1000;
+  const double sigma = 0.047;
+  const auto f = rest_then_rolling(n, sigma, 0.075, 11);
+  const std::vector<Vec3> w(f.size(), Vec3::Zero());
+  const auto still = detect_still(f, w, kDt_s, kG, sigma * std::sqrt(3.0), StillDetectorOptions{});
+  const auto held = held_at_least(still, static_cast<std::size_t>(0.6 / kDt_s));
+  EXPECT_EQ(fraction_still(held, n + 100, 2 * n), 0.0);
+  EXPECT_GT(fraction_still(held, 100, n - 100), 0.9);
+}
+
+TEST(StillDetector, HeldAtLeastKeepsOnlyTheRunsThatLast) {
+  const std::vector<bool> still{true, true, false, true, true, true, false, true, true, true, true};
+  const std::vector<bool> held{false, false, false, false, false, true, false, false, false, true, true};
+  EXPECT_EQ(held_at_least(still, 3), held);
+  EXPECT_EQ(held_at_least(still, 1), still);
+  EXPECT_EQ(held_at_least(still, 0), still);  // no hold at all
+}
+
 TEST(StillDetector, TurningOnTheSpotIsNotRest) {
   const std::size_t n = 400;
   std::vector<Vec3> f(n, Vec3(0.0, 0.0, kG)), w(n, Vec3::Zero());
