@@ -89,7 +89,7 @@ void ForwardFilter::fuse_walker_step(std::size_t k, const Step* step) {
   }
 }
 
-void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz) {
+void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b) {
   const double t_s = static_cast<double>(k) * dt_s_;
   if (o_.dead_reckoning && t_s > o_.static_start_s) return;
   const std::size_t half = static_cast<std::size_t>(std::max(1.0, 0.25 / dt_s_));
@@ -117,7 +117,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
   } else if (carrier_ == Carrier::kWheeled) {
     // the body pitches on its suspension as it speeds up and brakes (the simulated car by 8 mrad
     // per m/s^2 of its 0-4.7 m/s^2): over the epoch's mean force, along the track
-    const double pitch_sigma_rad = o_.wheeled_pitch_sigma_rad + o_.wheeled_pitch_per_accel_rad_per_mps2 * std::abs(along_track_acceleration_mps2(x_, epoch_force_b_, g_n_));
+    const double pitch_sigma_rad = o_.wheeled_pitch_sigma_rad + o_.wheeled_pitch_per_accel_rad_per_mps2 * std::abs(along_track_acceleration_mps2(x_, epoch_force_b, g_n_));
     const double vertical_sigma_mps = speed_scaled_sigma_mps(x_, pitch_sigma_rad, o_.wheeled_suspension_sigma_mps);
     fuse(nonholonomic_measurement(x_, true, o_.wheeled_sideways_sigma_mps, vertical_sigma_mps), 0.0);
     if (o_.wheeled_grade_sigma > 0)
@@ -189,10 +189,9 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
   const std::size_t n = r_.imu.size();
   ErrorCov Phi = ErrorCov::Identity(), Q = ErrorCov::Zero();
   const Step* pending_step = nullptr;
-  Vec3 force_sum_b = Vec3::Zero();
-  std::size_t force_n = 0;
+  Vec3 force_sum_b = Vec3::Zero();  // over the epoch's samples, c.k to k
   for (std::size_t k = c.k; k < n; ++k) {
-    force_sum_b += r_.imu[k].f_b_mps2, ++force_n;
+    force_sum_b += r_.imu[k].f_b_mps2;
     if (k > 0) {
       accumulate_transition(x_, r_.imu[k], dt_s_, Phi);
       Phi.middleRows<3>(kGnss) *= gnss_decay_;
@@ -223,8 +222,7 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
         c.last_epoch + 1 < static_n_)
       fuse(carrier_level_measurement(x_, o_.wheeled_grade_sigma), 0.0);
     const double cadence_hz = c.next_step > 0 ? in_.steps[c.next_step - 1].cadence_hz : 0.0;
-    epoch_force_b_ = force_sum_b / static_cast<double>(force_n);
-    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz);
+    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz, force_sum_b / static_cast<double>(k - c.k + 1));
     Epoch epoch;
     epoch.sample = k;
     epoch.x = x_;

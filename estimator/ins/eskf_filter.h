@@ -101,8 +101,9 @@ class ForwardFilter {
   Epoch next_epoch(FilterCursor& c);
   // still: at rest (the detectors' verdict, or the user's static start); not_turning: the rest
   // detector's own, which the zero rate needs (a walker standing still turns the board in the
-  // hand); cadence_hz: the last step's (0 before the first)
-  void fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz);
+  // hand); cadence_hz: the last step's (0 before the first); epoch_force_b: the board's mean
+  // force over the epoch (m/s^2), whose acceleration along the track pitches a wheeled body
+  void fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b);
   void fuse_walker(std::size_t k, const Step* step, double cadence_hz);
   // the walker's vertical speed over the stride: level, or on a climbing pass the flights'
   void fuse_walker_vertical(std::size_t k, std::size_t stride_n, double cadence_hz);
@@ -138,7 +139,6 @@ class ForwardFilter {
   ErrorVec correction_ = ErrorVec::Zero();
   std::size_t last_mag_ = 0;
   bool mag_started_ = false;
-  Vec3 epoch_force_b_ = Vec3::Zero();  // the board's mean force over the epoch being made (m/s^2)
   bool was_still_ = false;
   // the slowest stride the window holds (s): two steps at 0.8 steps per second
   static constexpr double kLongestStride_s = 2.5;

@@ -74,3 +74,8 @@ inline std::filesystem::path fresh_dir(const std::string& name) {
 }
 
 }  // namespace navbench::testing
+
+// Data that is not the project's (../shared beside the clone): a test that reads it skips,
+// naming what is missing, where it is absent (ctest lists it as skipped).
+#define NAVBENCH_SKIP_WITHOUT(data_path) \
+  if (!std::filesystem::exists(data_path)) GTEST_SKIP() << "no " << std::filesystem::path(data_path).string()

@@ -24,7 +24,7 @@ TEST(Wmm, ZurichFieldMatchesThePublishedValuesWithin1nT) {
 }
 
 TEST(Wmm, ShippedFilesAreWhatTheConverterMakesFromNoaasFile) {
-  if (!std::filesystem::exists(kShared)) GTEST_SKIP() << "no " << kShared;
+  NAVBENCH_SKIP_WITHOUT(kShared);
   const WmmFiles files = convert_wmm_cof(kShared, "wmm2025");
   const auto dir = std::filesystem::path(NAVBENCH_SOURCE_DIR) / "data" / "magnetic";
   EXPECT_EQ(files.coefficients.size(), 2728u);

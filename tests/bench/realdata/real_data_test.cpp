@@ -14,6 +14,7 @@
 #include <numbers>
 #include <nlohmann/json.hpp>
 
+#include "tests/bench/test_util.h"
 #include "bench/realdata/broad_import.h"
 #include "bench/realdata/orientation_metrics.h"
 #include "bench/realdata/xio_import.h"
@@ -26,10 +27,6 @@ namespace {
 
 namespace fs = std::filesystem;
 const fs::path kData = fs::path(NAVBENCH_SOURCE_DIR) / ".." / "shared" / "data";
-// The recordings are not the project's: a clone without them beside it skips these tests,
-// naming what is missing (ctest lists them as skipped), as the suite skips the real-data runs.
-#define SKIP_WITHOUT_REAL_DATA() \
-  if (!fs::exists(kData)) GTEST_SKIP() << "no real recordings at " << kData.string()
 
 fs::path scratch(const std::string& name) {
   const fs::path dir = fs::temp_directory_path() / ("navbench_realdata_" + name + "_" + std::to_string(::getpid()));
@@ -53,7 +50,7 @@ BroadScores scores(const std::string& estimator_name, const BroadTrial& trial) {
 double total_rmse(const std::string& estimator_name, const BroadTrial& trial) { return scores(estimator_name, trial).total_rmse_deg; }
 
 TEST(BroadImport, ReadsATrialAndRoundTripsThroughTheRecordingFiles) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   const BroadTrial trial = read_broad_trial(kData / "broad" / "02_undisturbed_slow_rotation_B.hdf5");
   EXPECT_EQ(trial.recording.samples.size(), 53240u);
   EXPECT_NEAR(trial.recording.session.sample_rate_hz, 285.714, 1e-3);
@@ -103,7 +100,7 @@ TEST(BroadImport, AMissingDatasetIsNamedWithTheFile) {
 // The bench checks itself: the reference filter reproduces the data set authors' published
 // per-trial totals (beta 0.12, their start and frame), a slow, a fast and a magnet trial.
 TEST(BroadMadgwick, ReproducesThePublishedTotals) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   for (const std::string name : {"02_undisturbed_slow_rotation_B", "15_undisturbed_fast_translation_A", "32_disturbed_attached_magnet_1cm"}) {
     const BroadTrial trial = read_broad_trial(kData / "broad" / (name + ".hdf5"));
     EXPECT_NEAR(total_rmse("madgwick-reference", trial), published_madgwick_total(name), 0.05) << name;
@@ -115,7 +112,7 @@ TEST(BroadMadgwick, ReproducesThePublishedTotals) {
 // on every shipped trial, and a mean total of at most 2.6 deg (Madgwick's published mean here
 // is 5.39 deg; navbench 1.58, 1.64 with each trial left out of the choice).
 TEST(BroadAttitudeCore, BeatsThePublishedMadgwickOnEveryTrial) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   double sum = 0;
   int trials = 0;
   for (const auto& entry : fs::directory_iterator(kData / "broad")) {
@@ -135,7 +132,7 @@ TEST(BroadAttitudeCore, BeatsThePublishedMadgwickOnEveryTrial) {
 // trials (6 with the chosen settings, 5 with each trial left out of the choice: trial 36, the
 // magnet at 5 cm, is 1.71 deg then against Madgwick's 1.56).
 TEST(BroadAttitudeCore, HoldsItsHeadingOnTheDisturbedTrials) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   int below = 0, trials = 0;
   for (const std::string name : {"24_disturbed_tapping_A", "30_disturbed_stationary_magnet_C", "31_disturbed_stationary_magnet_D",
                                  "32_disturbed_attached_magnet_1cm", "34_disturbed_attached_magnet_3cm", "36_disturbed_attached_magnet_5cm"}) {
@@ -163,7 +160,7 @@ BroadTrial remounted(BroadTrial trial, const Quat& q_new_old) {
 }
 
 TEST(BroadAttitudeCore, ScoresTheSameWithTheImuMountedAnotherWay) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   const Quat turn = Quat(Eigen::AngleAxisd(0.5 * std::numbers::pi, Vec3::UnitX()) * Eigen::AngleAxisd(0.6, Vec3::UnitZ()));
   for (const std::string name : {"05_undisturbed_slow_rotation_with_breaks_B", "15_undisturbed_fast_translation_A", "34_disturbed_attached_magnet_3cm"}) {
     const BroadTrial trial = read_broad_trial(kData / "broad" / (name + ".hdf5"));
@@ -176,7 +173,7 @@ TEST(BroadAttitudeCore, ScoresTheSameWithTheImuMountedAnotherWay) {
 }
 
 TEST(XioImport, DropsRepeatedRowsAndConvertsUnits) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   const XioWalk walk = read_xio_walk(kData / "xio-gait" / "short_walk.csv");
   EXPECT_EQ(walk.repeated_rows, 205);
   EXPECT_EQ(walk.recording.samples.size(), 16539u - 205u);
@@ -190,7 +187,7 @@ TEST(XioImport, DropsRepeatedRowsAndConvertsUnits) {
 // trapezoid, docs/realdata.md; the publisher's 82 mm is the open target); path
 // lengths within 5 % of the stated loops (25 m, 60 m).
 TEST(XioZupt, TheLoopsCloseAndPathLengthsMatch) {
-  SKIP_WITHOUT_REAL_DATA();
+  NAVBENCH_SKIP_WITHOUT(kData);
   for (const auto& [name, loop_m] : {std::pair{"short_walk", 25.0}, std::pair{"long_walk", 60.0}}) {
     const XioWalk walk = read_xio_walk(kData / "xio-gait" / (std::string(name) + ".csv"));
     auto ins = estimator::make_imu_estimator("zupt-ins");
