@@ -14,8 +14,8 @@ void add_compare(CLI::App& app, Action& action) {
     bool markdown = false, fail_on_worse = false;
   };
   auto opt = std::make_shared<Options>();
-  CLI::App* sub = app.add_subcommand("compare", "What a change did: the metrics whose medians over seeds moved beyond the seeds' spread "
-                                                "between two runs (results.json or their folders)");
+  CLI::App* sub = app.add_subcommand("compare", "What a change did: the metrics that moved beyond chance between two runs (results.json "
+                                                "or their folders), seed by seed where both scored the same seeds");
   sub->add_option("before", opt->before, "the run before the change: its folder or results.json")->required()->check(CLI::ExistingPath);
   sub->add_option("after", opt->after, "the run after the change")->required()->check(CLI::ExistingPath);
   sub->add_flag("--markdown", opt->markdown, "print Markdown, for a pull-request comment");

@@ -1,5 +1,7 @@
 // navbench compare: identical runs change nothing; a metric moved far beyond the seeds'
 // spread is listed (worse or better by the metric's direction); a move within the spread is
+// not; the same seeds in both runs are compared seed by seed, so that a small change every
+// seed shares shows through a wide spread between seeds, and one seed's change alone does
 // not; failures that changed and rows only one run has are named.
 #include <gtest/gtest.h>
 
@@ -47,6 +49,34 @@ TEST(Compare, AChangeWithinTheSeedsSpreadIsNot) {
   const auto before = run_with("e", {1.0, 2.0, 0.5, 1.5, 0.8}, {0.8, 0.7, 0.9, 0.8, 0.85});
   const auto after = run_with("e", {1.1, 2.0, 0.5, 1.6, 0.8}, {0.8, 0.7, 0.9, 0.8, 0.85});
   EXPECT_TRUE(compare_results(before, after).changes.empty());
+}
+
+// Seeds spread by a factor of ten (1-10 m); every one of them 6 % worse after. The medians'
+// standard error over ten seeds is about 1 m, the medians move by 0.3 m: only the seeds'
+// own differences see it.
+TEST(Compare, ASmallChangeEverySeedSharesIsFoundSeedBySeed) {
+  std::vector<double> before_m, after_m, f1(10, 0.8);
+  for (int s = 1; s <= 10; ++s) before_m.push_back(s), after_m.push_back(1.06 * s);
+  const Comparison c = compare_results(run_with("e", before_m, f1), run_with("e", after_m, f1));
+  ASSERT_EQ(c.changes.size(), 1u);
+  EXPECT_EQ(c.changes.front().metric, "max_error_m");
+  EXPECT_FALSE(c.changes.front().better);
+  EXPECT_EQ(c.changes.front().paired_seeds, 10u);
+  EXPECT_EQ(c.paired, 2u);
+  // the same numbers under other seeds are two samples, not pairs: within chance
+  SuiteResult other = run_with("e", after_m, f1);
+  for (auto& run : other.runs) run.seed += 100;
+  const Comparison unpaired = compare_results(run_with("e", before_m, f1), other);
+  EXPECT_TRUE(unpaired.changes.empty());
+  EXPECT_EQ(unpaired.paired, 0u);
+}
+
+// One seed of ten far worse, the rest unchanged: the median difference is zero.
+TEST(Compare, OneSeedsChangeAloneIsNotAChange) {
+  const std::vector<double> before = {1, 2, 3, 4, 5, 6, 7, 8, 9, 10}, f1(10, 0.8);
+  std::vector<double> after = before;
+  after[3] = 40.0;
+  EXPECT_TRUE(compare_results(run_with("e", before, f1), run_with("e", after, f1)).changes.empty());
 }
 
 TEST(Compare, FailuresAndMissingRowsAreNamed) {
