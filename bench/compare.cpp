@@ -59,6 +59,8 @@ Comparison compare_results(const SuiteResult& before, const SuiteResult& after) 
   if (before.plan.seeds != after.plan.seeds)
     c.warnings.push_back(fmt::format("the runs have {} and {} seeds per scenario: medians over other seeds differ by chance", before.plan.seeds,
                                      after.plan.seeds));
+  if (before.plan.first_seed != after.plan.first_seed)
+    c.warnings.push_back("the runs started their seeds differently (--first-seed): seeds they do not share are compared by their medians");
   if (before.plan.turn_deg != after.plan.turn_deg || before.plan.move_to != after.plan.move_to)
     c.warnings.push_back("the runs turned or moved their scenarios differently (--turn-deg, --move-to)");
   const Collected b = collect(before), a = collect(after);

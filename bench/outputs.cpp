@@ -40,6 +40,9 @@ int write_outputs(const SuiteResult& result, const OutputOptions& o) {
   if (baseline->seeds != result.plan.seeds)
     std::cout << fmt::format("\nwarning: the baseline was made with {} seeds, this run has {}: medians may differ by chance\n",
                              baseline->seeds, result.plan.seeds);
+  if (result.plan.first_seed)
+    std::cout << fmt::format("\nwarning: this run's seeds start at {}, the baseline's at the scenarios' own: medians may differ by chance\n",
+                             result.plan.first_seed);
   std::cout << "\n" << describe_regressions(*regressions);
   return regressions->empty() ? 0 : 1;
 }

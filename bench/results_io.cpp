@@ -46,6 +46,7 @@ JobTiming job_timing_from_json(const nlohmann::ordered_json& j) {
 
 nlohmann::ordered_json plan_to_json(const RunPlan& plan) {
   nlohmann::ordered_json j = {{"scenarios", plan.scenarios}, {"estimators", plan.estimators}, {"seeds", plan.seeds}};
+  if (plan.first_seed) j["first_seed"] = plan.first_seed;     // only when set, as the transforms below
   if (plan.turn_deg != 0.0) j["turn_deg"] = plan.turn_deg;  // only when set: untransformed runs' files stay as they were
   if (plan.move_to) j["move_to"] = {plan.move_to->first, plan.move_to->second};
   return j;
@@ -56,6 +57,7 @@ RunPlan plan_from_json(const nlohmann::ordered_json& plan) {
   p.scenarios = plan.at("scenarios").get<std::vector<std::string>>();
   p.estimators = plan.at("estimators").get<std::vector<std::string>>();
   p.seeds = plan.at("seeds").get<int>();
+  p.first_seed = plan.value("first_seed", std::uint64_t{0});
   p.turn_deg = plan.value("turn_deg", 0.0);
   if (plan.contains("move_to")) p.move_to = std::pair{plan.at("move_to").at(0).get<double>(), plan.at("move_to").at(1).get<double>()};
   return p;

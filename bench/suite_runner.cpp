@@ -126,7 +126,8 @@ std::vector<SuiteJob> plan_jobs(const RunPlan& plan) {
   for (bench::Scenario scenario : loaded) {
     if (plan.move_to) scenario = moved(std::move(scenario), plan.move_to->first, plan.move_to->second);
     if (plan.turn_deg != 0.0) scenario = turned(std::move(scenario), plan.turn_deg);
-    for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, scenario.seed + static_cast<std::uint64_t>(i)});
+    const std::uint64_t first = plan.first_seed ? plan.first_seed : scenario.seed;
+    for (int i = 0; i < plan.seeds; ++i) jobs.push_back({scenario, first + static_cast<std::uint64_t>(i)});
   }
   return jobs;
 }
@@ -206,7 +207,7 @@ SuiteResult merge_results(const std::vector<SuiteResult>& shards) {
   const RunPlan& plan = shards.front().plan;
   auto same_plan = [&](const RunPlan& p) {
     return p.scenarios == plan.scenarios && p.estimators == plan.estimators && p.seeds == plan.seeds &&
-           p.turn_deg == plan.turn_deg && p.move_to == plan.move_to;
+           p.first_seed == plan.first_seed && p.turn_deg == plan.turn_deg && p.move_to == plan.move_to;
   };
   std::map<std::tuple<std::size_t, std::uint64_t, std::size_t, std::string>, RunResult> ordered;
   auto index_of = [](const std::vector<std::string>& list, const std::string& name) {

@@ -20,6 +20,9 @@ struct RunPlan {
   std::vector<std::string> scenarios;
   std::vector<std::string> estimators;  // built-in names and the external estimator's name
   int seeds = 1;                        // seeds per scenario: scenario seed, seed + 1, ...
+  // 0: each scenario's own seed first; else every scenario's seeds are first_seed,
+  // first_seed + 1, ...: seeds the estimators were not tuned on, without copying scenarios
+  std::uint64_t first_seed = 0;
   // Every scenario turned by this much about its start (deg, counter-clockwise) and, when
   // set, moved to this (latitude, longitude) (deg): the metamorphic check of an estimator,
   // gated against the unturned baseline (scenario_transform.h). Recorded in results.json.

@@ -36,7 +36,7 @@ heavy+="|Platforms.FullStrapdownOfTheTruth"
 heavy+="|Resume\.|EskfScenario\.|AttitudeOnSimulation\.|ThesisParallelDoubleScenario\.|ThesisInterpolationScenario\."
 heavy+="|ExternalEstimator.ThePythonExampleIsScoredLikeABuiltIn|ExternalEstimator.ATrackThatCoversTooLittleIsAFailedRun"
 heavy+="|Gate.DegradedEstimatorFailsTheCheckWithTheRegressionListed|Gate.FailuresAreCountedAndOneMoreIsARegression"
-heavy+="|Pipeline.RunWritesTheSameResultsWithOneAndTwoThreads|Realism\.|DisturbanceStudy.SweepsScoresAndNamesAWinner"
+heavy+="|Pipeline.RunWritesTheSameResultsWithOneAndTwoThreads|Pipeline.FirstSeedRunsThoseSeedsAsTheyRunByHand|Realism\.|DisturbanceStudy.SweepsScoresAndNamesAWinner"
 # and one that holds numbers to bench/baseline.json, which GCC's optimised build made: Clang's
 # -O1 rounds differently, and the seed's trolley method moves by more than the gate's 10 %
 heavy+="|Gate.CheckUsesTheBaselinesSeedCountAndRefusesAnother"

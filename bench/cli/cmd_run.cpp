@@ -89,6 +89,7 @@ nlohmann::ordered_json run_disturbance_study_into(const bench::RunMarker& run, c
   bench::DisturbanceStudyOptions o;
   o.suite = run.disturbance_study;
   o.seeds = run.plan.seeds;
+  o.first_seed = run.plan.first_seed;
   o.real_data = run.real_data;
   o.out = so.out / kStudyFolder;
   o.threads = so.threads;
@@ -172,6 +173,7 @@ void add_run(CLI::App& app, Action& action) {
   struct Options {
     std::string suite, scenarios, estimators, out = "results", shard, estimator_cmd, estimator_name = "external", baseline;
     int seeds = 1, threads = 0;
+    std::uint64_t first_seed = 0;
     double turn_deg = 0.0;
     std::string move_to, real_data, resume, disturbance_study;
     double estimator_timeout_s = 300;
@@ -194,6 +196,10 @@ void add_run(CLI::App& app, Action& action) {
       ->check(positive_number());
   auto* seeds = sub->add_option("--seeds", opt->seeds, "seeds per scenario (with --check: the baseline's count unless given)")
                     ->check(CLI::Range(1, 100000));
+  sub->add_option("--first-seed", opt->first_seed,
+                  "every scenario's first seed (default: its own, 1 in the shipped scenarios), e.g. 1001 for seeds the estimators "
+                  "were not tuned on; the disturbance study (--disturbance-study) takes it too")
+      ->check(CLI::Range(std::uint64_t{1}, std::uint64_t{1} << 62));
   sub->add_flag("--seeds-mismatch-ok", opt->seeds_mismatch_ok,
                 "with --check, gate even when --seeds differs from the baseline's seed count (medians over other seeds differ by chance)");
   sub->add_option("--threads", opt->threads, "worker threads, and the most threads an estimator's pass uses (default: all cores)")->check(CLI::Range(0, 1024));
@@ -217,7 +223,7 @@ void add_run(CLI::App& app, Action& action) {
                                  "run-incomplete.json; finished jobs are kept)")
                      ->excludes(suite)
                      ->excludes(scenarios);
-  for (const char* plan_option : {"--estimators", "--estimator-cmd", "--estimator-name", "--estimator-timeout", "--seeds", "--shard",
+  for (const char* plan_option : {"--estimators", "--estimator-cmd", "--estimator-name", "--estimator-timeout", "--seeds", "--first-seed", "--shard",
                                   "--out", "--check", "--update-baseline", "--baseline", "--turn-deg", "--move-to", "--real-data",
                                   "--seeds-mismatch-ok", "--disturbance-study"})
     resume->excludes(sub->get_option(plan_option));
@@ -262,6 +268,13 @@ void add_run(CLI::App& app, Action& action) {
                                        "or --seeds-mismatch-ok to gate anyway",
                                        baseline.seeds, opt->seeds, baseline.seeds));
       }
+      if (opt->first_seed && opt->update_baseline)
+        throw InputError("--first-seed with --update-baseline: the baseline holds the scenarios' own seeds, which --check runs");
+      if (opt->first_seed && opt->check && !opt->seeds_mismatch_ok)
+        throw InputError(fmt::format("--first-seed {} with --check: the baseline's medians are over the scenarios' own seeds, and medians "
+                                     "over other seeds differ by chance. Add --seeds-mismatch-ok to gate anyway",
+                                     opt->first_seed));
+      run.plan.first_seed = opt->first_seed;
       run.plan.turn_deg = opt->turn_deg;
       run.plan.move_to = move_to;
       run.shard = {shard_k, shard_n};

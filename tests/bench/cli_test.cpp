@@ -75,6 +75,15 @@ TEST(Cli, BadSeedsNamesAndListsAreRefused) {
       run_navbench("run --scenarios thesis_out_and_back --estimator-cmd true --estimator-name thesis-parallel-double --quiet" + out);
   EXPECT_EQ(impostor.exit_code, 1);
   EXPECT_NE(impostor.output.find("is a built-in estimator's name"), std::string::npos) << impostor.output;
+  // other seeds than the baseline's are gated only when asked, and never written into it
+  const auto gated = run_navbench("run --scenarios thesis_out_and_back --first-seed 101 --check --quiet" + out);
+  EXPECT_EQ(gated.exit_code, 1);
+  EXPECT_NE(gated.output.find("--first-seed 101 with --check"), std::string::npos) << gated.output;
+  const auto rebased = run_navbench("run --scenarios thesis_out_and_back --first-seed 101 --update-baseline --baseline " +
+                                    (dir / "b.json").string() + " --quiet" + out);
+  EXPECT_EQ(rebased.exit_code, 1);
+  EXPECT_NE(rebased.output.find("--first-seed with --update-baseline"), std::string::npos) << rebased.output;
+  EXPECT_EQ(run_navbench("run --scenarios thesis_out_and_back --first-seed 0 --quiet" + out).exit_code, 2);
   EXPECT_FALSE(std::filesystem::exists(dir / "results.json"));  // nothing ran
 }
 

@@ -66,9 +66,12 @@ TEST(Compare, ASmallChangeEverySeedSharesIsFoundSeedBySeed) {
   // the same numbers under other seeds are two samples, not pairs: within chance
   SuiteResult other = run_with("e", after_m, f1);
   for (auto& run : other.runs) run.seed += 100;
+  other.plan.first_seed = 101;
   const Comparison unpaired = compare_results(run_with("e", before_m, f1), other);
   EXPECT_TRUE(unpaired.changes.empty());
   EXPECT_EQ(unpaired.paired, 0u);
+  ASSERT_EQ(unpaired.warnings.size(), 1u);  // the seeds started elsewhere
+  EXPECT_NE(unpaired.warnings.front().find("--first-seed"), std::string::npos);
 }
 
 // One seed of ten far worse, the rest unchanged: the median difference is zero.

@@ -179,6 +179,26 @@ TEST(Pipeline, RunWritesTheSameResultsWithOneAndTwoThreads) {
   EXPECT_TRUE(std::filesystem::exists(one / "timing.json"));
 }
 
+// --first-seed 501: every scenario's seeds are 501, 502, ...; the run's seed 501 is what
+// simulating, estimating and scoring seed 501 by hand gives, and the plan records it.
+TEST(Pipeline, FirstSeedRunsThoseSeedsAsTheyRunByHand) {
+  const auto dir = fresh_dir("first_seed"), hand = fresh_dir("first_seed_hand");
+  const auto r = run_navbench("run --scenarios thesis_out_and_back --estimators thesis-parallel-double --seeds 2 --first-seed 501 --quiet --out " +
+                              dir.string());
+  ASSERT_EQ(r.exit_code, 0) << r.output;
+  const auto results = nlohmann::json::parse(read_file(dir / "results.json"));
+  EXPECT_EQ(results["plan"]["first_seed"], 501);
+  ASSERT_EQ(results["runs"].size(), 2u);
+  EXPECT_EQ(results["runs"][0]["seed"], 501);
+  EXPECT_EQ(results["runs"][1]["seed"], 502);
+  EXPECT_TRUE(std::filesystem::exists(dir / "runs/thesis_out_and_back/seed502"));
+  ASSERT_EQ(run_navbench("simulate --scenario thesis_out_and_back --seed 501 --out " + hand.string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("estimate --in " + hand.string() + " --estimator thesis-parallel-double --out " + (hand / "est").string()).exit_code, 0);
+  ASSERT_EQ(run_navbench("score --in " + hand.string() + " --estimate " + (hand / "est").string() + " --json " + (hand / "s.json").string()).exit_code, 0);
+  const auto by_hand = nlohmann::json::parse(read_file(hand / "s.json"));
+  EXPECT_EQ(results["runs"][0]["metrics"]["max_error_m"].get<double>(), by_hand["max_error_m"].get<double>());
+}
+
 TEST(Pipeline, PlotDrawsTheTruthPath) {
   const auto rec = fresh_dir("plot");
   ASSERT_EQ(run_navbench("simulate --scenario trolley_out_and_back --out " + rec.string()).exit_code, 0);
