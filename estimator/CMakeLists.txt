@@ -55,6 +55,7 @@ add_library(navbench_estimator
   ins/stride_fusion.cpp
   ins/strapdown.cpp
   ins/tilt_fusion.cpp
+  ins/wheeled_stop.cpp
   ins/zero_motion_fusion.cpp)
 target_link_libraries(navbench_estimator
   PUBLIC navbench_common navbench_recording

@@ -53,6 +53,7 @@ navbench_test(test_estimator
   estimator/ins/step_fusion_test.cpp
   estimator/ins/stride_fusion_test.cpp
   estimator/ins/motion_detectors_test.cpp
+  estimator/ins/wheeled_stop_test.cpp
   estimator/ins/strapdown_test.cpp
   estimator/ins/rts_smoother_test.cpp
   estimator/zupt/zupt_ins_test.cpp

@@ -89,7 +89,8 @@ void ForwardFilter::fuse_walker_step(std::size_t k, const Step* step) {
   }
 }
 
-void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b) {
+void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b,
+                                double epoch_s) {
   const double t_s = static_cast<double>(k) * dt_s_;
   if (o_.dead_reckoning && t_s > o_.static_start_s) return;
   const std::size_t half = static_cast<std::size_t>(std::max(1.0, 0.25 / dt_s_));
@@ -107,6 +108,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
     const bool begins = !was_still_ && k >= static_n_;
     if (!(is_pedestrian(carrier_) && begins))
       still = tilt_measurement(x_, f, gravity_, o_.tilt_sigma_mps2).residual.norm() < o_.still_force_tolerance_mps2;
+    if (still && carrier_ == Carrier::kWheeled) still = wheeled_stop_holds(k, begins, f);
   }
   was_still_ = still;
   if (still) {
@@ -125,6 +127,11 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
   } else if (is_pedestrian(carrier_)) {
     // a walker moves along the board's x and, on level ground, not up, at its steps' speed
     fuse_walker(k, step, cadence_hz);
+  }
+  if (carrier_ == Carrier::kWheeled) {
+    const Vec3 forward_n = carrier_forward_n(x_);
+    const double accel_mps2 = forward_n.dot(x_.q_nb * true_force_b(x_, epoch_force_b) + g_n_);
+    track_.push({k, x_.v_n.dot(forward_n), track_.integrated_mps() + accel_mps2 * epoch_s}, stop_lookback_n_);
   }
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the
@@ -148,6 +155,27 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
     last_mag_ = k;
     mag_started_ = true;
   }
+}
+
+bool ForwardFilter::wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f_b) {
+  if (k < static_n_ || o_.wheeled_stop_lookback_s <= 0) {
+    stop_force_b_ = f_b;
+    return true;
+  }
+  if (begins) {
+    const TrackMotionHistory::Entry then = track_.before(k, stop_lookback_n_);
+    if (!wheeled_stop_credible(then.speed_mps, x_.v_n.dot(carrier_forward_n(x_)), along_track_speed_sigma_mps(),
+                               track_.integrated_mps() - then.integrated_mps, o_.wheeled_stop_slow_mps, o_.wheeled_stop_braking_mps))
+      return false;
+    stop_force_b_ = f_b;
+    return true;
+  }
+  return (f_b - stop_force_b_).norm() < o_.still_force_tolerance_mps2;
+}
+
+double ForwardFilter::along_track_speed_sigma_mps() const {
+  const Vec3 forward_n = carrier_forward_n(x_);
+  return std::sqrt(forward_n.dot(P_.block<3, 3>(kV, kV) * forward_n));
 }
 
 bool ForwardFilter::field_trusted(std::size_t k, const Vec3& b_earth) const {
@@ -174,6 +202,8 @@ void ForwardFilter::resume(const FilterCursor& c) {
   mag_started_ = c.mag_started;
   was_still_ = c.was_still;
   motion_ = c.motion.capacity() == motion_capacity_ ? c.motion : RecentMotion(motion_capacity_);
+  track_ = c.track;
+  stop_force_b_ = c.stop_force_b;
 }
 
 void ForwardFilter::checkpoint(FilterCursor& c) const {
@@ -183,6 +213,8 @@ void ForwardFilter::checkpoint(FilterCursor& c) const {
   c.mag_started = mag_started_;
   c.was_still = was_still_;
   c.motion = motion_;
+  c.track = track_;
+  c.stop_force_b = stop_force_b_;
 }
 
 Epoch ForwardFilter::next_epoch(FilterCursor& c) {
@@ -222,7 +254,8 @@ Epoch ForwardFilter::next_epoch(FilterCursor& c) {
         c.last_epoch + 1 < static_n_)
       fuse(carrier_level_measurement(x_, o_.wheeled_grade_sigma), 0.0);
     const double cadence_hz = c.next_step > 0 ? in_.steps[c.next_step - 1].cadence_hz : 0.0;
-    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz, force_sum_b / static_cast<double>(k - c.k + 1));
+    fuse_pseudo(k, in_.still[k] || k < static_n_, in_.not_turning[k], pending_step, cadence_hz, force_sum_b / static_cast<double>(k - c.k + 1),
+                static_cast<double>(k - c.k + 1) * dt_s_);
     Epoch epoch;
     epoch.sample = k;
     epoch.x = x_;

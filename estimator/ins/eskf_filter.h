@@ -17,6 +17,7 @@
 #include "estimator/ins/motion_detectors.h"
 #include "estimator/ins/rts_smoother.h"
 #include "estimator/ins/stride_fusion.h"
+#include "estimator/ins/wheeled_stop.h"
 #include "common/sample_clock.h"
 
 namespace navbench::estimator::ins {
@@ -66,6 +67,8 @@ struct FilterCursor {
   bool mag_started = false;
   bool was_still = false;  // the last epoch took a stop
   RecentMotion motion;  // the last stride's velocities (stride_fusion.h)
+  TrackMotionHistory track;  // a wheeled carrier's motion along the track, for its stops (wheeled_stop.h)
+  Vec3 stop_force_b = Vec3::Zero();  // the force its stop began with (m/s^2)
 };
 
 class ForwardFilter {
@@ -75,7 +78,8 @@ class ForwardFilter {
       : o_(o), r_(r), dt_s_(dt_s), g_n_(0, 0, -gravity_mps2), gravity_(gravity_mps2), field_(field), carrier_(carrier),
         static_n_(static_n), in_(in), epoch_samples_(static_cast<std::size_t>(std::max(1.0, std::round(o.epoch_s / dt_s)))),
         gate2_(chi_square_quantile(2, o.gate_probability)), gate3_(chi_square_quantile(3, o.gate_probability)), gnss_decay_(gnss_error_decay(in.q, dt_s)),
-        motion_capacity_(stride_window_capacity(o, carrier, dt_s)) {}
+        motion_capacity_(stride_window_capacity(o, carrier, dt_s)),
+        stop_lookback_n_(static_cast<std::size_t>(std::round(o.wheeled_stop_lookback_s / dt_s))) {}
 
   static FilterCursor start(const NominalState& x, const ErrorCov& P);
   // the samples the stride window holds (one where the carrier does not use it)
@@ -103,7 +107,8 @@ class ForwardFilter {
   // detector's own, which the zero rate needs (a walker standing still turns the board in the
   // hand); cadence_hz: the last step's (0 before the first); epoch_force_b: the board's mean
   // force over the epoch (m/s^2), whose acceleration along the track pitches a wheeled body
-  void fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b);
+  // and, over the epoch's epoch_s (s), shows a wheeled carrier braking into its stops
+  void fuse_pseudo(std::size_t k, bool still, bool not_turning, const Step* step, double cadence_hz, const Vec3& epoch_force_b, double epoch_s);
   void fuse_walker(std::size_t k, const Step* step, double cadence_hz);
   // the walker's vertical speed over the stride: level, or on a climbing pass the flights'
   void fuse_walker_vertical(std::size_t k, std::size_t stride_n, double cadence_hz);
@@ -111,6 +116,15 @@ class ForwardFilter {
   void fuse_walker_step(std::size_t k, const Step* step);
   bool fuse(const Measurement& m, double gate_nis);
   // whether the magnetometer's sample k (its earth field b_earth, hard iron removed) may be fused
+  // A wheeled carrier's stop where the detector reports one (f_b: the window's mean force,
+  // m/s^2): where it begins, the carrier must have braked into it (wheeled_stop.h); while it
+  // lasts, the board's force must stay the one it began with. A cart pulling away smoothly
+  // keeps the detector quiet, and the tilt update would turn the attitude to follow its
+  // growing force, so the tilt's own test never ends the stop. At the static start, and with
+  // wheeled_stop_lookback_s 0, every stop holds.
+  bool wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f_b);
+  // the 1-sigma of the speed along the carrier's forward axis (m/s)
+  double along_track_speed_sigma_mps() const;
   bool field_trusted(std::size_t k, const Vec3& b_earth) const;
   void corrected(const UpdateResult& u);
   template <class Model>
@@ -153,6 +167,9 @@ class ForwardFilter {
   }
   std::size_t motion_capacity_;
   RecentMotion motion_;
+  std::size_t stop_lookback_n_;  // wheeled_stop_lookback_s in samples
+  TrackMotionHistory track_;
+  Vec3 stop_force_b_ = Vec3::Zero();
 };
 
 }  // namespace navbench::estimator::ins

@@ -189,30 +189,36 @@ TEST(EskfScenario, CausalTrackIsCausal) {
 
 // Under a memory budget of a few segments the smoother re-runs the filter from checkpoints and
 // must give bit for bit the tracks of one pass (the 10.5 h recording relies on it).
+// A walker and a wheeled carrier (whose stops read the filter's recent motion along the
+// track, wheeled_stop.h, which each checkpoint must carry).
 TEST(EskfScenario, SmoothingFromCheckpointsGivesTheOnePassTracks) {
-  const auto dir = testing::fresh_dir("eskf_checkpoints");
-  bench::simulate_to_dir(bench::load_scenario("walk_straight_100m"), 131, dir);
-  const auto estimate = [&](double memory_mb) {
-    ins::EskfOptions o;
-    o.smoother_memory_mb = memory_mb;
-    Eskf eskf(o);
-    return run_on_recording(eskf, bench::simulation_dirs(dir).recording).estimate;
-  };
-  const Estimate one_pass = estimate(256.0);
-  // about 4 kB an epoch: 0.25 MB holds some 60 of the walk's 940 epochs, so 15 segments
-  const Estimate segmented = estimate(0.25);
-  ASSERT_TRUE(one_pass.smoothed && segmented.smoothed);
-  ASSERT_EQ(one_pass.smoothed->samples.size(), segmented.smoothed->samples.size());
-  ASSERT_GT(one_pass.smoothed->samples.size(), 800u);
-  ASSERT_LT(ins::segment_epochs_within(0.25) * 8, one_pass.smoothed->samples.size());  // several segments
-  for (std::size_t k = 0; k < one_pass.smoothed->samples.size(); ++k) {
-    const TrackSample &a = one_pass.smoothed->samples[k], &b = segmented.smoothed->samples[k];
-    ASSERT_EQ(a.p_n, b.p_n) << "smoothed sample " << k;
-    ASSERT_EQ(a.q_nb->coeffs(), b.q_nb->coeffs()) << "smoothed sample " << k;
-    ASSERT_EQ(*a.P_p_m2, *b.P_p_m2) << "smoothed sample " << k;
-    ASSERT_EQ(one_pass.causal->samples[k].p_n, segmented.causal->samples[k].p_n) << "causal sample " << k;
+  for (const char* scenario : {"walk_straight_100m", "trolley_rectangle"}) {
+    SCOPED_TRACE(scenario);
+    const auto dir = testing::fresh_dir(std::string("eskf_checkpoints_") + scenario);
+    bench::simulate_to_dir(bench::load_scenario(scenario), 131, dir);
+    const auto estimate = [&](double memory_mb) {
+      ins::EskfOptions o;
+      o.smoother_memory_mb = memory_mb;
+      Eskf eskf(o);
+      return run_on_recording(eskf, bench::simulation_dirs(dir).recording).estimate;
+    };
+    const Estimate one_pass = estimate(256.0);
+    // about 4 kB an epoch: 0.05 MB holds some 12 epochs (1.2 s), so that every stop of the
+    // trolley begins within its lookback of a checkpoint
+    const Estimate segmented = estimate(0.05);
+    ASSERT_TRUE(one_pass.smoothed && segmented.smoothed);
+    ASSERT_EQ(one_pass.smoothed->samples.size(), segmented.smoothed->samples.size());
+    ASSERT_GT(one_pass.smoothed->samples.size(), 800u);
+    ASSERT_LT(ins::segment_epochs_within(0.05) * 50, one_pass.smoothed->samples.size());  // many segments
+    for (std::size_t k = 0; k < one_pass.smoothed->samples.size(); ++k) {
+      const TrackSample &a = one_pass.smoothed->samples[k], &b = segmented.smoothed->samples[k];
+      ASSERT_EQ(a.p_n, b.p_n) << "smoothed sample " << k;
+      ASSERT_EQ(a.q_nb->coeffs(), b.q_nb->coeffs()) << "smoothed sample " << k;
+      ASSERT_EQ(*a.P_p_m2, *b.P_p_m2) << "smoothed sample " << k;
+      ASSERT_EQ(one_pass.causal->samples[k].p_n, segmented.causal->samples[k].p_n) << "causal sample " << k;
+    }
+    EXPECT_EQ(one_pass.calibration.gyro->bias_counts, segmented.calibration.gyro->bias_counts);
   }
-  EXPECT_EQ(one_pass.calibration.gyro->bias_counts, segmented.calibration.gyro->bias_counts);
 }
 
 // The tracks report the board's attitude, whose tilt the filter cannot tell from the
@@ -260,6 +266,28 @@ TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
                               {{TrackKind::kSmoothed, "max_error_m"}, {TrackKind::kCausal, "max_error_m"}});
   EXPECT_LT(m[0], 2.0);
   EXPECT_LT(m[1], 12.0);
+}
+
+// A trolley on a smooth floor (its wheels shaking the board by 0.05 m/s^2 instead of 0.3)
+// reads like rest to the board for most of each leg. The stops must be the ones it braked
+// into (estimator/ins/wheeled_stop.h): without that test (wheeled_stop_lookback_s: 0) the
+// filter stops with the detector while the cart rolls on. Seeds 311-315, smoothed max error
+// when measured: 0.07-0.17 m on four seeds and 7.6 m on the fifth (median 0.16 m) with the
+// test, 2.2-2.6 m on three of them without (median 2.2 m); the rough floor: 0.15-0.2 m.
+TEST(EskfScenario, ASmoothRideIsNotTakenForStops) {
+  bench::Scenario smooth = bench::load_scenario("trolley_out_and_back");
+  smooth.trolley.vibration_rms_mps2 = 0.05;
+  const auto dir = testing::fresh_dir("eskf_smooth_ride");
+  const auto options = dir / "every_stop.yaml";
+  std::ofstream(options) << "wheeled_stop_lookback_s: 0\n";
+  std::vector<double> tested, untested;
+  for (std::uint64_t seed = 311; seed <= 315; ++seed) {
+    const auto [with_test, without] = smoothed_metric_with_and_without(smooth, seed, dir, options, "max_error_m");
+    tested.push_back(with_test);
+    untested.push_back(without);
+  }
+  EXPECT_LT(median(tested), 0.5);
+  EXPECT_GT(median(untested), 1.0);
 }
 
 // At a stop the magnetometer reads the same place's field again and again; its error there
