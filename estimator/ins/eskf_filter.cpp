@@ -131,7 +131,8 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
   if (carrier_ == Carrier::kWheeled) {
     const Vec3 forward_n = carrier_forward_n(x_);
     const double accel_mps2 = forward_n.dot(x_.q_nb * true_force_b(x_, epoch_force_b) + g_n_);
-    track_.push({k, x_.v_n.dot(forward_n), track_.integrated_mps() + accel_mps2 * epoch_s}, stop_lookback_n_);
+    track_.push({k, x_.v_n.dot(forward_n), along_track_speed_sigma_mps(), track_.integrated_mps() + accel_mps2 * epoch_s}, stop_lookback_n_);
+    travel_.update(k, still, track_.integrated_mps(), o_.wheeled_stop_braking_mps, stop_lookback_n_);
   }
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the
@@ -164,8 +165,9 @@ bool ForwardFilter::wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f
   }
   if (begins) {
     const TrackMotionHistory::Entry then = track_.before(k, stop_lookback_n_);
-    if (!wheeled_stop_credible(then.speed_mps, x_.v_n.dot(carrier_forward_n(x_)), along_track_speed_sigma_mps(),
-                               track_.integrated_mps() - then.integrated_mps, o_.wheeled_stop_slow_mps, o_.wheeled_stop_braking_mps))
+    if (!wheeled_stop_credible({then.speed_mps, then.speed_sigma_mps}, {x_.v_n.dot(carrier_forward_n(x_)), along_track_speed_sigma_mps()},
+                               track_.integrated_mps() - then.integrated_mps, travel_.direction(), o_.wheeled_stop_slow_mps,
+                               o_.wheeled_stop_braking_mps, o_.wheeled_stop_braking_fraction))
       return false;
     stop_force_b_ = f_b;
     return true;
@@ -204,6 +206,7 @@ void ForwardFilter::resume(const FilterCursor& c) {
   motion_ = c.motion.capacity() == motion_capacity_ ? c.motion : RecentMotion(motion_capacity_);
   track_ = c.track;
   stop_force_b_ = c.stop_force_b;
+  travel_ = c.travel;
 }
 
 void ForwardFilter::checkpoint(FilterCursor& c) const {
@@ -215,6 +218,7 @@ void ForwardFilter::checkpoint(FilterCursor& c) const {
   c.motion = motion_;
   c.track = track_;
   c.stop_force_b = stop_force_b_;
+  c.travel = travel_;
 }
 
 Epoch ForwardFilter::next_epoch(FilterCursor& c) {

@@ -69,6 +69,7 @@ struct FilterCursor {
   RecentMotion motion;  // the last stride's velocities (stride_fusion.h)
   TrackMotionHistory track;  // a wheeled carrier's motion along the track, for its stops (wheeled_stop.h)
   Vec3 stop_force_b = Vec3::Zero();  // the force its stop began with (m/s^2)
+  TravelDirection travel;            // and which way it goes
 };
 
 class ForwardFilter {
@@ -170,6 +171,7 @@ class ForwardFilter {
   std::size_t stop_lookback_n_;  // wheeled_stop_lookback_s in samples
   TrackMotionHistory track_;
   Vec3 stop_force_b_ = Vec3::Zero();
+  TravelDirection travel_;
 };
 
 }  // namespace navbench::estimator::ins

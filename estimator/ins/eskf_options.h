@@ -111,11 +111,13 @@ struct EskfOptions {
   // A wheeled carrier's stop is taken once the rest detector has held it this long: rolling
   // quietly, a cart reads like rest for 0.1-0.4 s at a time (docs/ins.md, "The board's mount")
   double wheeled_min_stop_s = 0.6;  // (s)
-  // and only if the force along the track changed the speed by a braking's worth over the last
-  // lookback, or the filter knows it is slow: to stop, a carrier brakes, and on a smooth
-  // ride rolling reads like rest (wheeled_stop.h). 0 s takes every stop the detector holds.
+  // and only if the force along the track braked it (against its direction of travel, by
+  // braking_mps and braking_fraction of its speed before) over the lookback, or the filter
+  // knows it is slow: to stop, a carrier brakes, and on a smooth ride rolling reads like rest
+  // (wheeled_stop.h). 0 s takes every stop the detector holds.
   double wheeled_stop_lookback_s = 2.5;  // (s)
   double wheeled_stop_braking_mps = 0.2; // (m/s)
+  double wheeled_stop_braking_fraction = 0.5;  // and at least this fraction of the speed before (1)
   double wheeled_stop_slow_mps = 0.3;    // (m/s)
   // The board's pitch on a wheeled carrier is a state (nav_state.h): the triad's misalignment
   // alone turns the carrier's path 0.6 deg out of the board's x-y plane, and the constraint
@@ -234,6 +236,7 @@ struct EskfOptions {
     v("wheeled_min_stop_s", wheeled_min_stop_s, "a wheeled carrier's stop is taken once the rest detector has held it this long (s)", 0.0, 60.0);
     v("wheeled_stop_lookback_s", wheeled_stop_lookback_s, "a wheeled carrier's stop is taken only if it braked within this, or the filter knows it is slow (s); 0: every stop the detector holds", 0.0, 600.0);
     v("wheeled_stop_braking_mps", wheeled_stop_braking_mps, "braking: the force along the track changed the speed by at least this over wheeled_stop_lookback_s (m/s)", 0.0, 100.0);
+    v("wheeled_stop_braking_fraction", wheeled_stop_braking_fraction, "braking: and at least this fraction of the speed along the track wheeled_stop_lookback_s before (1)", 0.0, 2.0);
     v("wheeled_stop_slow_mps", wheeled_stop_slow_mps, "slow: the filter's speed along the track, plus twice its 1-sigma, under this (m/s)", 0.0, 100.0);
     v("mount_pitch_sigma_deg", mount_pitch_sigma_deg, "prior 1-sigma of the board's pitch on a wheeled carrier, a state taken level at the static start (deg); 0: the board's own axes", 0.0, 90.0);
     v("wheeled_suspension_sigma_mps", wheeled_suspension_sigma_mps, "1-sigma of a wheeled board's vertical speed from the suspension's travel (m/s)", 1e-4, 10.0);

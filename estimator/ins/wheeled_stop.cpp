@@ -1,5 +1,6 @@
 #include "estimator/ins/wheeled_stop.h"
 
+#include <algorithm>
 #include <cmath>
 
 namespace navbench::estimator::ins {
@@ -20,13 +21,34 @@ TrackMotionHistory::Entry TrackMotionHistory::before(std::size_t sample, std::si
   return found;
 }
 
-bool wheeled_stop_credible(double speed_before_mps, double speed_now_mps, double speed_sigma_mps, double braked_mps, double slow_mps,
-                           double braking_mps) {
-  if (std::abs(speed_now_mps) + 2.0 * speed_sigma_mps < slow_mps) return true;
-  // braking slows a carrier going forward (its speed along the track falls) or one known to
-  // reverse (it rises): a filter whose forward speed has drifted to zero or below still sees
-  // the braking, and one that has sped up from rest has not braked
-  return -braked_mps >= braking_mps || (speed_before_mps < -slow_mps && braked_mps >= braking_mps);
+bool TrackSpeed::known_slow(double slow_mps) const { return std::abs(mps) + 2.0 * sigma_mps < slow_mps; }
+
+bool wheeled_stop_credible(const TrackSpeed& before, const TrackSpeed& now, double braked_mps, double direction, double slow_mps,
+                           double braking_mps, double braking_fraction) {
+  if (now.known_slow(slow_mps)) return true;
+  if (before.known_slow(slow_mps)) return false;
+  return -direction * braked_mps >= std::max(braking_mps, braking_fraction * std::abs(before.mps));
+}
+
+void TravelDirection::update(std::size_t sample, bool stopped, double integrated_mps, double braking_mps, std::size_t within) {
+  if (stopped) {
+    departed_at_mps_ = integrated_mps;
+    departed_sample_ = sample;
+    known_ = false;
+    return;
+  }
+  if (known_) return;
+  // a drift of the force reaches braking_mps too, but slowly: after `within` the departure is
+  // over and the direction stays the one before the stop
+  if (sample > departed_sample_ + within) {
+    known_ = true;
+    return;
+  }
+  const double moved_mps = integrated_mps - departed_at_mps_;
+  if (std::abs(moved_mps) >= braking_mps) {
+    direction_ = moved_mps > 0 ? 1.0 : -1.0;
+    known_ = true;
+  }
 }
 
 }  // namespace navbench::estimator::ins

@@ -14,14 +14,14 @@
 
 namespace navbench::estimator::ins {
 
-// Per epoch: its sample, the filter's signed speed along the carrier's forward axis (m/s) and
-// the running integral of the force's acceleration along that axis, gravity taken out (m/s),
-// for as long back as the test looks (lookback, in samples).
+// Per epoch: its sample, the filter's signed speed along the carrier's forward axis and its
+// 1-sigma (m/s) and the running integral of the force's acceleration along that axis, gravity
+// taken out (m/s), for as long back as the test looks (lookback, in samples).
 class TrackMotionHistory {
  public:
   struct Entry {
     std::size_t sample = 0;
-    double speed_mps = 0.0, integrated_mps = 0.0;
+    double speed_mps = 0.0, speed_sigma_mps = 0.0, integrated_mps = 0.0;
   };
   // keeps what lies within lookback samples of the newest, and the newest older than that
   void push(const Entry& e, std::size_t lookback);
@@ -35,14 +35,40 @@ class TrackMotionHistory {
   std::deque<Entry> held_;
 };
 
-// speed_before_mps: the filter's speed along the track lookback ago, speed_now_mps and its
-// 1-sigma now (m/s); braked_mps: the force's change of the speed since (m/s, signed along the
-// carrier's forward axis). Credible when the filter knows it is slow (|speed now| and twice
-// the sigma under slow_mps), or when the force slowed the carrier by at least braking_mps: its
-// forward speed fell by that much, or, where it was known to reverse, rose. A filter whose
+// The filter's speed along the track and its 1-sigma (m/s).
+struct TrackSpeed {
+  double mps = 0.0, sigma_mps = 0.0;
+  // it knows it is slow: |speed| and twice the sigma under slow_mps
+  bool known_slow(double slow_mps) const;
+};
+
+// Which way the carrier travels along its forward axis (+1 forward, -1 in reverse): the way
+// the force moved it by braking_mps within `within` samples of its last stop's end. A carrier
+// turns round only through a stop, so this holds until the next one, whatever the filter's
+// speed drifts to (through zero too). Forward until a departure says otherwise; a departure
+// too gentle to tell keeps the direction before.
+class TravelDirection {
+ public:
+  // each epoch: its sample, whether the carrier stands, and the history's integral of the
+  // force (m/s)
+  void update(std::size_t sample, bool stopped, double integrated_mps, double braking_mps, std::size_t within);
+  double direction() const { return direction_; }
+
+ private:
+  double direction_ = 1.0, departed_at_mps_ = 0.0;
+  std::size_t departed_sample_ = 0;
+  bool known_ = false;
+};
+
+// before: the speed along the track lookback ago; now: the speed now; braked_mps: the force's
+// change of the speed since (m/s, signed along the carrier's forward axis); direction: the
+// carrier's (TravelDirection). Credible when the filter knows it is slow now, or when the force
+// slowed the carrier against its direction by at least braking_mps and braking_fraction of the
+// speed before. A carrier known to stand before has not braked (it pulled away); a filter whose
 // speed drifts down while the cart rolls on is slow only within a wide sigma, and the drift's
-// force is a fraction of a braking's; a carrier speeding up from rest has not braked.
-bool wheeled_stop_credible(double speed_before_mps, double speed_now_mps, double speed_sigma_mps, double braked_mps, double slow_mps,
-                           double braking_mps);
+// force is a fraction of a braking's; one whose speed has drifted through zero still sees the
+// braking, since the direction is the departure's, not the filter's speed's.
+bool wheeled_stop_credible(const TrackSpeed& before, const TrackSpeed& now, double braked_mps, double direction, double slow_mps,
+                           double braking_mps, double braking_fraction);
 
 }  // namespace navbench::estimator::ins

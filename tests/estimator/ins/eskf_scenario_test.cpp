@@ -272,8 +272,8 @@ TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
 // reads like rest to the board for most of each leg. The stops must be the ones it braked
 // into (estimator/ins/wheeled_stop.h): without that test (wheeled_stop_lookback_s: 0) the
 // filter stops with the detector while the cart rolls on. Seeds 311-315, smoothed max error
-// when measured: 0.07-0.17 m on four seeds and 7.6 m on the fifth (median 0.16 m) with the
-// test, 2.2-2.6 m on three of them without (median 2.2 m); the rough floor: 0.15-0.2 m.
+// when measured: 0.07-0.18 m (median 0.16 m) with the test, 2.2-6.7 m on three of them
+// without (median 2.2 m); the rough floor: 0.15-0.2 m.
 TEST(EskfScenario, ASmoothRideIsNotTakenForStops) {
   bench::Scenario smooth = bench::load_scenario("trolley_out_and_back");
   smooth.trolley.vibration_rms_mps2 = 0.05;
