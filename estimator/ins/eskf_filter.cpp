@@ -128,12 +128,7 @@ void ForwardFilter::fuse_pseudo(std::size_t k, bool still, bool not_turning, con
     // a walker moves along the board's x and, on level ground, not up, at its steps' speed
     fuse_walker(k, step, cadence_hz);
   }
-  if (carrier_ == Carrier::kWheeled) {
-    const Vec3 forward_n = carrier_forward_n(x_);
-    const double accel_mps2 = forward_n.dot(x_.q_nb * true_force_b(x_, epoch_force_b) + g_n_);
-    track_.push({k, x_.v_n.dot(forward_n), along_track_speed_sigma_mps(), track_.integrated_mps() + accel_mps2 * epoch_s}, stop_lookback_n_);
-    travel_.update(k, still, track_.integrated_mps(), o_.wheeled_stop_braking_mps, stop_lookback_n_);
-  }
+  if (carrier_ == Carrier::kWheeled) remember_track_motion(k, still, epoch_force_b, epoch_s);
   const bool mag_due = !mag_started_ || static_cast<double>(k - last_mag_) * dt_s_ >= 1.0 / o_.mag_rate_hz;
   // at rest the magnetometer reads the same place's field every time: its error there (the
   // room's field, the soft iron at this heading) does not average out, and fusing it again and
@@ -165,9 +160,8 @@ bool ForwardFilter::wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f
   }
   if (begins) {
     const TrackMotionHistory::Entry then = track_.before(k, stop_lookback_n_);
-    if (!wheeled_stop_credible({then.speed_mps, then.speed_sigma_mps}, {x_.v_n.dot(carrier_forward_n(x_)), along_track_speed_sigma_mps()},
-                               track_.integrated_mps() - then.integrated_mps, travel_.direction(), o_.wheeled_stop_slow_mps,
-                               o_.wheeled_stop_braking_mps, o_.wheeled_stop_braking_fraction))
+    if (!wheeled_stop_credible(then.speed, track_speed(carrier_forward_n(x_)), track_.integrated_mps() - then.integrated_mps,
+                               travel_.direction(), o_.wheeled_stop_slow_mps, o_.wheeled_stop_braking_mps, o_.wheeled_stop_braking_fraction))
       return false;
     stop_force_b_ = f_b;
     return true;
@@ -175,9 +169,15 @@ bool ForwardFilter::wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f
   return (f_b - stop_force_b_).norm() < o_.still_force_tolerance_mps2;
 }
 
-double ForwardFilter::along_track_speed_sigma_mps() const {
+TrackSpeed ForwardFilter::track_speed(const Vec3& forward_n) const {
+  return {x_.v_n.dot(forward_n), std::sqrt(forward_n.dot(P_.block<3, 3>(kV, kV) * forward_n))};
+}
+
+void ForwardFilter::remember_track_motion(std::size_t k, bool still, const Vec3& epoch_force_b, double epoch_s) {
   const Vec3 forward_n = carrier_forward_n(x_);
-  return std::sqrt(forward_n.dot(P_.block<3, 3>(kV, kV) * forward_n));
+  const double accel_mps2 = forward_n.dot(x_.q_nb * true_force_b(x_, epoch_force_b) + g_n_);
+  track_.push({k, track_speed(forward_n), track_.integrated_mps() + accel_mps2 * epoch_s}, stop_lookback_n_);
+  travel_.update(k, still, track_.integrated_mps(), o_.wheeled_stop_braking_mps, stop_lookback_n_);
 }
 
 bool ForwardFilter::field_trusted(std::size_t k, const Vec3& b_earth) const {

@@ -116,7 +116,6 @@ class ForwardFilter {
   // the step's speed: step length (or on a flight the tread) times the cadence
   void fuse_walker_step(std::size_t k, const Step* step);
   bool fuse(const Measurement& m, double gate_nis);
-  // whether the magnetometer's sample k (its earth field b_earth, hard iron removed) may be fused
   // A wheeled carrier's stop where the detector reports one (f_b: the window's mean force,
   // m/s^2): where it begins, the carrier must have braked into it (wheeled_stop.h); while it
   // lasts, the board's force must stay the one it began with. A cart pulling away smoothly
@@ -124,8 +123,12 @@ class ForwardFilter {
   // growing force, so the tilt's own test never ends the stop. At the static start, and with
   // wheeled_stop_lookback_s 0, every stop holds.
   bool wheeled_stop_holds(std::size_t k, bool begins, const Vec3& f_b);
-  // the 1-sigma of the speed along the carrier's forward axis (m/s)
-  double along_track_speed_sigma_mps() const;
+  // the filter's speed along the carrier's forward axis forward_n (ENU, unit) and its 1-sigma
+  TrackSpeed track_speed(const Vec3& forward_n) const;
+  // each epoch of a wheeled carrier: its speed, the force's acceleration along the track over
+  // the epoch's epoch_s (s), and which way it travels, for its stops (wheeled_stop.h)
+  void remember_track_motion(std::size_t k, bool still, const Vec3& epoch_force_b, double epoch_s);
+  // whether the magnetometer's sample k (its earth field b_earth, hard iron removed) may be fused
   bool field_trusted(std::size_t k, const Vec3& b_earth) const;
   void corrected(const UpdateResult& u);
   template <class Model>

@@ -14,6 +14,13 @@
 
 namespace navbench::estimator::ins {
 
+// The filter's speed along the track and its 1-sigma (m/s).
+struct TrackSpeed {
+  double mps = 0.0, sigma_mps = 0.0;
+  // it knows it is slow: |speed| and twice the sigma under slow_mps
+  bool known_slow(double slow_mps) const;
+};
+
 // Per epoch: its sample, the filter's signed speed along the carrier's forward axis and its
 // 1-sigma (m/s) and the running integral of the force's acceleration along that axis, gravity
 // taken out (m/s), for as long back as the test looks (lookback, in samples).
@@ -21,7 +28,8 @@ class TrackMotionHistory {
  public:
   struct Entry {
     std::size_t sample = 0;
-    double speed_mps = 0.0, speed_sigma_mps = 0.0, integrated_mps = 0.0;
+    TrackSpeed speed;
+    double integrated_mps = 0.0;
   };
   // keeps what lies within lookback samples of the newest, and the newest older than that
   void push(const Entry& e, std::size_t lookback);
@@ -33,13 +41,6 @@ class TrackMotionHistory {
 
  private:
   std::deque<Entry> held_;
-};
-
-// The filter's speed along the track and its 1-sigma (m/s).
-struct TrackSpeed {
-  double mps = 0.0, sigma_mps = 0.0;
-  // it knows it is slow: |speed| and twice the sigma under slow_mps
-  bool known_slow(double slow_mps) const;
 };
 
 // Which way the carrier travels along its forward axis (+1 forward, -1 in reverse): the way

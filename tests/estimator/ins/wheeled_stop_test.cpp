@@ -71,21 +71,21 @@ TEST(WheeledStop, TheDepartureSetsTheDirectionUntilTheNextStop) {
 
 TEST(WheeledStop, TheHistoryGivesTheEpochALookbackAgo) {
   TrackMotionHistory h;
-  EXPECT_EQ(h.before(100, 10).speed_mps, 0.0);  // none held
+  EXPECT_EQ(h.before(100, 10).speed.mps, 0.0);  // none held
   EXPECT_EQ(h.integrated_mps(), 0.0);
-  for (std::size_t k = 0; k <= 100; k += 5) h.push({k, 0.01 * static_cast<double>(k), 0.05, 0.1 * static_cast<double>(k)}, 20);
+  for (std::size_t k = 0; k <= 100; k += 5) h.push({k, {0.01 * static_cast<double>(k), 0.05}, 0.1 * static_cast<double>(k)}, 20);
   // 20 samples before 100: the epoch at 80
   EXPECT_EQ(h.before(100, 20).sample, 80u);
-  EXPECT_DOUBLE_EQ(h.before(100, 20).speed_mps, 0.8);
-  EXPECT_DOUBLE_EQ(h.before(100, 20).speed_sigma_mps, 0.05);
+  EXPECT_DOUBLE_EQ(h.before(100, 20).speed.mps, 0.8);
+  EXPECT_DOUBLE_EQ(h.before(100, 20).speed.sigma_mps, 0.05);
   EXPECT_DOUBLE_EQ(h.integrated_mps(), 10.0);
   // further back than it keeps (75 was dropped once 80 was old enough): the oldest held
   EXPECT_EQ(h.before(100, 22).sample, 80u);
   EXPECT_EQ(h.before(100, 50).sample, 80u);
   // early in the recording, before a lookback has passed: the first epoch
   TrackMotionHistory young;
-  young.push({0, 0.0, 0.01, 0.0}, 20);
-  young.push({5, 0.3, 0.02, 1.0}, 20);
+  young.push({0, {0.0, 0.01}, 0.0}, 20);
+  young.push({5, {0.3, 0.02}, 1.0}, 20);
   EXPECT_EQ(young.before(5, 20).sample, 0u);
 }
 
