@@ -7,6 +7,7 @@ add_library(navbench_sim
   path.cpp
   pedestrian.cpp
   platform.cpp
+  floor_surface.cpp
   platform_path.cpp
   rk4_stepper.cpp
   route.cpp

@@ -142,17 +142,26 @@ struct CarSpec {
   }
 };
 
-// The serving trolley: the board fixed flat on a cart pushed along the path. The floor tilts
-// the cart slowly (a smooth indoor floor: a few hundredths of a degree at low frequency) and
-// the wheels shake it while it rolls. Simulated with the walker's model: no gait, a stiff
-// mount instead of a wrist.
+// The serving trolley: the board fixed flat on a cart pushed along the path. The cart rides
+// on a floor built to tolerance, not level (sim/floor_surface.h: it pitches and rolls with the
+// slope and rises and falls with it), wobbles a little on it, and the wheels shake it while it
+// rolls. Simulated with the walker's model: no gait, a stiff mount instead of a wrist.
 struct TrolleySpec {
-  double floor_tilt_deg = 0.03;       // low-frequency roll/pitch of the cart from the floor, RMS per axis (deg)
+  double floor_tilt_deg = 0.03;       // low-frequency roll/pitch wobble of the cart on the floor, RMS per axis (deg)
+  // the floor's slope, RMS along any horizontal axis: DIN 18202 group 3 (finished floors)
+  // allows 4 mm under a 1 m straightedge and 10 mm under a 4 m one; 2 mrad over 1.5-8 m uses
+  // about half of that (docs/realism.md, "The trolley's floor")
+  double floor_slope_rms_mrad = 2.0;  // (mrad); 0: a level floor
+  double floor_wavelength_min_m = 1.5;  // shortest undulation of the floor (m)
+  double floor_wavelength_max_m = 8.0;  // longest undulation of the floor (m)
   double heading_wander_deg = 0.05;   // slow heading wander of the pushed cart, RMS (deg)
   double vibration_rms_mps2 = 0.3;    // vertical wheel vibration while rolling, 8-20 Hz (m/s^2 RMS)
   double mount_natural_hz = 25.0;     // natural frequency of the board's mount (Hz)
   template <class V> void visit(V& v) {
-    v("floor_tilt_deg", floor_tilt_deg, "low-frequency roll/pitch from the floor, RMS per axis (deg)", 0.0, 10.0);
+    v("floor_tilt_deg", floor_tilt_deg, "low-frequency roll/pitch wobble of the cart on the floor, RMS per axis (deg)", 0.0, 10.0);
+    v("floor_slope_rms_mrad", floor_slope_rms_mrad, "RMS slope of the floor along any horizontal axis (mrad); 0: level", 0.0, 100.0);
+    v("floor_wavelength_min_m", floor_wavelength_min_m, "shortest undulation of the floor (m)", 0.1, 1000.0);
+    v("floor_wavelength_max_m", floor_wavelength_max_m, "longest undulation of the floor (m)", 0.1, 1000.0);
     v("heading_wander_deg", heading_wander_deg, "slow heading wander, RMS (deg)", 0.0, 10.0);
     v("vibration_rms_mps2", vibration_rms_mps2, "vertical wheel vibration while rolling, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
     v("mount_natural_hz", mount_natural_hz, "natural frequency of the board mount (Hz)", 1.0, 50.0);

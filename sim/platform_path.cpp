@@ -8,7 +8,7 @@
 namespace navbench::sim {
 
 PlatformPath::PlatformPath(const PathSpec& path, double board_lever_m, double vibration_rms_mps2, double tilt_rms_deg,
-                           double yaw_rms_deg, double still_until_s, std::uint64_t seed)
+                           double yaw_rms_deg, double still_until_s, std::uint64_t seed, FloorSurface floor)
     : path_(path),
       heading_(path),
       wander_rng_(seed, "walker.hand_wander"),
@@ -19,7 +19,8 @@ PlatformPath::PlatformPath(const PathSpec& path, double board_lever_m, double vi
       // position RMS of a vibration whose acceleration RMS is given, at the band's centre
       vibration_(vibration_rms_mps2 / std::pow(2.0 * std::numbers::pi * 14.0, 2), 8.0, 20.0, vibration_rng_),
       still_until_s_(still_until_s),
-      board_offset_b_(mount_offset_m() + Vec3(board_lever_m, 0, 0)) {}
+      board_offset_b_(mount_offset_m() + Vec3(board_lever_m, 0, 0)),
+      floor_(floor) {}
 
 PlatformPath::Frame PlatformPath::frame(double t_s) const {
   Frame f;
@@ -41,12 +42,14 @@ CarrierReference PlatformPath::reference(double t_s, const Frame& f, const GaitO
     const Kin along = Kin{s.p_n[i], s.v_n[i], s.a_n[i]} - board[i];
     r.torso[i] = along + g.forward * f.forward[i] + g.lateral * f.lateral[i] + g.up * up[i];
   }
-  r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t_s);
+  // the floor is there from the start: a cart stands on its slope before it moves
+  const FloorSurface::Contact floor = floor_.under(s.p_n, s.v_n, s.a_n, f.yaw);
+  r.torso[2] = r.torso[2] + s.intensity * vibration_.at(t_s) + floor.height_m;
   r.torso[3] = f.yaw;
   const Kin gate = wander_gate(t_s);
   r.mount[0] = gate * yaw_.at(t_s);
-  r.mount[1] = gate * pitch_.at(t_s) + extra_pitch;
-  r.mount[2] = gate * roll_.at(t_s);
+  r.mount[1] = gate * pitch_.at(t_s) + extra_pitch + floor.pitch_rad;
+  r.mount[2] = gate * roll_.at(t_s) + floor.roll_rad;
   // a person turning on the spot steps round: standing only when neither moving nor turning
   r.stationary = s.stationary && f.yaw.v == 0.0;
   r.path_speed_mps = s.v_n.norm();

@@ -1,8 +1,8 @@
 #pragma once
-// The serving trolley: the board fixed flat on a cart pushed along the path. The floor tilts
-// the cart slowly (a smooth indoor floor: a few hundredths of a degree at low frequency), the
-// pushed cart's heading wanders a little, and the wheels shake it while it rolls; the board's
-// mount is stiff (trolley.mount_natural_hz).
+// The serving trolley: the board fixed flat on a cart pushed along the path. The cart rides
+// on a floor that is not level (sim/floor_surface.h) and wobbles a little on it, the pushed
+// cart's heading wanders a little, and the wheels shake it while it rolls; the board's mount
+// is stiff (trolley.mount_natural_hz).
 #include <cstdint>
 
 #include "sim/platform.h"

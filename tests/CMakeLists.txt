@@ -26,7 +26,8 @@ navbench_test(test_sim
   sim/route_test.cpp
   sim/carrier_test.cpp
   sim/mujoco_model_test.cpp
-  sim/gait_test.cpp)
+  sim/gait_test.cpp
+  sim/floor_surface_test.cpp)
 navbench_test(test_sensormodel
   sensormodel/board_model_test.cpp
   sensormodel/gnss_receiver_test.cpp

@@ -185,7 +185,7 @@ TEST(Walker, SameSeedSameTruthOtherSeedOtherGaitSamePath) {
 namespace navbench::sim {
 namespace {
 
-TEST(Trolley, BoardStaysParallelWithinTheFloorTilt) {
+TEST(Trolley, BoardStaysParallelWithinTheFloorsSlope) {
   const bench::Scenario spec = bench::load_scenario("trolley_out_and_back");
   const Truth truth = simulate(spec, 1);
   double worst_tilt = 0, worst_yaw = 0;
@@ -195,11 +195,48 @@ TEST(Trolley, BoardStaysParallelWithinTheFloorTilt) {
     worst_yaw = std::max(worst_yaw, std::abs(std::atan2(x_n.y(), x_n.x())) * kRadToDeg);
   }
   RecordProperty("tilt_max_deg", std::to_string(worst_tilt));
-  // 0.03 deg RMS per axis of floor tilt: well under 0.2 deg; no gait, so no hand tilt
-  EXPECT_LT(worst_tilt, 0.2);
-  EXPECT_GT(worst_tilt, 0.005);
+  // a floor of 2 mrad RMS slope (0.11 deg) and 0.03 deg of wobble: under 0.6 deg; no gait,
+  // so no hand tilt
+  EXPECT_LT(worst_tilt, 0.6);
+  EXPECT_GT(worst_tilt, 0.05);
   EXPECT_LT(worst_yaw, 0.3);
-  EXPECT_NEAR((interpolate_truth(truth, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).norm(), 0.0, 0.01);
+  EXPECT_NEAR((interpolate_truth(truth, from_seconds(16.0)).p_n - Vec3(10, 0, 0)).head<2>().norm(), 0.0, 0.01);
+}
+
+// The cart rides on its floor: where the floor rises the board's nose rises with its path,
+// so that over each second the board's x axis and its velocity climb at the same angle
+// (the wheels' shaking and the board's wobble on its mount average out); and the floor's
+// height stays within the tolerance a finished floor is built to.
+TEST(Trolley, RidesOnItsFloor) {
+  const bench::Scenario spec = bench::load_scenario("trolley_rectangle");
+  const Truth truth = simulate(spec, 2);
+  std::vector<double> climb, nose;
+  double sum_climb = 0, sum_nose = 0, worst_height = 0;
+  int n = 0;
+  for (const auto& s : truth.samples) {
+    worst_height = std::max(worst_height, std::abs(s.p_n.z()));
+    if (s.v_n.head<2>().norm() < 0.7) continue;
+    sum_climb += s.v_n.z() / s.v_n.head<2>().norm();
+    sum_nose += (s.q_nb * Vec3::UnitX()).z();
+    if (++n == 500) {  // 1 s at the 2 ms physics step
+      climb.push_back(sum_climb / n), nose.push_back(sum_nose / n);
+      sum_climb = sum_nose = 0, n = 0;
+    }
+  }
+  ASSERT_GT(climb.size(), 100u);
+  double cc = 0, nn = 0, cn = 0, diff = 0;
+  for (std::size_t i = 0; i < climb.size(); ++i) {
+    cc += climb[i] * climb[i], nn += nose[i] * nose[i], cn += climb[i] * nose[i];
+    diff += (climb[i] - nose[i]) * (climb[i] - nose[i]);
+  }
+  const double rms_climb = std::sqrt(cc / climb.size()), rms_diff = std::sqrt(diff / climb.size());
+  RecordProperty("climb_rms_mrad", std::to_string(rms_climb * 1e3));
+  RecordProperty("nose_minus_climb_rms_mrad", std::to_string(rms_diff * 1e3));
+  EXPECT_GT(rms_climb, 1e-3);  // the floor is not level: 2 mrad RMS
+  EXPECT_LT(rms_climb, 4e-3);
+  EXPECT_GT(cn / std::sqrt(cc * nn), 0.9);  // the nose follows the path
+  EXPECT_LT(rms_diff, 0.5 * rms_climb);
+  EXPECT_LT(worst_height, 0.02);  // DIN 18202 group 3: 15 mm from the mean line over 15 m
 }
 
 }  // namespace
@@ -418,7 +455,7 @@ TEST(Platforms, FullStrapdownOfTheTruthStaysWithin5cmPerMinuteOnEveryHold) {
 TEST(Platforms, TrolleyTurnsWithTheCartRoundTheRoom) {
   const bench::Scenario spec = bench::load_scenario("trolley_rectangle");
   const Truth truth = simulate(spec, 1);
-  EXPECT_LT(max_tilt_deg(truth), 0.3);
+  EXPECT_LT(max_tilt_deg(truth), 0.6);  // the floor's slope (2 mrad RMS) and the cart's wobble on it
   // after the first corner (16 m at 0.8 m/s from 3 s, 3 s standing before it, then round it)
   // the board faces north
   const Vec3 x_n = interpolate_truth(truth, from_seconds(36.0)).q_nb * Vec3::UnitX();

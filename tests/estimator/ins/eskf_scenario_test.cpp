@@ -261,11 +261,22 @@ TEST(EskfScenario, ReportedTiltUncertaintyCoversTheTriadsMisalignment) {
 // smoothed max error's median went from 9.6 to 4.0 m and the causal one's from 44 to 12 m;
 // since the board's mount is a state, with a body that hardly pitches and a stop held 0.6 s
 // (docs/ins.md, "The board's mount"), the medians over seeds 121-125 are 1.05 and 6.7 m.
+// A real floor is not level (sim/floor_surface.h: 2 mrad RMS of slope, what a finished floor
+// is built to) and costs the filter what the level floor gave it (docs/ins.md, "The trolley's
+// floor"): over the same seeds 3.8 and 9.6 m when measured.
 TEST(EskfScenario, TrolleyOnALevelFloorHoldsItsTilt) {
-  const auto m = eskf_medians(bench::load_scenario("trolley_rectangle"), 121, 125, "level",
+  bench::Scenario level = bench::load_scenario("trolley_rectangle");
+  level.trolley.floor_slope_rms_mrad = 0.0;
+  const auto m = eskf_medians(level, 121, 125, "level",
                               {{TrackKind::kSmoothed, "max_error_m"}, {TrackKind::kCausal, "max_error_m"}});
   EXPECT_LT(m[0], 2.0);
   EXPECT_LT(m[1], 12.0);
+  const auto real = eskf_medians(bench::load_scenario("trolley_rectangle"), 121, 125, "real",
+                                 {{TrackKind::kSmoothed, "max_error_m"}, {TrackKind::kCausal, "max_error_m"}});
+  RecordProperty("real_floor_smoothed_m", std::to_string(real[0]));
+  RecordProperty("real_floor_causal_m", std::to_string(real[1]));
+  EXPECT_LT(real[0], 5.5);
+  EXPECT_LT(real[1], 17.0);
 }
 
 // A trolley on a smooth floor (its wheels shaking the board by 0.05 m/s^2 instead of 0.3)

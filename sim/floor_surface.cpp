@@ -1,0 +1,39 @@
+#include "sim/floor_surface.h"
+
+#include <algorithm>
+
+namespace navbench::sim {
+namespace {
+
+// F(x(t)) with its time rates, from F, dF/dx, d2F/dx2 (in a Kin's three fields) at x and the
+// coordinate x with its rates
+Kin along(const Kin& F, const Kin& x) {
+  return {F.p, F.v * x.v, F.a * x.v * x.v + F.v * x.a};
+}
+
+}  // namespace
+
+FloorSurface::FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng) {
+  const auto [lo_m, hi_m] = std::minmax(wavelength_min_m, wavelength_max_m);
+  slope_x_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
+  slope_y_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
+}
+
+FloorSurface::Contact FloorSurface::under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw) const {
+  const Kin x{p_n.x(), v_n.x(), a_n.x()}, y{p_n.y(), v_n.y(), a_n.y()};
+  // Wander::integral holds (h, dh/dx, d2h/dx2), Wander::at (s, ds/dx, d2s/dx2)
+  Contact c;
+  c.height_m = along(slope_x_.integral(x.p), x) + along(slope_y_.integral(y.p), y);
+  const Kin sx = along(slope_x_.at(x.p), x), sy = along(slope_y_.at(y.p), y);
+  Kin sine, cosine;
+  sin_cos_kin(yaw, sine, cosine);
+  // the slope along the heading (forward = (cos, sin)) and to its left (lateral = (-sin, cos))
+  const Kin forward_slope = sx * cosine + sy * sine;
+  const Kin left_slope = sy * cosine - sx * sine;
+  // the nose rises with the forward slope: a rotation about y that turns x towards +z is negative
+  c.pitch_rad = forward_slope * -1.0;
+  c.roll_rad = left_slope;
+  return c;
+}
+
+}  // namespace navbench::sim

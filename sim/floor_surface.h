@@ -1,0 +1,37 @@
+#pragma once
+// A floor that is not quite level, for a carrier on wheels: its height is a smooth random
+// surface h(x, y) = X(x) + Y(y), each part the integral of a slope made of three sinusoids in
+// distance (sim/wander.h), so that a cart standing or rolling on it pitches and rolls with
+// the local slope and rises and falls with the height, and comes back to the same floor where
+// it passes again. Indoor floors are built to tolerances, not level: DIN 18202, table 3,
+// group 3 (finished floors) allows 4 mm under a 1 m straightedge and 10 mm under a 4 m one
+// (docs/realism.md, "The trolley's floor").
+#include "common/frames.h"
+#include "common/random_stream.h"
+#include "sim/kinematics.h"
+#include "sim/wander.h"
+
+namespace navbench::sim {
+
+class FloorSurface {
+ public:
+  FloorSurface() = default;  // level everywhere
+  // slope_rms_rad: RMS of the slope along any horizontal axis (rad); its undulations'
+  // wavelengths are drawn in [wavelength_min_m, wavelength_max_m] (m).
+  FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng);
+
+  // What a carrier standing at p_n (ENU, m; with its velocity v_n and acceleration a_n) and
+  // heading yaw (rad, ENU, from east) gets from the floor: its height (m) and the carrier's
+  // pitch and roll on it (rad; small angles: the slopes themselves), each with its rates.
+  // Pitch is positive nose down and roll positive left side up, the board's mount hinges'
+  // senses (a rotation about the carrier's y, then x).
+  struct Contact {
+    Kin height_m, pitch_rad, roll_rad;
+  };
+  Contact under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw) const;
+
+ private:
+  Wander slope_x_, slope_y_;  // dh/dx as a function of x, dh/dy of y (rad; "frequency" in cycles per metre)
+};
+
+}  // namespace navbench::sim
