@@ -19,6 +19,7 @@ path:
     - {to: [10, 0, 0], depart_s: 1.0, arrive_s: 16.0}
     - {to: [0, 0, 0], depart_s: 18.0, arrive_s: 37.0}   # pushed back without turning
 trolley:
+  floor_slope_rms_mrad: 2.0     # a finished floor, not level: DIN 18202 group 3 allows 4 mm under a 1 m straightedge (docs/realism.md)
   floor_tilt_deg: 0.03
   heading_wander_deg: 0.05
   vibration_rms_mps2: 0.3
@@ -43,7 +44,8 @@ v0_mps: [0, 0, 0]
 expect:
   # issue 15: indoors (the room's own field turns the start's heading) and the board complete
   # (misalignment, in-run drift): the median over seeds 1-10 went from 0.13 to 0.58 m, that of
-  # seeds 1-2 (the gate's own tests) is 1.01 m
+  # seeds 1-2 (the gate's own tests) is 1.01 m; on a real floor (sim/floor_surface.h, 2026-12-25)
+  # the median over seeds 1-10 is 0.81 m
   thesis-parallel-double: {max_error_m: 1.5, final_error_m: 0.1}
 # indoors: the building's steel perturbs the Earth field (sensormodel/magnetic_environment.h)
 magnetic:

@@ -19,6 +19,7 @@ path:
 walker:
   still_until_s: 2.0
 trolley:
+  floor_slope_rms_mrad: 2.0     # a finished floor, not level: DIN 18202 group 3 allows 4 mm under a 1 m straightedge (docs/realism.md)
   floor_tilt_deg: 0.03
   heading_wander_deg: 0.05
   vibration_rms_mps2: 0.3

@@ -13,14 +13,20 @@ Kin along(const Kin& F, const Kin& x) {
 
 }  // namespace
 
-FloorSurface::FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng) {
+FloorSurface::FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng,
+                           const Vec3& origin_n, double yaw_rad)
+    : origin_n_(origin_n), yaw_rad_(yaw_rad) {
   const auto [lo_m, hi_m] = std::minmax(wavelength_min_m, wavelength_max_m);
   slope_x_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
   slope_y_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
 }
 
-FloorSurface::Contact FloorSurface::under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw) const {
-  const Kin x{p_n.x(), v_n.x(), a_n.x()}, y{p_n.y(), v_n.y(), a_n.y()};
+FloorSurface::Contact FloorSurface::under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw_n) const {
+  // into the floor's own axes
+  const Eigen::Matrix3d R_fn = Eigen::AngleAxisd(-yaw_rad_, Vec3::UnitZ()).toRotationMatrix();
+  const Vec3 p = R_fn * (p_n - origin_n_), v = R_fn * v_n, a = R_fn * a_n;
+  const Kin yaw = yaw_n - Kin{yaw_rad_, 0.0, 0.0};
+  const Kin x{p.x(), v.x(), a.x()}, y{p.y(), v.y(), a.y()};
   // Wander::integral holds (h, dh/dx, d2h/dx2), Wander::at (s, ds/dx, d2s/dx2)
   Contact c;
   c.height_m = along(slope_x_.integral(x.p), x) + along(slope_y_.integral(y.p), y);

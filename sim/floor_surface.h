@@ -17,8 +17,11 @@ class FloorSurface {
  public:
   FloorSurface() = default;  // level everywhere
   // slope_rms_rad: RMS of the slope along any horizontal axis (rad); its undulations'
-  // wavelengths are drawn in [wavelength_min_m, wavelength_max_m] (m).
-  FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng);
+  // wavelengths are drawn in [wavelength_min_m, wavelength_max_m] (m). The surface's axes are
+  // the path's: from origin_n (ENU, m) along the heading yaw_rad (from east), so that a
+  // scenario turned about its start (bench/scenario_transform.h) rides the same floor.
+  FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng,
+               const Vec3& origin_n = Vec3::Zero(), double yaw_rad = 0.0);
 
   // What a carrier standing at p_n (ENU, m; with its velocity v_n and acceleration a_n) and
   // heading yaw (rad, ENU, from east) gets from the floor: its height (m) and the carrier's
@@ -32,6 +35,8 @@ class FloorSurface {
 
  private:
   Wander slope_x_, slope_y_;  // dh/dx as a function of x, dh/dy of y (rad; "frequency" in cycles per metre)
+  Vec3 origin_n_ = Vec3::Zero();
+  double yaw_rad_ = 0.0;
 };
 
 }  // namespace navbench::sim

@@ -3,6 +3,7 @@
 #include <cmath>
 #include <numbers>
 
+#include <Eigen/Geometry>
 #include <gtest/gtest.h>
 
 namespace navbench::sim {
@@ -61,6 +62,24 @@ TEST(FloorSurface, TheCartClimbsAtItsPitchAndTheSlopeHasItsRms) {
   const double rms = std::sqrt(sum_sq / n);
   EXPECT_GT(rms, 1e-3);  // three sinusoids an axis: the sample RMS of one draw, near 2 mrad
   EXPECT_LT(rms, 3e-3);
+}
+
+// The floor is laid in the path's axes: the same drive turned about the path's start meets the
+// same floor (a scenario turned by --turn-deg scores on the same ground).
+TEST(FloorSurface, TurnsWithThePath) {
+  RandomStream a_rng(11, "test.floor"), b_rng(11, "test.floor");
+  const Vec3 start(5.0, -2.0, 0.0);
+  const double turn = 0.7;
+  const FloorSurface plain(2e-3, 1.5, 8.0, a_rng, start, 0.0), turned(2e-3, 1.5, 8.0, b_rng, start, turn);
+  const Eigen::Matrix3d R = Eigen::AngleAxisd(turn, Vec3::UnitZ()).toRotationMatrix();
+  for (double t = 0.0; t < 30.0; t += 2.3) {
+    const Drive d = drive(t);
+    const auto c = plain.under(start + d.p, d.v, d.a, d.yaw);
+    const auto k = turned.under(start + R * d.p, R * d.v, R * d.a, d.yaw + Kin{turn, 0.0, 0.0});
+    EXPECT_NEAR(c.height_m.p, k.height_m.p, 1e-12) << t;
+    EXPECT_NEAR(c.pitch_rad.v, k.pitch_rad.v, 1e-12) << t;
+    EXPECT_NEAR(c.roll_rad.a, k.roll_rad.a, 1e-12) << t;
+  }
 }
 
 TEST(FloorSurface, ALevelFloorIsLevel) {
