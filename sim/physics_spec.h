@@ -132,11 +132,19 @@ struct WalkerSpec {
 struct CarSpec {
   double body_tilt_deg_per_g = 4.0;   // roll per g lateral, pitch per g longitudinal (deg/g)
   double road_tilt_deg = 0.3;         // slow pitch/roll of the road surface, RMS per axis (deg)
+  // hills: the road's grade, RMS along any horizontal axis, over undulations of these
+  // wavelengths (sim/floor_surface.h; the car rises and pitches with it). 0: a level road
+  double road_slope_rms_mrad = 0.0;       // (mrad; 10 is a 1 % grade)
+  double road_wavelength_min_m = 200.0;   // (m)
+  double road_wavelength_max_m = 1000.0;  // (m)
   double vibration_rms_mps2 = 0.8;    // vertical road vibration while moving, 8-20 Hz (m/s^2 RMS)
   double mount_natural_hz = 15.0;     // natural frequency of the holder (Hz)
   template <class V> void visit(V& v) {
     v("body_tilt_deg_per_g", body_tilt_deg_per_g, "body roll/pitch per g of lateral/longitudinal acceleration (deg/g)", 0.0, 20.0);
     v("road_tilt_deg", road_tilt_deg, "slow roll/pitch of the road, RMS per axis (deg)", 0.0, 10.0);
+    v("road_slope_rms_mrad", road_slope_rms_mrad, "the road's grade, RMS along any horizontal axis (mrad); 0: level", 0.0, 200.0);
+    v("road_wavelength_min_m", road_wavelength_min_m, "shortest undulation of the road's grade (m)", 1.0, 1e5);
+    v("road_wavelength_max_m", road_wavelength_max_m, "longest undulation of the road's grade (m)", 1.0, 1e5);
     v("vibration_rms_mps2", vibration_rms_mps2, "vertical road vibration while moving, 8-20 Hz (m/s^2 RMS)", 0.0, 20.0);
     v("mount_natural_hz", mount_natural_hz, "natural frequency of the holder (Hz)", 1.0, 100.0);
   }

@@ -423,6 +423,36 @@ TEST(Platforms, CarRollsInTheCornersAndStaysConsistent) {
   EXPECT_NEAR(max_tilt_deg(truth, 40.0), 4.0 * 3.75 / 9.807, 0.4);
 }
 
+// A car on a hilly road (car.road_slope_rms_mrad): it climbs at its nose's pitch over each
+// second, the body's squat and dive aside, and its truth still integrates back to itself.
+TEST(Platforms, CarClimbsItsHillsAndStaysConsistent) {
+  bench::Scenario spec = bench::load_scenario("car_tunnel");
+  spec.duration_s = 50.0;  // the first straight
+  spec.car.road_slope_rms_mrad = 20.0;
+  spec.car.road_tilt_deg = 0.0;  // the road's wobble of the body, which its path does not follow
+  const Truth truth = simulate(spec, 1);
+  EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
+  double lowest = 0, highest = 0, sum_climb = 0, sum_nose = 0, cc = 0, nn = 0, cn = 0, dd = 0;
+  int n = 0, windows = 0;
+  for (const auto& s : truth.samples) {
+    lowest = std::min(lowest, s.p_n.z()), highest = std::max(highest, s.p_n.z());
+    if (s.v_n.head<2>().norm() < 14.0) continue;  // cruising: no squat or dive
+    sum_climb += s.v_n.z() / s.v_n.head<2>().norm();
+    sum_nose += (s.q_nb * Vec3::UnitX()).z();
+    if (++n == 500) {  // 1 s at the 2 ms physics step
+      const double c = sum_climb / n, x = sum_nose / n;
+      cc += c * c, nn += x * x, cn += c * x, dd += (c - x) * (c - x), ++windows;
+      sum_climb = sum_nose = 0, n = 0;
+    }
+  }
+  ASSERT_GT(windows, 20);
+  RecordProperty("climb_rms_mrad", std::to_string(std::sqrt(cc / windows) * 1e3));
+  EXPECT_GT(std::sqrt(cc / windows), 5e-3);  // a grade of percents on the way
+  EXPECT_GT(cn / std::sqrt(cc * nn), 0.9);   // the nose follows it
+  EXPECT_LT(std::sqrt(dd / cc), 0.3);
+  EXPECT_GT(highest - lowest, 1.0);  // hills, not ripples
+}
+
 // Issue 3: over 60 s of every new platform, hold and route the dense truth's angular rate
 // integrates back to its attitude within 0.1 deg.
 TEST(Platforms, AngularRateIntegratesToTheAttitudeOnEveryPlatform) {
