@@ -4,20 +4,12 @@
 #include "common/frames.h"
 
 namespace navbench::sim {
-namespace {
-
-FloorSurface road_of(const CarSpec& c, const PathSpec& path, std::uint64_t seed) {
-  if (c.road_slope_rms_mrad <= 0.0) return {};
-  RandomStream rng(seed, "car.road");
-  return FloorSurface(c.road_slope_rms_mrad * 1e-3, c.road_wavelength_min_m, c.road_wavelength_max_m, rng, path.start,
-                      path.yaw_deg * kRadPerDeg);
-}
-
-}  // namespace
 
 Car::Car(const PhysicsSpec& spec, std::uint64_t seed)
     : carrier_(spec.path, spec.walker.board_lever_m, spec.car.vibration_rms_mps2, spec.car.road_tilt_deg, 0.0,
-               spec.walker.still_until_s, seed, road_of(spec.car, spec.path, seed)),
+               spec.walker.still_until_s, seed,
+               ground_under(spec.path, spec.car.road_slope_rms_mrad, spec.car.road_wavelength_min_m, spec.car.road_wavelength_max_m, seed,
+                            "car.road")),
       body_tilt_rad_per_mps2_(spec.car.body_tilt_deg_per_g * kRadPerDeg / kStandardGravity_mps2),
       mount_{spec.car.mount_natural_hz, spec.walker.wrist_damping_ratio, spec.walker.board_mass_kg, spec.walker.board_lever_m} {}
 

@@ -42,4 +42,11 @@ FloorSurface::Contact FloorSurface::under(const Vec3& p_n, const Vec3& v_n, cons
   return c;
 }
 
+FloorSurface ground_under(const PathSpec& path, double slope_rms_mrad, double wavelength_min_m, double wavelength_max_m,
+                          std::uint64_t seed, std::string_view stream) {
+  if (slope_rms_mrad <= 0.0) return {};
+  RandomStream rng(seed, stream);
+  return FloorSurface(slope_rms_mrad * 1e-3, wavelength_min_m, wavelength_max_m, rng, path.start, path.yaw_deg * kRadPerDeg);
+}
+
 }  // namespace navbench::sim

@@ -6,9 +6,13 @@
 // it passes again. Indoor floors are built to tolerances, not level: DIN 18202, table 3,
 // group 3 (finished floors) allows 4 mm under a 1 m straightedge and 10 mm under a 4 m one
 // (docs/realism.md, "The trolley's floor").
+#include <cstdint>
+#include <string_view>
+
 #include "common/frames.h"
 #include "common/random_stream.h"
 #include "sim/kinematics.h"
+#include "sim/physics_spec.h"
 #include "sim/wander.h"
 
 namespace navbench::sim {
@@ -38,5 +42,11 @@ class FloorSurface {
   Vec3 origin_n_ = Vec3::Zero();
   double yaw_rad_ = 0.0;
 };
+
+// The ground a platform's path is laid on: slope_rms_mrad (mrad; 0 or less: level) over
+// undulations of wavelength_min_m to wavelength_max_m (m), drawn from the stream `stream` of
+// the scenario's seed, in the path's axes.
+FloorSurface ground_under(const PathSpec& path, double slope_rms_mrad, double wavelength_min_m, double wavelength_max_m,
+                          std::uint64_t seed, std::string_view stream);
 
 }  // namespace navbench::sim
