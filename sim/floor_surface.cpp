@@ -15,16 +15,18 @@ Kin along(const Kin& F, const Kin& x) {
 
 FloorSurface::FloorSurface(double slope_rms_rad, double wavelength_min_m, double wavelength_max_m, RandomStream& rng,
                            const Vec3& origin_n, double yaw_rad)
-    : origin_n_(origin_n), yaw_rad_(yaw_rad) {
+    : level_(slope_rms_rad == 0.0), origin_n_(origin_n), yaw_rad_(yaw_rad),
+      R_fn_(Eigen::AngleAxisd(-yaw_rad, Vec3::UnitZ()).toRotationMatrix()) {
   const auto [lo_m, hi_m] = std::minmax(wavelength_min_m, wavelength_max_m);
   slope_x_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
   slope_y_ = Wander(slope_rms_rad, 1.0 / hi_m, 1.0 / lo_m, rng);
 }
 
 FloorSurface::Contact FloorSurface::under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw_n) const {
+  // a level floor (every walker's, the shipped car's) costs the physics step nothing
+  if (level_) return {};
   // into the floor's own axes
-  const Eigen::Matrix3d R_fn = Eigen::AngleAxisd(-yaw_rad_, Vec3::UnitZ()).toRotationMatrix();
-  const Vec3 p = R_fn * (p_n - origin_n_), v = R_fn * v_n, a = R_fn * a_n;
+  const Vec3 p = R_fn_ * (p_n - origin_n_), v = R_fn_ * v_n, a = R_fn_ * a_n;
   const Kin yaw = yaw_n - Kin{yaw_rad_, 0.0, 0.0};
   const Kin x{p.x(), v.x(), a.x()}, y{p.y(), v.y(), a.y()};
   // Wander::integral holds (h, dh/dx, d2h/dx2), Wander::at (s, ds/dx, d2s/dx2)

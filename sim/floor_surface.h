@@ -38,9 +38,11 @@ class FloorSurface {
   Contact under(const Vec3& p_n, const Vec3& v_n, const Vec3& a_n, const Kin& yaw) const;
 
  private:
+  bool level_ = true;
   Wander slope_x_, slope_y_;  // dh/dx as a function of x, dh/dy of y (rad; "frequency" in cycles per metre)
   Vec3 origin_n_ = Vec3::Zero();
   double yaw_rad_ = 0.0;
+  Mat3 R_fn_ = Mat3::Identity();  // ENU into the floor's axes
 };
 
 // The ground a platform's path is laid on: slope_rms_mrad (mrad; 0 or less: level) over

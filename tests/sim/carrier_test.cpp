@@ -113,6 +113,37 @@ double rate_integration_error_deg(const Truth& truth) {
   return worst * kRadToDeg;
 }
 
+// How a wheeled carrier climbs against where its board's nose points: 1 s means (500 samples
+// at the 2 ms physics step) of the climb angle v_up / |v_h| and of the board's x axis's up
+// component over the samples faster than min_speed_mps, and the truth's heights (m).
+struct ClimbAndNose {
+  double rms_climb = 0, rms_difference = 0, correlation = 0, max_abs_height_m = 0, height_range_m = 0;
+  std::size_t windows = 0;
+};
+ClimbAndNose climb_and_nose(const Truth& truth, double min_speed_mps) {
+  ClimbAndNose out;
+  double sum_climb = 0, sum_nose = 0, cc = 0, nn = 0, cn = 0, dd = 0, lowest = 0, highest = 0;
+  int n = 0;
+  for (const auto& s : truth.samples) {
+    lowest = std::min(lowest, s.p_n.z()), highest = std::max(highest, s.p_n.z());
+    if (s.v_n.head<2>().norm() < min_speed_mps) continue;
+    sum_climb += s.v_n.z() / s.v_n.head<2>().norm();
+    sum_nose += (s.q_nb * Vec3::UnitX()).z();
+    if (++n == 500) {
+      const double c = sum_climb / n, x = sum_nose / n;
+      cc += c * c, nn += x * x, cn += c * x, dd += (c - x) * (c - x), ++out.windows;
+      sum_climb = sum_nose = 0, n = 0;
+    }
+  }
+  if (out.windows == 0) return out;
+  out.rms_climb = std::sqrt(cc / out.windows);
+  out.rms_difference = std::sqrt(dd / out.windows);
+  out.correlation = cn / std::sqrt(cc * nn);
+  out.max_abs_height_m = std::max(-lowest, highest);
+  out.height_range_m = highest - lowest;
+  return out;
+}
+
 // Physics identity: the truth's specific force, rotated to ENU with the truth attitude and
 // with gravity added back, integrated twice (trapezoid) reproduces the truth position.
 TEST(Walker, SpecificForceIntegratesToThePositionAtTheTruthRate) {
@@ -209,34 +240,15 @@ TEST(Trolley, BoardStaysParallelWithinTheFloorsSlope) {
 // height stays within the tolerance a finished floor is built to.
 TEST(Trolley, RidesOnItsFloor) {
   const bench::Scenario spec = bench::load_scenario("trolley_rectangle");
-  const Truth truth = simulate(spec, 2);
-  std::vector<double> climb, nose;
-  double sum_climb = 0, sum_nose = 0, worst_height = 0;
-  int n = 0;
-  for (const auto& s : truth.samples) {
-    worst_height = std::max(worst_height, std::abs(s.p_n.z()));
-    if (s.v_n.head<2>().norm() < 0.7) continue;
-    sum_climb += s.v_n.z() / s.v_n.head<2>().norm();
-    sum_nose += (s.q_nb * Vec3::UnitX()).z();
-    if (++n == 500) {  // 1 s at the 2 ms physics step
-      climb.push_back(sum_climb / n), nose.push_back(sum_nose / n);
-      sum_climb = sum_nose = 0, n = 0;
-    }
-  }
-  ASSERT_GT(climb.size(), 100u);
-  double cc = 0, nn = 0, cn = 0, diff = 0;
-  for (std::size_t i = 0; i < climb.size(); ++i) {
-    cc += climb[i] * climb[i], nn += nose[i] * nose[i], cn += climb[i] * nose[i];
-    diff += (climb[i] - nose[i]) * (climb[i] - nose[i]);
-  }
-  const double rms_climb = std::sqrt(cc / climb.size()), rms_diff = std::sqrt(diff / climb.size());
-  RecordProperty("climb_rms_mrad", std::to_string(rms_climb * 1e3));
-  RecordProperty("nose_minus_climb_rms_mrad", std::to_string(rms_diff * 1e3));
-  EXPECT_GT(rms_climb, 1e-3);  // the floor is not level: 2 mrad RMS
-  EXPECT_LT(rms_climb, 4e-3);
-  EXPECT_GT(cn / std::sqrt(cc * nn), 0.9);  // the nose follows the path
-  EXPECT_LT(rms_diff, 0.5 * rms_climb);
-  EXPECT_LT(worst_height, 0.02);  // DIN 18202 group 3: 15 mm from the mean line over 15 m
+  const ClimbAndNose c = climb_and_nose(simulate(spec, 2), 0.7);
+  ASSERT_GT(c.windows, 100u);
+  RecordProperty("climb_rms_mrad", std::to_string(c.rms_climb * 1e3));
+  RecordProperty("nose_minus_climb_rms_mrad", std::to_string(c.rms_difference * 1e3));
+  EXPECT_GT(c.rms_climb, 1e-3);  // the floor is not level: 2 mrad RMS
+  EXPECT_LT(c.rms_climb, 4e-3);
+  EXPECT_GT(c.correlation, 0.9);  // the nose follows the path
+  EXPECT_LT(c.rms_difference, 0.5 * c.rms_climb);
+  EXPECT_LT(c.max_abs_height_m, 0.02);  // DIN 18202 group 3: 15 mm from the mean line over 15 m
 }
 
 }  // namespace
@@ -432,25 +444,13 @@ TEST(Platforms, CarClimbsItsHillsAndStaysConsistent) {
   spec.car.road_tilt_deg = 0.0;  // the road's wobble of the body, which its path does not follow
   const Truth truth = simulate(spec, 1);
   EXPECT_LT(double_integration_error_m(decimate(truth, spec.truth_rate())), 0.05);
-  double lowest = 0, highest = 0, sum_climb = 0, sum_nose = 0, cc = 0, nn = 0, cn = 0, dd = 0;
-  int n = 0, windows = 0;
-  for (const auto& s : truth.samples) {
-    lowest = std::min(lowest, s.p_n.z()), highest = std::max(highest, s.p_n.z());
-    if (s.v_n.head<2>().norm() < 14.0) continue;  // cruising: no squat or dive
-    sum_climb += s.v_n.z() / s.v_n.head<2>().norm();
-    sum_nose += (s.q_nb * Vec3::UnitX()).z();
-    if (++n == 500) {  // 1 s at the 2 ms physics step
-      const double c = sum_climb / n, x = sum_nose / n;
-      cc += c * c, nn += x * x, cn += c * x, dd += (c - x) * (c - x), ++windows;
-      sum_climb = sum_nose = 0, n = 0;
-    }
-  }
-  ASSERT_GT(windows, 20);
-  RecordProperty("climb_rms_mrad", std::to_string(std::sqrt(cc / windows) * 1e3));
-  EXPECT_GT(std::sqrt(cc / windows), 5e-3);  // a grade of percents on the way
-  EXPECT_GT(cn / std::sqrt(cc * nn), 0.9);   // the nose follows it
-  EXPECT_LT(std::sqrt(dd / cc), 0.3);
-  EXPECT_GT(highest - lowest, 1.0);  // hills, not ripples
+  const ClimbAndNose c = climb_and_nose(truth, 14.0);  // cruising: no squat or dive
+  ASSERT_GT(c.windows, 20u);
+  RecordProperty("climb_rms_mrad", std::to_string(c.rms_climb * 1e3));
+  EXPECT_GT(c.rms_climb, 5e-3);      // a grade of percents on the way
+  EXPECT_GT(c.correlation, 0.9);     // the nose follows it
+  EXPECT_LT(c.rms_difference / c.rms_climb, 0.3);
+  EXPECT_GT(c.height_range_m, 1.0);  // hills, not ripples
 }
 
 // Issue 3: over 60 s of every new platform, hold and route the dense truth's angular rate
