@@ -105,6 +105,7 @@ struct GateInputs {
   std::vector<bool> labelled;      // the answer key's disturbed samples (the oracle gate's verdicts)
   std::size_t static_samples = 0;
   double dt_s = 0.0;
+  double mag_zero_sigma_uT = 0.0;  // the board's datasheet zero of the magnetometer (uT): the gates' hard-iron prior
 };
 
 GateInputs gate_inputs(const std::filesystem::path& recording, const Truth& truth, const std::vector<DisturbanceLabel>& labels) {
@@ -117,6 +118,7 @@ GateInputs gate_inputs(const std::filesystem::path& recording, const Truth& trut
   const SampleClock clock(session.duration_s, counts.size());
   GateInputs in;
   in.dt_s = clock.dt_s();
+  in.mag_zero_sigma_uT = sheet.mag.zero_sigma_si();
   in.static_samples = estimator::static_start_samples(counts.size(), session.duration_s, kStaticStart_s, "study disturbance");
   const estimator::BoardReadings readings(sheet, estimator::static_gyro_zero(sheet, counts, in.static_samples));
   // the core's north is the field's: WMM's declination at the origin relates it to ENU
@@ -153,6 +155,8 @@ HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, co
   const bool oracle = gate == kOracleGate;
   options.gate = oracle ? "none" : gate;
   options.gate_tests = tests;
+  // the attitude core knows no datasheet: its gate's hard-iron prior is the board's, as the detectors'
+  if (options.gate_tests.hard_iron.prior_sigma_uT <= 0) options.gate_tests.hard_iron.prior_sigma_uT = in.mag_zero_sigma_uT;
   estimator::AttitudeCore core(options, in.dt_s);
   double sum_sq = 0.0, disturbed_sq = 0.0;
   long n = 0, n_disturbed = 0;

@@ -68,6 +68,8 @@ struct TriadDatasheet {
   double to_si(double counts, int axis) const { return to_unit(counts, axis) * si_per_unit; }
   // counts per SI unit (counts per m/s^2, per rad/s, per uT)
   double counts_per_si() const { return counts_per_unit / si_per_unit; }
+  // zero_sigma_counts in SI (m/s^2, rad/s, uT); 0 = not stated
+  double zero_sigma_si() const { return zero_sigma_counts / counts_per_si(); }
   // SI values of three counts relative to `zero` (the nominal zero, or one measured at rest)
   Vec3 to_si(const Vec3& counts, const Vec3& zero) const { return (counts - zero).cwiseProduct(axis_sign) / counts_per_si(); }
   Vec3 to_si(const Vec3& counts) const { return to_si(counts, zero_counts); }

@@ -29,17 +29,18 @@ std::vector<EstimatorInfo> list_estimators() {
           {"dead-reckoning", "the same strapdown INS with no aiding after the static start (the baseline of what aiding buys)"},
           {"pdr", "pedestrian dead reckoning: every detected step a fixed 0.7 m along the board's heading from the orientation filter (a baseline)"},
           {"gyro-mag-consistency", "magnetic-disturbance detector: magnetometer heading gated against the gyro-propagated heading (the seed's proposal, fixed 3 deg gate)"},
-          {"field-norm", "magnetic-disturbance detector: |B| against the start's (or WMM's); the disturbance study's winner (docs/disturbance.md)"},
+          {"field-norm", "magnetic-disturbance detector: |B| against the start's (or WMM's)"},
           {"dip-angle", "magnetic-disturbance detector: angle between gravity and the field against the start's (or WMM's) inclination"},
           {"quasi-static", "magnetic-disturbance detector: spread of the field turned into the gyro's frame over a window (Afzal et al. 2011)"},
-          {"gyro-consistency", "magnetic-disturbance detector: measured field direction against one carried by the gyro, gate widening with rotation"},
+          {"gyro-consistency", "magnetic-disturbance detector: measured field direction against one carried by the gyro, gate widening with rotation; "
+                               "the disturbance study's winner (docs/disturbance.md)"},
           {"combined", "magnetic-disturbance detector: the largest of field-norm, dip-angle and gyro-consistency"}};
 }
 
 std::vector<std::string> default_estimators() {
   return {"thesis-parallel-double", "thesis-parallel-double-gnss", "thesis-parallel-single", "thesis-parallel-single-gnss",
           "thesis-free-double",     "thesis-free-double-gnss",     "thesis-free-single",     "thesis-free-single-gnss",
-          "eskf", "dead-reckoning", "pdr", "gyro-mag-consistency", "field-norm"};
+          "eskf", "dead-reckoning", "pdr", "gyro-mag-consistency", "gyro-consistency"};
 }
 
 std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::Node& options, const std::string& file) {
@@ -80,8 +81,8 @@ std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::N
   }
   if (is_disturbance_test(name)) {
     DisturbanceDetectorOptions opt;
-    // the disturbance study's winner flags at 0.7 of its gate (docs/disturbance.md)
-    if (name == "field-norm") opt.flag_threshold = 0.7;
+    // the disturbance study's winner flags at 1.4 of its gate (docs/disturbance.md)
+    if (name == "gyro-consistency") opt.flag_threshold = 1.4;
     load_options(options, file, name, opt);
     return std::make_unique<DisturbanceDetector>(name, opt);
   }

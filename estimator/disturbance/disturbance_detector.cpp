@@ -42,7 +42,7 @@ Estimate DisturbanceDetector::finish() {
   const SampleClock clock(session_.duration_s, n);
   const std::size_t static_n = static_start_samples(n, session_.duration_s, options_.static_start_s, test_.c_str());
   const BoardReadings readings(sheet_, static_gyro_zero(sheet_, counts_, static_n));
-  DisturbanceMonitor monitor(test_, options_.tests, place_field(session_));
+  DisturbanceMonitor monitor(test_, options_.tests, place_field(session_), sheet_.mag.zero_sigma_si());
   Estimate estimate;
   estimate.detections.reserve(n);
   for (std::size_t k = 0; k < n; ++k) {

@@ -4,8 +4,9 @@
 
 namespace navbench::estimator {
 
-DisturbanceMonitor::DisturbanceMonitor(const std::string& test, const DisturbanceTestOptions& options, const PlaceField& place)
-    : test_(make_disturbance_test(test, options, place)), hard_iron_(options.hard_iron), hold_s_(options.hold_s) {}
+DisturbanceMonitor::DisturbanceMonitor(const std::string& test, const DisturbanceTestOptions& options, const PlaceField& place,
+                                       double mag_zero_sigma_uT)
+    : test_(make_disturbance_test(test, options, place)), hard_iron_(options.hard_iron, mag_zero_sigma_uT), hold_s_(options.hold_s) {}
 
 DisturbanceMonitor::Verdict DisturbanceMonitor::update(const Vec3& omega_b_rads, const Vec3& f_b_mps2, const Vec3& b_b_uT, double dt_s) {
   // the hard iron learns from this sample only when the last verdict trusted the field

@@ -14,7 +14,10 @@ namespace navbench::estimator {
 
 class DisturbanceMonitor {
  public:
-  DisturbanceMonitor(const std::string& test, const DisturbanceTestOptions& options, const PlaceField& place);
+  // mag_zero_sigma_uT: the board's datasheet zero of the magnetometer, 1-sigma (uT; 0: not
+  // stated), the hard-iron estimate's prior unless the options set one
+  DisturbanceMonitor(const std::string& test, const DisturbanceTestOptions& options, const PlaceField& place,
+                     double mag_zero_sigma_uT = 0.0);
   struct Verdict {
     double score = 0.0;               // the test's score, held over options.hold_s (> 1: disturbed)
     Vec3 b_b_uT = Vec3::Zero();       // the field with the hard-iron estimate removed (uT)

@@ -10,8 +10,7 @@ namespace navbench::estimator {
 
 struct FieldNormOptions {
   // |B| this far from the reference scores 1 (uT). It is also the gate below which the
-  // hard-iron estimate learns (disturbance_monitor.h); the detector flags at 0.7 of it
-  // (registry.cpp), the disturbance study's winner (docs/disturbance.md)
+  // hard-iron estimate learns (disturbance_monitor.h)
   double tolerance_uT = 4.2;
   double smoothing_s = 0.1;     // time constant of the first-order low-pass of |B| (s)
   bool reference_wmm = false;   // reference |B| from the magnetic model (true) or from the recording's start (false)

@@ -17,7 +17,9 @@ struct GyroConsistencyOptions {
   double gate_deg = 2.0;          // disagreement that scores 1 without rotation (deg)
   double gyro_scale_sigma = 0.03; // the gyro's relative scale uncertainty: the gate widens by this times the recent rotation (1)
   double follow_s = 2.0;          // time constant with which the reference follows an agreeing measurement (s)
-  double reanchor_after_s = 10.0; // flagged this long: the measured direction becomes the reference (s)
+  // flagged this long, the measured direction becomes the reference (s): a new place. At 10 s
+  // a magnet clipped to the board was taken for one within seconds (docs/disturbance.md)
+  double reanchor_after_s = 30.0;
   template <class V> void visit(V& v) {
     v("gate_deg", gate_deg, "disagreement of measured and gyro-carried field direction that scores 1 without rotation (deg)", 0.01, 90.0);
     v("gyro_scale_sigma", gyro_scale_sigma, "the gyro's relative scale uncertainty that widens the gate with rotation (1)", 0.0, 1.0);

@@ -70,8 +70,8 @@ CarriedCalibration carried_out(const Epoch& last, const std::string& board, int 
 // removed, force, field), as its detector runs it: per sample, whether it says the field is
 // disturbed. Computed before the filter from the log alone, so a resumed segment sees the same.
 std::vector<bool> mag_gate_verdicts(const EskfOptions& o, const std::vector<Vec3>& f, const std::vector<Vec3>& w, const std::vector<Vec3>& b,
-                                    double dt_s, const SessionInfo& session) {
-  DisturbanceMonitor monitor(o.mag_gate, o.mag_gate_tests, place_field(session));
+                                    double dt_s, const SessionInfo& session, const BoardDatasheet& sheet) {
+  DisturbanceMonitor monitor(o.mag_gate, o.mag_gate_tests, place_field(session), sheet.mag.zero_sigma_si());
   std::vector<bool> out(b.size());
   for (std::size_t k = 0; k < b.size(); ++k) out[k] = monitor.update(w[k], f[k], b[k], dt_s).score > 1.0;
   return out;
@@ -168,7 +168,7 @@ Estimate Eskf::finish() {
   if (verdicts_override_ && verdicts_override_->size() != rows.size())
     throw SolveError(fmt::format("eskf: {} magnetometer verdicts for {} board samples", verdicts_override_->size(), rows.size()));
   const std::vector<bool> mag_disturbed = verdicts_override_                         ? *verdicts_override_
-                                          : is_disturbance_test(options_.mag_gate) ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_)
+                                          : is_disturbance_test(options_.mag_gate) ? mag_gate_verdicts(options_, f, w, readings.b_b, dt, session_, sheet_)
                                                                                    : std::vector<bool>{};
   const ClimbProfile no_climbs;
   const FilterInputs inputs{q, still, not_turning, steps, fixes, mag_disturbed, no_climbs};

@@ -77,7 +77,7 @@ Quat start_attitude(const StaticStart& s, const SessionInfo& session) {
 }
 
 double zero_sigma_si(const TriadDatasheet& triad, double fallback) {
-  return triad.zero_sigma_counts > 0 ? triad.zero_sigma_counts / triad.counts_per_si() : fallback;
+  return triad.zero_sigma_counts > 0 ? triad.zero_sigma_si() : fallback;
 }
 
 // How the start heading's error moves with a hard iron h it did not know of: the heading is

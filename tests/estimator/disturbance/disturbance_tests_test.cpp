@@ -122,6 +122,55 @@ TEST(DisturbanceTests, TheHardIronTrackerFindsTheBoardsOffset) {
   EXPECT_NEAR(level.hard_iron_b_uT().z(), 0.0, 0.3);  // about the turning axis nothing is learnt
 }
 
+// The first seconds of a run: a hand swinging to and fro (about the board's x at 1.4 Hz, up to
+// 3 rad/s) in a clean field, read with 1 uT of noise an axis (what the seed's board showed
+// while running: pairs half a second apart disagreed by 1.2-1.5 uT, run_rectangle, seed 1).
+// A few pairs of small net rotation then fix the estimate; with a prior of 10 uT they throw it
+// several uT off (a field-norm test then reads a disturbance that is not there), with the
+// board's own datasheet prior (0.3 uT, thesis2006's magnetometer zero) it stays near the zero.
+TEST(DisturbanceTests, TheHardIronPriorIsTheBoards) {
+  auto worst_estimate = [](const HardIronOptions& options, double datasheet_sigma_uT) {
+    HardIronTracker tracker(options, datasheet_sigma_uT);
+    std::mt19937 rng(7);
+    std::normal_distribution<double> noise(0.0, 1.0);
+    Quat q = Quat::Identity();
+    double worst = 0.0;
+    for (int k = 0; k < 500; ++k) {  // 5 s
+      const double t = k * kDt_s;
+      const Vec3 omega_b(3.0 * std::sin(2 * std::numbers::pi * 1.4 * t), 0.3, 0.0);
+      q = (q * rotation_over_step(omega_b, kDt_s)).normalized();
+      const Vec3 b = q.conjugate() * kEarth_n_uT + Vec3(noise(rng), noise(rng), noise(rng));
+      worst = std::max(worst, tracker.update(omega_b, b, kDt_s, true).norm());
+    }
+    return worst;
+  };
+  const double board_prior = worst_estimate({}, 0.3);
+  HardIronOptions loose;
+  loose.prior_sigma_uT = 10.0;
+  const double loose_prior = worst_estimate(loose, 0.3);
+  std::cout << fmt::format("largest hard iron read into a swing with no offset: datasheet prior {:.2f} uT, 10 uT prior {:.2f} uT\n",
+                           board_prior, loose_prior);
+  EXPECT_LT(board_prior, 0.6);
+  EXPECT_GT(loose_prior, 2.0);
+  // where neither the options nor the datasheet state a prior it is 10 uT
+  EXPECT_DOUBLE_EQ(worst_estimate({}, 0.0), loose_prior);
+}
+
+// A source that stays (a magnet clipped on, a parked car) is flagged for reanchor_after_s
+// (30 s) and then becomes the reference: it is a new place, not a passing source.
+TEST(DisturbanceTests, GyroConsistencyHoldsAStayingSourceUntilItReanchors) {
+  const Stream s = spin(20.0, 45.0, 5.0, Vec3(8.0, 0.0, 8.0));
+  auto test = make_disturbance_test("gyro-consistency", {}, {});
+  double least_held = 1e9, most_after = 0.0;
+  for (std::size_t k = 0; k < s.samples.size(); ++k) {
+    const double score = test->update(s.samples[k]), t = static_cast<double>(k) * kDt_s;
+    if (t > 5.5 && t < 34.0) least_held = std::min(least_held, score);
+    if (t > 37.0) most_after = std::max(most_after, score);
+  }
+  EXPECT_GT(least_held, 1.0);
+  EXPECT_LT(most_after, 1.0);
+}
+
 TEST(DisturbanceTests, TheReferenceFromTheMagneticModelReplacesTheStart) {
   FieldNormOptions options;
   options.reference_wmm = true;
