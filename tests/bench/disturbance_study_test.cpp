@@ -81,8 +81,9 @@ TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
   }
   const auto& winner = study.at("winner");
   for (const char* key : {"detector", "threshold", "f1", "latency_s", "false_alarms_per_min_max"}) EXPECT_TRUE(winner.contains(key)) << key;
-  // the magnet stays on: a test that sees the state (the dip) keeps flagging it, one that sees
-  // changes (the gyro's) re-anchors on the new field after 10 s, so the dip wins here
+  // the magnet stays on for 31 s: a test that sees the state (the dip) keeps flagging it, one
+  // that sees changes (the gyro's) takes the new field for a new place after 30 s and misses
+  // the walk's last second (F1 0.99), so the dip wins here
   EXPECT_EQ(winner.at("detector").get<std::string>(), "dip-angle");
   EXPECT_GT(winner.at("f1").get<double>(), 0.9);
   // gating the attitude core by the dip helps on the magnet walk
