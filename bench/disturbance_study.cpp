@@ -155,9 +155,7 @@ HeadingRmse gated_heading_rmse(const GateInputs& in, const std::string& gate, co
   const bool oracle = gate == kOracleGate;
   options.gate = oracle ? "none" : gate;
   options.gate_tests = tests;
-  // the attitude core knows no datasheet: its gate's hard-iron prior is the board's, as the detectors'
-  if (options.gate_tests.hard_iron.prior_sigma_uT <= 0) options.gate_tests.hard_iron.prior_sigma_uT = in.mag_zero_sigma_uT;
-  estimator::AttitudeCore core(options, in.dt_s);
+  estimator::AttitudeCore core(options, in.dt_s, in.mag_zero_sigma_uT);
   double sum_sq = 0.0, disturbed_sq = 0.0;
   long n = 0, n_disturbed = 0;
   for (std::size_t k = 0; k < in.b_b_uT.size(); ++k) {

@@ -13,7 +13,7 @@ Quat about_up(double angle_rad) { return Quat(Eigen::AngleAxisd(angle_rad, Vec3:
 
 }  // namespace
 
-AttitudeCore::AttitudeCore(const AttitudeCoreOptions& options, double dt_s)
+AttitudeCore::AttitudeCore(const AttitudeCoreOptions& options, double dt_s, double mag_zero_sigma_uT)
     : options_(options),
       rest_(options.rest, dt_s),
       bias_(options.bias, dt_s, options.accel_tau_s),
@@ -21,7 +21,8 @@ AttitudeCore::AttitudeCore(const AttitudeCoreOptions& options, double dt_s)
       accel_lp_(options.accel_tau_s, dt_s),
       k_mag_(first_order_gain(options.mag_tau_s, dt_s)) {
   if (options_.gate == "none") options_.reject_disturbances = false;
-  else if (options_.gate != "builtin") gate_ = std::make_unique<DisturbanceMonitor>(options_.gate, options_.gate_tests, PlaceField{});
+  else if (options_.gate != "builtin")
+    gate_ = std::make_unique<DisturbanceMonitor>(options_.gate, options_.gate_tests, PlaceField{}, mag_zero_sigma_uT);
 }
 
 Quat AttitudeCore::q_nb_6d() const { return (q_level_ * q_strapdown_).normalized(); }

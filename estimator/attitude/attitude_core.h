@@ -69,7 +69,9 @@ struct AttitudeCoreOptions {
 
 class AttitudeCore {
  public:
-  AttitudeCore(const AttitudeCoreOptions& options, double dt_s);
+  // mag_zero_sigma_uT: the board's datasheet zero of the magnetometer (uT; 0: not stated),
+  // the prior of the gate's hard-iron estimate when options.gate names a disturbance test
+  AttitudeCore(const AttitudeCoreOptions& options, double dt_s, double mag_zero_sigma_uT = 0.0);
   // One sample: rate (rad/s), specific force (m/s^2), field (any unit; nullptr: none), and
   // the time since the previous sample (s).
   void update(const Vec3& omega_b_rads, const Vec3& f_b_mps2, const Vec3* b_b, double dt_s);
