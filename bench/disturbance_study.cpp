@@ -20,6 +20,7 @@
 #include "bench/realdata/orientation_metrics.h"
 #include "bench/realdata/real_suite.h"
 #include "bench/scenario.h"
+#include "bench/scenario_transform.h"
 #include "bench/svg_plot.h"
 #include "common/atomic_file.h"
 #include "common/board_datasheet.h"
@@ -241,6 +242,8 @@ std::map<std::string, DetectorSettings> detector_settings(const DisturbanceStudy
 StudyJobResult run_job(const StudyJob& job, const DisturbanceStudyOptions& options, const std::vector<std::string>& detectors,
                   const std::map<std::string, DetectorSettings>& settings, const std::filesystem::path& dir) {
   Scenario scenario = load_scenario(job.scenario);
+  if (options.move_to) scenario = moved(std::move(scenario), options.move_to->first, options.move_to->second);
+  if (options.turn_deg != 0.0) scenario = turned(std::move(scenario), options.turn_deg);
   scenario.board.preset = job.board;
   simulate_to_dir(scenario, job.seed, dir);
   const auto [recording, answer] = simulation_dirs(dir);
@@ -450,6 +453,8 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   study["suite"] = options.suite;
   study["seeds"] = options.seeds;
   if (options.first_seed) study["first_seed"] = options.first_seed;
+  if (options.turn_deg != 0.0) study["turn_deg"] = options.turn_deg;  // only when set: untransformed studies' files stay as they were
+  if (options.move_to) study["move_to"] = {options.move_to->first, options.move_to->second};
   study["boards"] = options.boards;
   study["major_deg"] = options.major_deg;
   study["disturbed_walks"] = disturbed;

@@ -8,7 +8,9 @@
 // controls, on which every flag is a false alarm. The study reads the answer key: it is a
 // study of the methods, and the detectors themselves see only the recording.
 #include <filesystem>
+#include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <nlohmann/json.hpp>
@@ -22,6 +24,8 @@ struct DisturbanceStudyOptions {
   std::vector<std::string> boards = {"thesis2006", "modern-mems"};
   std::vector<std::string> detectors;                       // empty: the five tests and the seed's gyro-mag-consistency
   std::vector<double> thresholds = {0.25, 0.35, 0.5, 0.7, 1.0, 1.4, 2.0, 2.8, 4.0};  // multiples of each test's own gate
+  double turn_deg = 0.0;                                    // every scenario turned by this about its start (deg, counter-clockwise; bench/scenario_transform.h)
+  std::optional<std::pair<double, double>> move_to;         // every scenario's origin moved to (lat, lon) (deg)
   double major_deg = 5.0;                                   // events above this heading effect are the ones scored (deg)
   double max_false_alarms_per_min = 1.0;                    // the winner's limit on every control walk (1/min)
   std::filesystem::path options_file;                       // YAML: detector name -> its options (estimator/disturbance/disturbance_detector.h); the gates use the same

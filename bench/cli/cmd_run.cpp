@@ -40,22 +40,6 @@ std::pair<int, int> parse_shard(const std::string& text) {
   throw CLI::ValidationError("--shard", "expected K/N with 1 <= K <= N, got '" + text + "'");
 }
 
-// "LAT,LON" in degrees, both numbers parsed whole and in range.
-std::pair<double, double> parse_lat_lon(const std::string& text) {
-  const auto comma = text.find(',');
-  try {
-    if (comma != std::string::npos) {
-      std::size_t used_lat = 0, used_lon = 0;
-      const std::string lat_text = text.substr(0, comma), lon_text = text.substr(comma + 1);
-      const double lat = std::stod(lat_text, &used_lat), lon = std::stod(lon_text, &used_lon);
-      if (used_lat == lat_text.size() && used_lon == lon_text.size() && std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0)
-        return {lat, lon};
-    }
-  } catch (const std::exception&) {
-  }
-  throw CLI::ValidationError("--move-to", "expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), got '" + text + "'");
-}
-
 std::filesystem::path default_real_data() { return project_root().parent_path() / "shared" / "data"; }
 
 template <class Options>
@@ -90,6 +74,8 @@ nlohmann::ordered_json run_disturbance_study_into(const bench::RunMarker& run, c
   o.suite = run.disturbance_study;
   o.seeds = run.plan.seeds;
   o.first_seed = run.plan.first_seed;
+  o.turn_deg = run.plan.turn_deg;
+  o.move_to = run.plan.move_to;
   o.real_data = run.real_data;
   o.out = so.out / kStudyFolder;
   o.threads = so.threads;

@@ -66,6 +66,7 @@ void add_disturbance_study(CLI::App& study_command, Action& action) {
   auto detectors = std::make_shared<std::string>();
   auto out = std::make_shared<std::string>("study-disturbance");
   auto options_file = std::make_shared<std::string>();
+  auto move_to = std::make_shared<std::string>();
   CLI::App* sub = study_command.add_subcommand("disturbance", "Magnetic-disturbance detectors: threshold sweep, winner, what gating buys (issue 17)");
   sub->add_option("--suite", opt->suite, "suite of walks with and without magnetic sources (scenarios/suites/NAME.yaml or a file)");
   sub->add_option("--seeds", opt->seeds, "seeds per scenario and board")->check(CLI::Range(1, 1000));
@@ -77,11 +78,15 @@ void add_disturbance_study(CLI::App& study_command, Action& action) {
   sub->add_option("--major-deg", opt->major_deg, "events above this heading effect are scored (deg)")->check(non_negative_number());
   sub->add_option("--threads", opt->threads, "worker threads (0: all cores)")->check(CLI::Range(0, 1024));
   sub->add_option("--options", *options_file, "YAML file: detector name -> its options (the gates use the same)")->check(CLI::ExistingFile);
+  sub->add_option("--turn-deg", opt->turn_deg, "turn every scenario by this much about its start (deg, counter-clockwise)")
+      ->check(CLI::Range(-360.0, 360.0));
+  sub->add_option("--move-to", *move_to, "move every scenario's origin to LAT,LON (deg), e.g. 60.17,24.94");
   sub->add_option("--real-data", opt->real_data, "folder holding broad/ (../shared/data): its disturbed trials too");
   sub->add_option("--out", *out, "output directory (study.json, study.svg)");
   sub->add_flag("--keep-recordings", opt->keep_recordings, "keep the simulated recordings under OUT/runs");
   sub->add_flag("--quiet", opt->quiet, "no progress bar");
-  sub->callback([opt, boards, detectors, out, options_file, &action] {
+  sub->callback([opt, boards, detectors, out, options_file, move_to, &action] {
+    if (!move_to->empty()) opt->move_to = parse_lat_lon(*move_to);  // a bad place is refused before anything runs
     action = [opt, boards, detectors, out, options_file] {
       opt->options_file = *options_file;
       opt->boards = split_list(*boards);

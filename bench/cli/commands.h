@@ -2,6 +2,9 @@
 // The navbench subcommands. Each add_* registers one subcommand; when it is the one given,
 // its callback stores the work to do in `action` (run after parsing succeeded).
 #include <functional>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <CLI/CLI.hpp>
 
@@ -31,6 +34,9 @@ void add_realism(CLI::App& app, Action& action);
 // "X,Y,Z" -> vector; throws CLI::ValidationError naming the option.
 Vec3 parse_vec3(const std::string& text, const std::string& option);
 std::vector<std::string> split_list(const std::string& text);
+// "LAT,LON" in degrees, both numbers parsed whole and in range; throws CLI::ValidationError
+// naming --move-to.
+std::pair<double, double> parse_lat_lon(const std::string& text);
 
 // A seed is a whole number 0 .. 2^64 - 1 written in digits: "-1" (which an unsigned parse
 // wraps to 2^64 - 1) and "3x" are refused with the option's name.

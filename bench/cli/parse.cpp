@@ -10,6 +10,23 @@
 
 namespace navbench::cli {
 
+// "LAT,LON" in degrees, both numbers parsed whole and in range.
+std::pair<double, double> parse_lat_lon(const std::string& text) {
+  const auto comma = text.find(',');
+  try {
+    if (comma != std::string::npos) {
+      std::size_t used_lat = 0, used_lon = 0;
+      const std::string lat_text = text.substr(0, comma), lon_text = text.substr(comma + 1);
+      const double lat = std::stod(lat_text, &used_lat), lon = std::stod(lon_text, &used_lon);
+      if (used_lat == lat_text.size() && used_lon == lon_text.size() && std::abs(lat) <= 90.0 && std::abs(lon) <= 180.0)
+        return {lat, lon};
+    }
+  } catch (const std::exception&) {
+  }
+  throw CLI::ValidationError("--move-to", "expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), got '" + text + "'");
+}
+
+
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;

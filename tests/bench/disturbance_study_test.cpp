@@ -124,6 +124,29 @@ TEST(DisturbanceStudy, FirstSeedRunsEveryScenarioFromThatSeed) {
   EXPECT_EQ(seeds, (std::multiset<std::uint64_t>{101, 101, 102, 102}));
 }
 
+// --turn-deg / --move-to: the study of the same walks turned and carried elsewhere (the
+// bench's metamorphic checks, bench/scenario_transform.h), and the study says so. The magnet
+// clipped to the board is found at Helsinki (dip 74 deg) as at Zurich (63 deg): the gyro test's
+// gate is in degrees of heading.
+TEST(DisturbanceStudy, TurnedAndMovedStudiesSaySo) {
+  const auto out = testing::fresh_dir("disturbance_study_moved");
+  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
+  options.boards = {"thesis2006"};
+  options.detectors = {"gyro-consistency"};
+  options.thresholds = {1.0};
+  options.turn_deg = 90.0;
+  options.move_to = std::pair{60.17, 24.94};
+  const auto study = run_disturbance_study(options);
+  EXPECT_EQ(study.at("turn_deg").get<double>(), 90.0);
+  EXPECT_EQ(study.at("move_to"), nlohmann::json({60.17, 24.94}));
+  const auto& row = study.at("detectors").at(0).at("thresholds").at(0).at("boards").at("thesis2006");
+  EXPECT_EQ(row.at("event_detection_rate").get<double>(), 1.0);
+  EXPECT_GT(row.at("recall").get<double>(), 0.8);
+  // a place off the Earth is refused before anything runs
+  EXPECT_NE(testing::run_navbench("study disturbance --move-to 95,0 --out " + (out / "refused").string()).exit_code, 0);
+  EXPECT_FALSE(std::filesystem::exists(out / "refused"));
+}
+
 TEST(DisturbanceStudy, ASuiteWithoutControlsIsRefused) {
   const auto out = testing::fresh_dir("disturbance_study_refused");
   EXPECT_THROW(run_disturbance_study(small_study(out, "disturbance/magnet_attached")), std::exception);
