@@ -39,7 +39,7 @@ std::unique_ptr<DisturbanceTest> make_disturbance_test(const std::string& name, 
   if (name == "field-norm") return std::make_unique<FieldNormTest>(options.field_norm, place);
   if (name == "dip-angle") return std::make_unique<DipAngleTest>(options.dip_angle, place);
   if (name == "quasi-static") return std::make_unique<QuasiStaticTest>(options.quasi_static);
-  if (name == "gyro-consistency") return std::make_unique<GyroConsistencyTest>(options.gyro_consistency);
+  if (name == "gyro-consistency") return std::make_unique<GyroConsistencyTest>(options.gyro_consistency, place);
   if (name == "combined") {
     if (options.combined.empty()) throw InputError("combined disturbance test: the list of tests it joins is empty");
     std::vector<std::unique_ptr<DisturbanceTest>> tests;

@@ -7,24 +7,53 @@
 
 namespace navbench::estimator {
 
+GyroConsistencyTest::GyroConsistencyTest(const GyroConsistencyOptions& options, const PlaceField& place)
+    : options_(options), place_dip_deg_(place.dip_deg) {}
+
+double GyroConsistencyTest::cos_dip(const MagSample& s) {
+  // near the magnetic poles the compass says nothing: the gate stops shrinking at a tenth
+  constexpr double kLeast = 0.1;
+  if (place_dip_deg_) return std::max(kLeast, std::cos(*place_dip_deg_ * kRadPerDeg));
+  if (start_s_ < options_.dip_from_start_s) {
+    start_sum_f_ += s.f_b_mps2 * s.dt_s;
+    start_sum_b_uT_ += (s.b_b_uT + s.hard_iron_b_uT) * s.dt_s;
+    start_s_ += s.dt_s;
+  }
+  // the start's field with today's hard-iron estimate removed; at rest the specific force is up
+  const Vec3 field = start_sum_b_uT_ - start_s_ * s.hard_iron_b_uT;
+  if (start_sum_f_.squaredNorm() == 0 || field.squaredNorm() == 0) return 1.0;
+  const double sin_dip = std::clamp(-field.normalized().dot(start_sum_f_.normalized()), -1.0, 1.0);
+  return std::max(kLeast, std::sqrt(1.0 - sin_dip * sin_dip));
+}
+
 double GyroConsistencyTest::update(const MagSample& s) {
   if (s.b_b_uT.squaredNorm() == 0) return 0.0;
+  const double cos_dip_now = cos_dip(s);
   const Vec3 measured = s.b_b_uT.normalized();
   if (reference_b_.squaredNorm() == 0) {
     reference_b_ = measured;
+    last_hard_iron_b_uT_ = s.hard_iron_b_uT;
     return 0.0;
   }
   // a world-fixed direction seen from a board that turned by q: q^-1 applied to it
-  reference_b_ = (rotation_over_step(s.omega_b_rads, s.dt_s).conjugate() * reference_b_).normalized();
+  const Mat3 turn = rotation_over_step(s.omega_b_rads, s.dt_s).conjugate().toRotationMatrix();
+  reference_b_ = (turn * reference_b_).normalized();
+  carried_ = turn * carried_;
+  // the hard-iron estimate moved: the reference's measurement is corrected as the field's is
+  const Vec3 estimate_change_uT = s.hard_iron_b_uT - last_hard_iron_b_uT_;
+  reference_b_ = (reference_b_ * s.b_b_uT.norm() - carried_ * estimate_change_uT).normalized();
+  last_hard_iron_b_uT_ = s.hard_iron_b_uT;
   const double k = std::min(1.0, s.dt_s / options_.follow_s);
   recent_rotation_rad_ = (1.0 - k) * recent_rotation_rad_ + s.omega_b_rads.norm() * s.dt_s;
-  const double gate_rad = options_.gate_deg * kRadPerDeg + options_.gyro_scale_sigma * recent_rotation_rad_;
+  const double gate_rad = options_.gate_heading_deg * kRadPerDeg * cos_dip_now + options_.gyro_scale_sigma * recent_rotation_rad_;
   const double score = angle_between(measured, reference_b_) / gate_rad;
   if (score <= 1.0) {
     flagged_s_ = 0.0;
     reference_b_ = (reference_b_ + k * (measured - reference_b_)).normalized();
+    carried_ += k * (Mat3::Identity() - carried_);
   } else if ((flagged_s_ += s.dt_s) > options_.reanchor_after_s) {
     reference_b_ = measured;
+    carried_ = Mat3::Identity();
     flagged_s_ = 0.0;
   }
   return score;

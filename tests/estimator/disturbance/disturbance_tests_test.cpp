@@ -3,6 +3,7 @@
 // and without a step in the field. Every test must stay under its gate on the undisturbed spin
 // (the gyro confirms every change of the field's direction; norm and dip do not change) and
 // go over it within 0.5 s of the step.
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 #include <random>
@@ -169,6 +170,48 @@ TEST(DisturbanceTests, GyroConsistencyHoldsAStayingSourceUntilItReanchors) {
   }
   EXPECT_GT(least_held, 1.0);
   EXPECT_LT(most_after, 1.0);
+}
+
+// The gyro test's gate is in compass heading (the answer key's unit): a source that turns the
+// compass by 6 deg scores 6 / 4.5 at any dip, whether the dip is the place's (the magnetic
+// model's) or measured from the start. A fixed 3-D gate would score it by cos(dip): 1.8 times
+// lower at 74 deg (Helsinki) than at 50.
+TEST(DisturbanceTests, GyroConsistencyGatesInDegreesOfHeading) {
+  constexpr double kTurn_deg = 6.0;
+  for (const double dip_deg : {50.0, 63.5, 74.0}) {
+    const double dip = dip_deg * kRadPerDeg;
+    const Vec3 field_n = 48.0 * Vec3(0.0, std::cos(dip), -std::sin(dip));
+    const Vec3 turned_n = Eigen::AngleAxisd(kTurn_deg * kRadPerDeg, Vec3::UnitZ()) * field_n;
+    for (const bool place_known : {false, true}) {
+      auto test = make_disturbance_test("gyro-consistency", {}, place_known ? PlaceField{48.0, dip_deg} : PlaceField{});
+      double worst = 0.0;
+      for (int k = 0; k < 400; ++k)  // 2 s at rest in the place's field, then 2 s turned
+        worst = std::max(worst, test->update({Vec3::Zero(), kUp_mps2, k < 200 ? field_n : turned_n, kDt_s}));
+      EXPECT_NEAR(worst, kTurn_deg / GyroConsistencyOptions{}.gate_heading_deg, 0.01) << dip_deg << " deg dip, place known " << place_known;
+    }
+  }
+}
+
+// The hard-iron estimate of an uncalibrated board jumps in the first seconds of a walk. The
+// field it corrects moves with it at once; the gyro test's reference, measured with the old
+// estimate, must move with it too, turned by what the board turned since: a clean field read
+// through an estimate that moves by 4 uT while the board turns is no disturbance. Left as it
+// was measured, the reference would be 4 uT (5 deg) off the field, over the gate (2 deg and
+// 3 % of the recent turning).
+TEST(DisturbanceTests, GyroConsistencyFollowsTheHardIronEstimate) {
+  const Stream s = spin(20.0, 6.0, 1e9, Vec3::Zero());
+  const Vec3 offset_uT(3.0, -2.0, 2.0);  // the board's hard iron
+  auto test = make_disturbance_test("gyro-consistency", {}, {});
+  double worst = 0.0;
+  for (std::size_t k = 0; k < s.samples.size(); ++k) {
+    MagSample x = s.samples[k];
+    const double t = static_cast<double>(k) * kDt_s;
+    // the estimate learns the offset within 0.1 s, 2 s into the spin
+    x.hard_iron_b_uT = offset_uT * std::clamp((t - 3.0) / 0.1, 0.0, 1.0);
+    x.b_b_uT += offset_uT - x.hard_iron_b_uT;
+    worst = std::max(worst, test->update(x));
+  }
+  EXPECT_LT(worst, 1.0);
 }
 
 TEST(DisturbanceTests, TheReferenceFromTheMagneticModelReplacesTheStart) {
