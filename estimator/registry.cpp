@@ -81,8 +81,8 @@ std::unique_ptr<Estimator> make_estimator(const std::string& name, const YAML::N
   }
   if (is_disturbance_test(name)) {
     DisturbanceDetectorOptions opt;
-    // the disturbance study's winner flags at 1.4 of its gate (docs/disturbance.md)
-    if (name == "gyro-consistency") opt.flag_threshold = 1.4;
+    // every test flags at its own gate: where the disturbance study's winner flags too
+    // (gyro-consistency at 1.0 since 2026-12-25, docs/disturbance.md)
     load_options(options, file, name, opt);
     return std::make_unique<DisturbanceDetector>(name, opt);
   }

@@ -46,7 +46,10 @@ double GyroConsistencyTest::update(const MagSample& s) {
   const double k = std::min(1.0, s.dt_s / options_.follow_s);
   recent_rotation_rad_ = (1.0 - k) * recent_rotation_rad_ + s.omega_b_rads.norm() * s.dt_s;
   const double gate_rad = options_.gate_heading_deg * kRadPerDeg * cos_dip_now + options_.gyro_scale_sigma * recent_rotation_rad_;
-  const double score = angle_between(measured, reference_b_) / gate_rad;
+  // turned with the board like the reference, so the low-pass leaves the gyro's turns alone
+  disagreement_ = turn * disagreement_;
+  disagreement_ += s.dt_s / (options_.smooth_s + s.dt_s) * ((measured - reference_b_) - disagreement_);
+  const double score = disagreement_.norm() / gate_rad;
   if (score <= 1.0) {
     flagged_s_ = 0.0;
     reference_b_ = (reference_b_ + k * (measured - reference_b_)).normalized();

@@ -33,14 +33,17 @@ struct GyroConsistencyOptions {
   // flagged this long, the measured direction becomes the reference (s): a new place. At 10 s
   // a magnet clipped to the board was taken for one within seconds (docs/disturbance.md)
   double reanchor_after_s = 30.0;
-  double dip_from_start_s = 1.0;
-  bool carry_hard_iron = true;     // EXPERIMENT
-  double hard_iron_sigmas = 0.0;   // EXPERIMENT  // without the place's dip: the length of the start it is measured over (s)
+  double dip_from_start_s = 1.0;  // without the place's dip: the length of the start it is measured over (s)
+  // the disagreement (measured less carried direction) is low-passed with this time constant in
+  // the gyro's frame (s; 0: not at all). Each sample's noise alone, 0.3 uT an axis on
+  // modern-mems, reaches a gate that shrinks with cos(dip): at Helsinki 1.3 deg at rest
+  double smooth_s = 0.05;
   template <class V> void visit(V& v) {
     v("gate_heading_deg", gate_heading_deg, "heading turn of the field whose disagreement with the gyro-carried direction scores 1 without rotation (deg)", 0.01, 90.0);
     v("gyro_scale_sigma", gyro_scale_sigma, "the gyro's relative scale uncertainty that widens the gate with rotation (1)", 0.0, 1.0);
     v("follow_s", follow_s, "time constant of the reference following agreeing measurements (s)", 0.01, 1e4);
     v("reanchor_after_s", reanchor_after_s, "flagged this long: the measured direction becomes the reference (s)", 0.01, 1e6);
+    v("smooth_s", smooth_s, "time constant of the disagreement's low-pass (s); 0: none", 0.0, 10.0);
     v("dip_from_start_s", dip_from_start_s, "without the place's dip, the start it is measured over (s)", 0.01, 600.0);
   }
 };
@@ -58,6 +61,7 @@ class GyroConsistencyTest final : public DisturbanceTest {
   Vec3 start_sum_f_ = Vec3::Zero(), start_sum_b_uT_ = Vec3::Zero();  // the start's specific force and field as read
   double start_s_ = 0.0;
   Vec3 reference_b_ = Vec3::Zero();  // unit direction of the field, carried by the gyro (board axes)
+  Vec3 disagreement_ = Vec3::Zero();  // measured less carried direction, low-passed (board axes)
   double recent_rotation_rad_ = 0.0;
   // the turn the reference has been carried through since it was measured, blended towards
   // no turn as it follows: what an error of the measurement then has become in it

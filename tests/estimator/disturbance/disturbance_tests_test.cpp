@@ -178,6 +178,7 @@ TEST(DisturbanceTests, GyroConsistencyHoldsAStayingSourceUntilItReanchors) {
 // lower at 74 deg (Helsinki) than at 50.
 TEST(DisturbanceTests, GyroConsistencyGatesInDegreesOfHeading) {
   constexpr double kTurn_deg = 6.0;
+  double first_score = 0.0;
   for (const double dip_deg : {50.0, 63.5, 74.0}) {
     const double dip = dip_deg * kRadPerDeg;
     const Vec3 field_n = 48.0 * Vec3(0.0, std::cos(dip), -std::sin(dip));
@@ -187,7 +188,10 @@ TEST(DisturbanceTests, GyroConsistencyGatesInDegreesOfHeading) {
       double worst = 0.0;
       for (int k = 0; k < 400; ++k)  // 2 s at rest in the place's field, then 2 s turned
         worst = std::max(worst, test->update({Vec3::Zero(), kUp_mps2, k < 200 ? field_n : turned_n, kDt_s}));
-      EXPECT_NEAR(worst, kTurn_deg / GyroConsistencyOptions{}.gate_heading_deg, 0.01) << dip_deg << " deg dip, place known " << place_known;
+      // the low-pass lets the reference follow for the few samples it takes to rise past 1
+      EXPECT_NEAR(worst, kTurn_deg / GyroConsistencyOptions{}.gate_heading_deg, 0.06) << dip_deg << " deg dip, place known " << place_known;
+      if (first_score == 0.0) first_score = worst;
+      EXPECT_NEAR(worst, first_score, 0.005) << dip_deg << " deg dip, place known " << place_known;
     }
   }
 }
