@@ -4,6 +4,7 @@
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <vector>
 
 #include <fmt/format.h>
 #include <gtest/gtest.h>
@@ -138,7 +139,7 @@ TEST(DisturbanceStudy, TurnedAndMovedStudiesSaySo) {
   options.move_to = std::pair{60.17, 24.94};
   const auto study = run_disturbance_study(options);
   EXPECT_EQ(study.at("turn_deg").get<double>(), 90.0);
-  EXPECT_EQ(study.at("move_to"), nlohmann::json({60.17, 24.94}));
+  EXPECT_EQ(study.at("move_to").get<std::vector<double>>(), (std::vector<double>{60.17, 24.94}));
   const auto& row = study.at("detectors").at(0).at("thresholds").at(0).at("boards").at("thesis2006");
   EXPECT_EQ(row.at("event_detection_rate").get<double>(), 1.0);
   EXPECT_GT(row.at("recall").get<double>(), 0.8);
