@@ -26,7 +26,6 @@ std::pair<double, double> parse_lat_lon(const std::string& text) {
   throw CLI::ValidationError("--move-to", "expected LAT,LON in degrees (|LAT| <= 90, |LON| <= 180), got '" + text + "'");
 }
 
-
 std::vector<std::string> split_list(const std::string& text) {
   std::vector<std::string> out;
   std::size_t start = 0;

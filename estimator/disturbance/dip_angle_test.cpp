@@ -12,10 +12,7 @@ DipAngleTest::DipAngleTest(const DipAngleOptions& options, const PlaceField& pla
 }
 
 namespace {
-// the field points down by the dip: its component along up is -|B| sin(dip) (deg)
-double dip_deg(const Vec3& up, const Vec3& field) {
-  return std::asin(std::clamp(-field.dot(up) / (field.norm() * up.norm()), -1.0, 1.0)) * kDegPerRad;
-}
+double dip_deg(const Vec3& up, const Vec3& field) { return std::asin(sin_dip(up, field)) * kDegPerRad; }
 }  // namespace
 
 double DipAngleTest::update(const MagSample& s) {
@@ -25,14 +22,12 @@ double DipAngleTest::update(const MagSample& s) {
   const Vec3 field = q_strapdown_ * s.b_b_uT;
   if (up.squaredNorm() == 0 || field.squaredNorm() == 0) return 0.0;
   if (!model_deg_ && !started_) {
-    start_sum_f_ += s.f_b_mps2 * s.dt_s;
-    start_sum_b_uT_ += (s.b_b_uT + s.hard_iron_b_uT) * s.dt_s;
-    start_s_ += s.dt_s;
-    started_ = start_s_ >= options_.reference_s;
+    start_.add(s);
+    started_ = start_.length_s() >= options_.reference_s;
     return 0.0;
   }
   // the start's dip with today's hard-iron estimate removed from the start's field
-  const double reference_deg = model_deg_ ? *model_deg_ : dip_deg(start_sum_f_, start_sum_b_uT_ / start_s_ - s.hard_iron_b_uT);
+  const double reference_deg = model_deg_ ? *model_deg_ : std::asin(start_.sin_dip(s.hard_iron_b_uT).value_or(0.0)) * kDegPerRad;
   return std::abs(dip_deg(up, field) - reference_deg) / options_.tolerance_deg;
 }
 

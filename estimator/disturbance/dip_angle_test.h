@@ -33,8 +33,7 @@ class DipAngleTest final : public DisturbanceTest {
  private:
   DipAngleOptions options_;
   std::optional<double> model_deg_;  // the magnetic model's dip, when it is the reference
-  Vec3 start_sum_f_ = Vec3::Zero(), start_sum_b_uT_ = Vec3::Zero();  // the start's specific force and field as read
-  double start_s_ = 0.0;
+  StartField start_;  // the start's gravity and field, the reference unless the model's is
   bool started_ = false;
   Quat q_strapdown_ = Quat::Identity();  // board to the gyro's strapdown frame
   std::optional<ButterworthLowpass<3>> up_lowpass_;

@@ -47,4 +47,22 @@ Quat rotation_over_step(const Vec3& omega_b_rads, double dt_s);
 // The angle between two vectors (rad), robust for small angles.
 double angle_between(const Vec3& a, const Vec3& b);
 
+// The sine of the field's dip below the plane normal to `up` (positive when it points down).
+double sin_dip(const Vec3& up, const Vec3& field);
+
+// The start of a recording, at rest, as a test that takes the place's field from it sees it:
+// the specific force and the field as read (before any hard-iron estimate) summed over time.
+class StartField {
+ public:
+  void add(const MagSample& sample);
+  double length_s() const { return length_s_; }
+  // the sine of the start field's dip against its gravity, today's hard-iron estimate (uT)
+  // taken out of the field (nothing known yet: nullopt)
+  std::optional<double> sin_dip(const Vec3& hard_iron_b_uT) const;
+
+ private:
+  Vec3 sum_f_ = Vec3::Zero(), sum_b_uT_ = Vec3::Zero();
+  double length_s_ = 0.0;
+};
+
 }  // namespace navbench::estimator

@@ -7,23 +7,20 @@
 
 namespace navbench::estimator {
 
-GyroConsistencyTest::GyroConsistencyTest(const GyroConsistencyOptions& options, const PlaceField& place)
-    : options_(options), place_dip_deg_(place.dip_deg) {}
+namespace {
+// near the magnetic poles the compass says nothing: the gate stops shrinking at a tenth
+constexpr double kLeastCosDip = 0.1;
+}  // namespace
+
+GyroConsistencyTest::GyroConsistencyTest(const GyroConsistencyOptions& options, const PlaceField& place) : options_(options) {
+  if (place.dip_deg) place_cos_dip_ = std::max(kLeastCosDip, std::cos(*place.dip_deg * kRadPerDeg));
+}
 
 double GyroConsistencyTest::cos_dip(const MagSample& s) {
-  // near the magnetic poles the compass says nothing: the gate stops shrinking at a tenth
-  constexpr double kLeast = 0.1;
-  if (place_dip_deg_) return std::max(kLeast, std::cos(*place_dip_deg_ * kRadPerDeg));
-  if (start_s_ < options_.dip_from_start_s) {
-    start_sum_f_ += s.f_b_mps2 * s.dt_s;
-    start_sum_b_uT_ += (s.b_b_uT + s.hard_iron_b_uT) * s.dt_s;
-    start_s_ += s.dt_s;
-  }
-  // the start's field with today's hard-iron estimate removed; at rest the specific force is up
-  const Vec3 field = start_sum_b_uT_ - start_s_ * s.hard_iron_b_uT;
-  if (start_sum_f_.squaredNorm() == 0 || field.squaredNorm() == 0) return 1.0;
-  const double sin_dip = std::clamp(-field.normalized().dot(start_sum_f_.normalized()), -1.0, 1.0);
-  return std::max(kLeast, std::sqrt(1.0 - sin_dip * sin_dip));
+  if (place_cos_dip_) return *place_cos_dip_;
+  if (start_.length_s() < options_.dip_from_start_s) start_.add(s);
+  const std::optional<double> sin_dip = start_.sin_dip(s.hard_iron_b_uT);
+  return sin_dip ? std::max(kLeastCosDip, std::sqrt(1.0 - *sin_dip * *sin_dip)) : 1.0;
 }
 
 double GyroConsistencyTest::update(const MagSample& s) {

@@ -57,9 +57,8 @@ class GyroConsistencyTest final : public DisturbanceTest {
   double cos_dip(const MagSample& sample);  // of the place's field, or the start's as far as it is known
 
   GyroConsistencyOptions options_;
-  std::optional<double> place_dip_deg_;
-  Vec3 start_sum_f_ = Vec3::Zero(), start_sum_b_uT_ = Vec3::Zero();  // the start's specific force and field as read
-  double start_s_ = 0.0;
+  std::optional<double> place_cos_dip_;  // the magnetic model's at the place, when the recording says where
+  StartField start_;                     // else the start's
   Vec3 reference_b_ = Vec3::Zero();  // unit direction of the field, carried by the gyro (board axes)
   Vec3 disagreement_ = Vec3::Zero();  // measured less carried direction, low-passed (board axes)
   double recent_rotation_rad_ = 0.0;

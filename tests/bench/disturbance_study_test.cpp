@@ -47,6 +47,15 @@ DisturbanceStudyOptions small_study(const std::filesystem::path& out, const std:
   return options;
 }
 
+// The magnet walk and its control on the seed's board, one detector at its own gate.
+DisturbanceStudyOptions magnet_study(const std::filesystem::path& out, const std::string& detector) {
+  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
+  options.boards = {"thesis2006"};
+  options.detectors = {detector};
+  options.thresholds = {1.0};
+  return options;
+}
+
 TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
   const auto out = testing::fresh_dir("disturbance_study");
   DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
@@ -112,10 +121,7 @@ TEST(DisturbanceStudy, SweepsScoresAndNamesAWinner) {
 // --first-seed: every scenario from that seed on (held-out seeds), and the study says so.
 TEST(DisturbanceStudy, FirstSeedRunsEveryScenarioFromThatSeed) {
   const auto out = testing::fresh_dir("disturbance_study_first_seed");
-  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
-  options.boards = {"thesis2006"};
-  options.detectors = {"field-norm"};
-  options.thresholds = {1.0};
+  DisturbanceStudyOptions options = magnet_study(out, "field-norm");
   options.seeds = 2;
   options.first_seed = 101;
   const auto study = run_disturbance_study(options);
@@ -131,10 +137,7 @@ TEST(DisturbanceStudy, FirstSeedRunsEveryScenarioFromThatSeed) {
 // gate is in degrees of heading.
 TEST(DisturbanceStudy, TurnedAndMovedStudiesSaySo) {
   const auto out = testing::fresh_dir("disturbance_study_moved");
-  DisturbanceStudyOptions options = small_study(out, "disturbance/magnet_attached, disturbance/street_control");
-  options.boards = {"thesis2006"};
-  options.detectors = {"gyro-consistency"};
-  options.thresholds = {1.0};
+  DisturbanceStudyOptions options = magnet_study(out, "gyro-consistency");
   options.turn_deg = 90.0;
   options.move_to = std::pair{60.17, 24.94};
   const auto study = run_disturbance_study(options);
