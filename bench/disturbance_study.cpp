@@ -6,6 +6,7 @@
 #include <limits>
 #include <map>
 #include <numbers>
+#include <optional>
 #include <set>
 #include <thread>
 
@@ -39,6 +40,7 @@
 #include "estimator/ins/eskf.h"
 #include "estimator/recording_driver.h"
 #include "estimator/registry.h"
+#include "sensormodel/magnetic_environment.h"
 
 namespace navbench::bench {
 namespace {
@@ -66,7 +68,14 @@ struct StudyJob {
   std::string scenario, board;
   std::uint64_t seed = 0;
   bool control = false;  // no magnetic source: every flag is a false alarm
+  std::string environment;  // the place's own field (magnetic.environment's kind): none, outdoor, indoor, industrial
 };
+
+std::string environment_name(sensormodel::EnvironmentKind kind) {
+  for (const auto& [name, k] : enum_names(kind))
+    if (k == kind) return name;
+  return "?";
+}
 
 struct StudyJobResult {
   // [detector][threshold]
@@ -286,7 +295,9 @@ struct Row {
   std::map<std::string, double> control_false_alarms_per_min;
 };
 
-Row pool(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results, const std::string& board, std::size_t d, std::size_t t) {
+// environment: only the walks in that place's field (the controls' alarms are pooled either way)
+Row pool(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results, const std::string& board, std::size_t d, std::size_t t,
+         const std::optional<std::string>& environment = std::nullopt) {
   DetectionCounts sum;
   double disturbed_minutes = 0;
   int disturbed_alarms = 0;
@@ -299,6 +310,7 @@ Row pool(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& r
       alarms += c.false_alarms, minutes += c.minutes;
       continue;
     }
+    if (environment && jobs[j].environment != *environment) continue;
     sum.true_positives += c.true_positives, sum.false_positives += c.false_positives, sum.false_negatives += c.false_negatives;
     sum.events += c.events, sum.events_found += c.events_found;
     sum.latencies_s.insert(sum.latencies_s.end(), c.latencies_s.begin(), c.latencies_s.end());
@@ -348,6 +360,29 @@ Row worst_of(const std::vector<Row>& rows) {
   }
   w.control_false_alarms_per_min.clear();
   return w;
+}
+
+// The winner's precision, recall and F1 on the walks of each place's own field, per board and
+// the worst of them: indoors the building's field turns the compass as much as the sources do,
+// unlabelled, and a user should know how much of the pooled F1 that is.
+nlohmann::ordered_json by_environment(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results,
+                                      const std::vector<std::string>& boards, std::size_t d, std::size_t t) {
+  std::map<std::string, std::set<std::string>> walks;
+  for (const auto& job : jobs)
+    if (!job.control) walks[job.environment].insert(job.scenario);
+  nlohmann::ordered_json out = nlohmann::ordered_json::object();
+  for (const auto& [environment, names] : walks) {
+    nlohmann::ordered_json e = {{"walks", names}};
+    std::vector<Row> rows;
+    for (const auto& board : boards) {
+      rows.push_back(pool(jobs, results, board, d, t, environment));
+      e["boards"][board] = {{"precision", number(rows.back().precision)}, {"recall", number(rows.back().recall)}, {"f1", number(rows.back().f1)}};
+    }
+    const Row worst = worst_of(rows);
+    e["worst_board"] = {{"precision", number(worst.precision)}, {"recall", number(worst.recall)}, {"f1", number(worst.f1)}};
+    out[environment] = e;
+  }
+  return out;
 }
 
 // BROAD's disturbed trials (a magnet near or on the sensor, tapping): the attitude core's
@@ -401,7 +436,8 @@ std::vector<StudyJob> plan(const DisturbanceStudyOptions& options) {
     (control ? any_control : any_disturbed) = true;
     for (const auto& board : options.boards)
       for (int s = 0; s < options.seeds; ++s)
-        jobs.push_back({name, board, (options.first_seed ? options.first_seed : scenario.seed) + static_cast<std::uint64_t>(s), control});
+        jobs.push_back({name, board, (options.first_seed ? options.first_seed : scenario.seed) + static_cast<std::uint64_t>(s), control,
+                        environment_name(scenario.magnetic.environment.kind)});
   }
   if (!any_control || !any_disturbed)
     throw InputError(fmt::format("study disturbance: suite '{}' needs walks with magnetic sources and control walks without", options.suite));
@@ -465,6 +501,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
     std::string detector;
     double threshold;
     Row worst;
+    std::size_t d, t;  // the detector's and the threshold's index
   };
   std::vector<Candidate> candidates;
   Plot plot{"Magnetic-disturbance detectors: the threshold sweep", "recall (events above " + fmt::format("{:g}", options.major_deg) + " deg)",
@@ -489,7 +526,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
       const Row worst = worst_of(rows);
       tj["worst_board"] = row_json(worst);
       dj["thresholds"].push_back(tj);
-      candidates.push_back({detectors[d], options.thresholds[t], worst});
+      candidates.push_back({detectors[d], options.thresholds[t], worst, d, t});
     }
     for (auto& c : curves) plot.series.push_back(std::move(c));
     study["detectors"].push_back(dj);
@@ -516,6 +553,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
                      {"within_false_alarm_limit", within_limit},
                      {"false_alarms_per_min_limit", options.max_false_alarms_per_min},
                      {"meets_targets", within_limit && winner->worst.f1 >= 0.9 && winner->worst.latency_s <= 0.5}};
+  study["winner"]["by_environment"] = by_environment(jobs, results, options.boards, winner->d, winner->t);
 
   // what gating buys: the attitude core's heading RMSE, median over the disturbed walks
   const auto gates = synthetic_gate_names();

@@ -60,6 +60,31 @@ StudyTable gating_table(const Json& study, const char* key, const std::string& t
   return t;
 }
 
+// The winner on the walks of each place's own field (study.json's winner.by_environment).
+StudyTable environment_table(const Json& study) {
+  const auto& w = study.at("winner");
+  StudyTable t{fmt::format("The winner ({} at {:g}) by the place's own field: precision / recall / F1", w.at("detector").get<std::string>(),
+                           w.at("threshold").get<double>()),
+               {"place's field", "walks"},
+               {}};
+  bool header_done = false;
+  for (const auto& [environment, e] : w.at("by_environment").items()) {
+    std::string walks;
+    for (const auto& name : e.at("walks")) walks += (walks.empty() ? "" : ", ") + name.get<std::string>();
+    std::vector<std::string> row{environment, walks};
+    for (const auto& [board, b] : e.at("boards").items()) {
+      if (!header_done) t.header.push_back(board);
+      row.push_back(num(b, "precision", 2) + " / " + num(b, "recall", 2) + " / " + num(b, "f1", 2));
+    }
+    if (!header_done) t.header.push_back("worst board");
+    row.push_back(num(e.at("worst_board"), "precision", 2) + " / " + num(e.at("worst_board"), "recall", 2) + " / " +
+                  num(e.at("worst_board"), "f1", 2));
+    header_done = true;
+    t.rows.push_back(row);
+  }
+  return t;
+}
+
 StudyTable broad_table(const Json& study) {
   const auto& b = study.at("broad_disturbed");
   StudyTable t{"BROAD's disturbed trials: heading RMSE of the attitude core by gate (deg), the published Madgwick beside",
@@ -97,6 +122,7 @@ const Json* best_threshold_within_limit(const Json& detector, double limit_per_m
 
 std::vector<StudyTable> disturbance_study_tables(const Json& study) {
   std::vector<StudyTable> tables{detector_table(study)};
+  if (study.at("winner").contains("by_environment")) tables.push_back(environment_table(study));
   tables.push_back(gating_table(study, "gating",
                                 "What gating buys the attitude core: heading RMSE (deg, medians) while disturbed and 10 s after / "
                                 "whole walks with sources / control walks; oracle = the answer key's labels as the gate",

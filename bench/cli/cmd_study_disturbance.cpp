@@ -34,6 +34,10 @@ void print_summary(const nlohmann::ordered_json& study) {
                            win.at("detector").get<std::string>(), win.at("threshold").get<double>(), cell(win, "f1", "{:.3f}"),
                            cell(win, "latency_s", "{:.2f}"), cell(win, "false_alarms_per_min_max", "{:.2f}"),
                            win.at("within_false_alarm_limit").get<bool>() ? "" : "  -- none within the false-alarm limit");
+  if (win.contains("by_environment"))
+    for (const auto& [environment, e] : win.at("by_environment").items())
+      std::cout << fmt::format("  walks in the place's {} field: F1 {} (precision {}, recall {})\n", environment, cell(e.at("worst_board"), "f1", "{:.3f}"),
+                               cell(e.at("worst_board"), "precision", "{:.3f}"), cell(e.at("worst_board"), "recall", "{:.3f}"));
   std::cout << "\nheading RMSE of the attitude core by gate (deg, medians: while disturbed and 10 s after / whole walks with sources / control walks):\n";
   for (const auto& [board, gates] : study.at("gating").items()) {
     std::cout << fmt::format("  {}:", board);

@@ -1,9 +1,11 @@
 // The disturbance study end to end on a small suite (one walk with a magnet clipped to the
 // board, its control walk), and the answer key's labels against the interval the scenario
 // injects. The full study's numbers are in docs/disturbance.md (navbench study disturbance).
+#include <algorithm>
 #include <fstream>
 #include <iterator>
 #include <set>
+#include <string>
 #include <vector>
 
 #include <fmt/format.h>
@@ -149,6 +151,38 @@ TEST(DisturbanceStudy, TurnedAndMovedStudiesSaySo) {
   // a place off the Earth is refused before anything runs
   EXPECT_NE(testing::run_navbench("study disturbance --move-to 95,0 --out " + (out / "refused").string()).exit_code, 0);
   EXPECT_FALSE(std::filesystem::exists(out / "refused"));
+}
+
+// The winner's numbers split by the place's own field: each walk in the split of its scenario's
+// magnetic.environment, and the pooled precision and recall, weighted means of the parts',
+// between them.
+TEST(DisturbanceStudy, TheWinnerIsSplitByThePlacesField) {
+  const auto out = testing::fresh_dir("disturbance_study_environment");
+  DisturbanceStudyOptions options =
+      small_study(out, "disturbance/magnet_attached, disturbance/corridor_steel_doors, disturbance/street_control");
+  options.boards = {"thesis2006"};
+  options.detectors = {"gyro-consistency"};
+  options.thresholds = {1.0};
+  const auto study = run_disturbance_study(options);
+  const auto& split = study.at("winner").at("by_environment");
+  ASSERT_TRUE(split.contains("indoor") && split.contains("outdoor")) << split.dump();
+  EXPECT_EQ(split.size(), 2u);  // the control walk is in neither
+  using Names = std::vector<std::string>;
+  EXPECT_EQ(split.at("indoor").at("walks").get<Names>(), Names{"disturbance/corridor_steel_doors"});
+  EXPECT_EQ(split.at("outdoor").at("walks").get<Names>(), Names{"disturbance/magnet_attached"});
+  const auto& pooled = study.at("detectors").at(0).at("thresholds").at(0).at("boards").at("thesis2006");
+  for (const char* key : {"precision", "recall"}) {
+    const double indoor = split.at("indoor").at("boards").at("thesis2006").at(key).get<double>();
+    const double outdoor = split.at("outdoor").at("boards").at("thesis2006").at(key).get<double>();
+    EXPECT_NE(indoor, outdoor) << key;  // two different walks, so the split says something
+    EXPECT_GE(pooled.at(key).get<double>(), std::min(indoor, outdoor) - 1e-12) << key;
+    EXPECT_LE(pooled.at(key).get<double>(), std::max(indoor, outdoor) + 1e-12) << key;
+    EXPECT_EQ(split.at("outdoor").at("worst_board").at(key), split.at("outdoor").at("boards").at("thesis2006").at(key)) << key;
+  }
+  std::ifstream in(out / "study" / "study.md");
+  const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+  EXPECT_NE(text.find("by the place's own field"), std::string::npos);
+  EXPECT_NE(text.find("| indoor | disturbance/corridor_steel_doors |"), std::string::npos);
 }
 
 TEST(DisturbanceStudy, ASuiteWithoutControlsIsRefused) {
