@@ -362,24 +362,53 @@ Row worst_of(const std::vector<Row>& rows) {
   return w;
 }
 
+// One detector at one threshold of the sweep, with its worst-board numbers over all the walks.
+struct Candidate {
+  std::string detector;
+  double threshold;
+  Row worst;
+  std::size_t d, t;  // the detector's and the threshold's index
+};
+
+bool within(const Candidate& c, double limit_per_min) {
+  return !std::isnan(c.worst.false_alarms_per_min_max) && c.worst.false_alarms_per_min_max <= limit_per_min;
+}
+
+nlohmann::ordered_json precision_recall_f1(const Row& r) {
+  return {{"precision", number(r.precision)}, {"recall", number(r.recall)}, {"f1", number(r.f1)}};
+}
+
 // The winner's precision, recall and F1 on the walks of each place's own field, per board and
 // the worst of them: indoors the building's field turns the compass as much as the sources do,
-// unlabelled, and a user should know how much of the pooled F1 that is.
+// unlabelled, and a user should know how much of the pooled F1 that is. Beside it, the best
+// worst-board F1 on those walks alone among the candidates within the false-alarm limit (the
+// controls are every control walk): what to use where one knows which place it is.
 nlohmann::ordered_json by_environment(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results,
-                                      const std::vector<std::string>& boards, std::size_t d, std::size_t t) {
+                                      const std::vector<std::string>& boards, const std::vector<Candidate>& candidates,
+                                      const Candidate& winner, double limit_per_min) {
   std::map<std::string, std::set<std::string>> walks;
   for (const auto& job : jobs)
     if (!job.control) walks[job.environment].insert(job.scenario);
+  auto worst_here = [&](const Candidate& c, const std::string& environment, nlohmann::ordered_json* per_board) {
+    std::vector<Row> rows;
+    for (const auto& board : boards) {
+      rows.push_back(pool(jobs, results, board, c.d, c.t, environment));
+      if (per_board) (*per_board)[board] = precision_recall_f1(rows.back());
+    }
+    return worst_of(rows);
+  };
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
   for (const auto& [environment, names] : walks) {
     nlohmann::ordered_json e = {{"walks", names}};
-    std::vector<Row> rows;
-    for (const auto& board : boards) {
-      rows.push_back(pool(jobs, results, board, d, t, environment));
-      e["boards"][board] = {{"precision", number(rows.back().precision)}, {"recall", number(rows.back().recall)}, {"f1", number(rows.back().f1)}};
+    e["worst_board"] = precision_recall_f1(worst_here(winner, environment, &e["boards"]));
+    const Candidate* best = nullptr;
+    double best_f1 = kNaN;
+    for (const auto& c : candidates) {
+      if (!within(c, limit_per_min)) continue;
+      const double f1 = worst_here(c, environment, nullptr).f1;
+      if (!std::isnan(f1) && (!best || f1 > best_f1)) best = &c, best_f1 = f1;
     }
-    const Row worst = worst_of(rows);
-    e["worst_board"] = {{"precision", number(worst.precision)}, {"recall", number(worst.recall)}, {"f1", number(worst.f1)}};
+    if (best) e["best_here"] = {{"detector", best->detector}, {"threshold", best->threshold}, {"f1", best_f1}};
     out[environment] = e;
   }
   return out;
@@ -497,12 +526,6 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   study["control_walks"] = controls;
 
   // per detector and threshold: per board, and the worst over the boards
-  struct Candidate {
-    std::string detector;
-    double threshold;
-    Row worst;
-    std::size_t d, t;  // the detector's and the threshold's index
-  };
   std::vector<Candidate> candidates;
   Plot plot{"Magnetic-disturbance detectors: the threshold sweep", "recall (events above " + fmt::format("{:g}", options.major_deg) + " deg)",
             "precision", {}, {}};
@@ -536,8 +559,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   // control walk (shorter latency breaks ties); with none within it, the fewest false alarms
   const Candidate* winner = nullptr;
   for (const auto& c : candidates) {
-    const bool ok = !std::isnan(c.worst.false_alarms_per_min_max) && c.worst.false_alarms_per_min_max <= options.max_false_alarms_per_min;
-    if (!ok || std::isnan(c.worst.f1)) continue;
+    if (!within(c, options.max_false_alarms_per_min) || std::isnan(c.worst.f1)) continue;
     if (!winner || c.worst.f1 > winner->worst.f1 || (c.worst.f1 == winner->worst.f1 && c.worst.latency_s < winner->worst.latency_s)) winner = &c;
   }
   const bool within_limit = winner != nullptr;
@@ -553,7 +575,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
                      {"within_false_alarm_limit", within_limit},
                      {"false_alarms_per_min_limit", options.max_false_alarms_per_min},
                      {"meets_targets", within_limit && winner->worst.f1 >= 0.9 && winner->worst.latency_s <= 0.5}};
-  study["winner"]["by_environment"] = by_environment(jobs, results, options.boards, winner->d, winner->t);
+  study["winner"]["by_environment"] = by_environment(jobs, results, options.boards, candidates, *winner, options.max_false_alarms_per_min);
 
   // what gating buys: the attitude core's heading RMSE, median over the disturbed walks
   const auto gates = synthetic_gate_names();

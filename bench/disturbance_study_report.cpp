@@ -76,9 +76,12 @@ StudyTable environment_table(const Json& study) {
       if (!header_done) t.header.push_back(board);
       row.push_back(num(b, "precision", 2) + " / " + num(b, "recall", 2) + " / " + num(b, "f1", 2));
     }
-    if (!header_done) t.header.push_back("worst board");
+    if (!header_done) t.header.insert(t.header.end(), {"worst board", "best on these walks alone (worst-board F1)"});
     row.push_back(num(e.at("worst_board"), "precision", 2) + " / " + num(e.at("worst_board"), "recall", 2) + " / " +
                   num(e.at("worst_board"), "f1", 2));
+    row.push_back(e.contains("best_here") ? fmt::format("{} at {:g}: {}", e.at("best_here").at("detector").get<std::string>(),
+                                                        e.at("best_here").at("threshold").get<double>(), num(e.at("best_here"), "f1", 2))
+                                          : "-");
     header_done = true;
     t.rows.push_back(row);
   }

@@ -36,8 +36,11 @@ void print_summary(const nlohmann::ordered_json& study) {
                            win.at("within_false_alarm_limit").get<bool>() ? "" : "  -- none within the false-alarm limit");
   if (win.contains("by_environment"))
     for (const auto& [environment, e] : win.at("by_environment").items())
-      std::cout << fmt::format("  walks in the place's {} field: F1 {} (precision {}, recall {})\n", environment, cell(e.at("worst_board"), "f1", "{:.3f}"),
-                               cell(e.at("worst_board"), "precision", "{:.3f}"), cell(e.at("worst_board"), "recall", "{:.3f}"));
+      std::cout << fmt::format("  walks in the place's {} field: F1 {} (precision {}, recall {}){}\n", environment, cell(e.at("worst_board"), "f1", "{:.3f}"),
+                               cell(e.at("worst_board"), "precision", "{:.3f}"), cell(e.at("worst_board"), "recall", "{:.3f}"),
+                               e.contains("best_here") ? fmt::format("; best there alone: {} at {:g} (F1 {})", e.at("best_here").at("detector").get<std::string>(),
+                                                                     e.at("best_here").at("threshold").get<double>(), cell(e.at("best_here"), "f1", "{:.3f}"))
+                                                       : std::string());
   std::cout << "\nheading RMSE of the attitude core by gate (deg, medians: while disturbed and 10 s after / whole walks with sources / control walks):\n";
   for (const auto& [board, gates] : study.at("gating").items()) {
     std::cout << fmt::format("  {}:", board);

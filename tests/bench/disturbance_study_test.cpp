@@ -162,7 +162,7 @@ TEST(DisturbanceStudy, TheWinnerIsSplitByThePlacesField) {
       small_study(out, "disturbance/magnet_attached, disturbance/corridor_steel_doors, disturbance/street_control");
   options.boards = {"thesis2006"};
   options.detectors = {"gyro-consistency"};
-  options.thresholds = {1.0};
+  options.thresholds = {0.7, 1.0};
   const auto study = run_disturbance_study(options);
   const auto& split = study.at("winner").at("by_environment");
   ASSERT_TRUE(split.contains("indoor") && split.contains("outdoor")) << split.dump();
@@ -170,7 +170,9 @@ TEST(DisturbanceStudy, TheWinnerIsSplitByThePlacesField) {
   using Names = std::vector<std::string>;
   EXPECT_EQ(split.at("indoor").at("walks").get<Names>(), Names{"disturbance/corridor_steel_doors"});
   EXPECT_EQ(split.at("outdoor").at("walks").get<Names>(), Names{"disturbance/magnet_attached"});
-  const auto& pooled = study.at("detectors").at(0).at("thresholds").at(0).at("boards").at("thesis2006");
+  const double threshold = study.at("winner").at("threshold").get<double>();
+  const auto& thresholds = study.at("detectors").at(0).at("thresholds");
+  const auto& pooled = thresholds.at(threshold == 0.7 ? 0 : 1).at("boards").at("thesis2006");
   for (const char* key : {"precision", "recall"}) {
     const double indoor = split.at("indoor").at("boards").at("thesis2006").at(key).get<double>();
     const double outdoor = split.at("outdoor").at("boards").at("thesis2006").at(key).get<double>();
@@ -178,6 +180,12 @@ TEST(DisturbanceStudy, TheWinnerIsSplitByThePlacesField) {
     EXPECT_GE(pooled.at(key).get<double>(), std::min(indoor, outdoor) - 1e-12) << key;
     EXPECT_LE(pooled.at(key).get<double>(), std::max(indoor, outdoor) + 1e-12) << key;
     EXPECT_EQ(split.at("outdoor").at("worst_board").at(key), split.at("outdoor").at("boards").at("thesis2006").at(key)) << key;
+  }
+  // the best on a place's walks alone is at least as good there as the winner over all of them
+  ASSERT_TRUE(study.at("winner").at("within_false_alarm_limit").get<bool>());
+  for (const auto& [environment, e] : split.items()) {
+    ASSERT_TRUE(e.contains("best_here")) << environment;
+    EXPECT_GE(e.at("best_here").at("f1").get<double>(), e.at("worst_board").at("f1").get<double>()) << environment;
   }
   std::ifstream in(out / "study" / "study.md");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
