@@ -613,6 +613,21 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
                                                    {"causal_max_error_m_control_walks", number(median(causal_controls))}};
     }
   }
+  // the same heading by the place's own field: a gate buys most where the place is quiet, and
+  // where the building's own field is flagged with the sources it keeps out the very samples
+  // that would hold the heading
+  std::set<std::string> environments;
+  for (const auto& job : jobs)
+    if (!job.control) environments.insert(job.environment);
+  for (const auto& environment : environments)
+    for (const auto& board : options.boards)
+      for (std::size_t g = 0; g < gates.size(); ++g) {
+        std::vector<double> while_disturbed;
+        for (std::size_t j = 0; j < jobs.size(); ++j)
+          if (jobs[j].board == board && !jobs[j].control && jobs[j].environment == environment)
+            while_disturbed.push_back(results[j].aided[g].heading_rmse_disturbed_deg);
+        study["aided_ins_gating_by_environment"][environment][board][gates[g]] = number(median(while_disturbed));
+      }
 
   // every recording at each detector's own gate (threshold 1, when swept): what the pooled
   // numbers are made of

@@ -88,6 +88,25 @@ StudyTable environment_table(const Json& study) {
   return t;
 }
 
+// study.json's aided_ins_gating_by_environment: a row per place's field and board.
+StudyTable gating_by_environment_table(const Json& study) {
+  StudyTable t{"What gating buys the aided INS by the place's own field: causal heading RMSE while disturbed (deg, medians)",
+               {"place's field", "board"},
+               {}};
+  bool header_done = false;
+  for (const auto& [environment, boards] : study.at("aided_ins_gating_by_environment").items())
+    for (const auto& [board, gates] : boards.items()) {
+      std::vector<std::string> row{environment, board};
+      for (const auto& [gate, x] : gates.items()) {
+        if (!header_done) t.header.push_back(gate);
+        row.push_back(x.is_number() ? fmt::format("{:.2f}", x.get<double>()) : "-");
+      }
+      header_done = true;
+      t.rows.push_back(row);
+    }
+  return t;
+}
+
 StudyTable broad_table(const Json& study) {
   const auto& b = study.at("broad_disturbed");
   StudyTable t{"BROAD's disturbed trials: heading RMSE of the attitude core by gate (deg), the published Madgwick beside",
@@ -139,6 +158,7 @@ std::vector<StudyTable> disturbance_study_tables(const Json& study) {
                                  {"causal_max_error_m_disturbed_walks", 1},
                                  {"smoothed_max_error_m_disturbed_walks", 2},
                                  {"causal_max_error_m_control_walks", 1}}));
+  if (study.contains("aided_ins_gating_by_environment")) tables.push_back(gating_by_environment_table(study));
   if (study.contains("broad_disturbed")) tables.push_back(broad_table(study));
   return tables;
 }

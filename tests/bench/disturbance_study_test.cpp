@@ -4,6 +4,7 @@
 #include <algorithm>
 #include <fstream>
 #include <iterator>
+#include <map>
 #include <set>
 #include <string>
 #include <vector>
@@ -187,10 +188,26 @@ TEST(DisturbanceStudy, TheWinnerIsSplitByThePlacesField) {
     ASSERT_TRUE(e.contains("best_here")) << environment;
     EXPECT_GE(e.at("best_here").at("f1").get<double>(), e.at("worst_board").at("f1").get<double>()) << environment;
   }
+  // the aided INS's gated heading by the place's field: one walk each here, so each is that
+  // walk's own row, and the median over both walks is their mean
+  const auto& by_place = study.at("aided_ins_gating_by_environment");
+  for (const char* gate : {"none", "gyro-consistency", "oracle"}) {
+    std::map<std::string, double> own;
+    for (const auto& r : study.at("recordings"))
+      if (!r.at("control").get<bool>())
+        own[r.at("scenario").get<std::string>()] = r.at("aided_ins").at(gate).at("heading_rmse_deg_while_disturbed").get<double>();
+    const double indoor = by_place.at("indoor").at("thesis2006").at(gate).get<double>();
+    const double outdoor = by_place.at("outdoor").at("thesis2006").at(gate).get<double>();
+    EXPECT_EQ(indoor, own.at("disturbance/corridor_steel_doors")) << gate;
+    EXPECT_EQ(outdoor, own.at("disturbance/magnet_attached")) << gate;
+    EXPECT_NEAR(study.at("aided_ins_gating").at("thesis2006").at(gate).at("heading_rmse_deg_while_disturbed").get<double>(),
+                0.5 * (indoor + outdoor), 1e-12) << gate;
+  }
   std::ifstream in(out / "study" / "study.md");
   const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
   EXPECT_NE(text.find("by the place's own field"), std::string::npos);
   EXPECT_NE(text.find("| indoor | disturbance/corridor_steel_doors |"), std::string::npos);
+  EXPECT_NE(text.find("| indoor | thesis2006 |"), std::string::npos);
 }
 
 TEST(DisturbanceStudy, ASuiteWithoutControlsIsRefused) {
