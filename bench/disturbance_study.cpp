@@ -71,12 +71,6 @@ struct StudyJob {
   std::string environment;  // the place's own field (magnetic.environment's kind): none, outdoor, indoor, industrial
 };
 
-std::string environment_name(sensormodel::EnvironmentKind kind) {
-  for (const auto& [name, k] : enum_names(kind))
-    if (k == kind) return name;
-  return "?";
-}
-
 struct StudyJobResult {
   // [detector][threshold]
   std::vector<std::vector<DetectionCounts>> counts;
@@ -374,6 +368,14 @@ bool within(const Candidate& c, double limit_per_min) {
   return !std::isnan(c.worst.false_alarms_per_min_max) && c.worst.false_alarms_per_min_max <= limit_per_min;
 }
 
+// The walks with sources in each place's field (magnetic.environment's kind).
+std::map<std::string, std::set<std::string>> walks_by_environment(const std::vector<StudyJob>& jobs) {
+  std::map<std::string, std::set<std::string>> walks;
+  for (const auto& job : jobs)
+    if (!job.control) walks[job.environment].insert(job.scenario);
+  return walks;
+}
+
 nlohmann::ordered_json precision_recall_f1(const Row& r) {
   return {{"precision", number(r.precision)}, {"recall", number(r.recall)}, {"f1", number(r.f1)}};
 }
@@ -386,9 +388,6 @@ nlohmann::ordered_json precision_recall_f1(const Row& r) {
 nlohmann::ordered_json by_environment(const std::vector<StudyJob>& jobs, const std::vector<StudyJobResult>& results,
                                       const std::vector<std::string>& boards, const std::vector<Candidate>& candidates,
                                       const Candidate& winner, double limit_per_min) {
-  std::map<std::string, std::set<std::string>> walks;
-  for (const auto& job : jobs)
-    if (!job.control) walks[job.environment].insert(job.scenario);
   auto worst_here = [&](const Candidate& c, const std::string& environment, nlohmann::ordered_json* per_board) {
     std::vector<Row> rows;
     for (const auto& board : boards) {
@@ -398,7 +397,7 @@ nlohmann::ordered_json by_environment(const std::vector<StudyJob>& jobs, const s
     return worst_of(rows);
   };
   nlohmann::ordered_json out = nlohmann::ordered_json::object();
-  for (const auto& [environment, names] : walks) {
+  for (const auto& [environment, names] : walks_by_environment(jobs)) {
     nlohmann::ordered_json e = {{"walks", names}};
     e["worst_board"] = precision_recall_f1(worst_here(winner, environment, &e["boards"]));
     const Candidate* best = nullptr;
@@ -466,7 +465,7 @@ std::vector<StudyJob> plan(const DisturbanceStudyOptions& options) {
     for (const auto& board : options.boards)
       for (int s = 0; s < options.seeds; ++s)
         jobs.push_back({name, board, (options.first_seed ? options.first_seed : scenario.seed) + static_cast<std::uint64_t>(s), control,
-                        environment_name(scenario.magnetic.environment.kind)});
+                        enum_name(scenario.magnetic.environment.kind)});
   }
   if (!any_control || !any_disturbed)
     throw InputError(fmt::format("study disturbance: suite '{}' needs walks with magnetic sources and control walks without", options.suite));
@@ -616,10 +615,7 @@ nlohmann::ordered_json run_disturbance_study(const DisturbanceStudyOptions& opti
   // the same heading by the place's own field: a gate buys most where the place is quiet, and
   // where the building's own field is flagged with the sources it keeps out the very samples
   // that would hold the heading
-  std::set<std::string> environments;
-  for (const auto& job : jobs)
-    if (!job.control) environments.insert(job.environment);
-  for (const auto& environment : environments)
+  for (const auto& [environment, walks] : walks_by_environment(jobs))
     for (const auto& board : options.boards)
       for (std::size_t g = 0; g < gates.size(); ++g) {
         std::vector<double> while_disturbed;
